@@ -1,0 +1,29 @@
+# fowt_mdao: `make demo` and `make test` work on a fresh clone with only Python 3.11 installed.
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+
+.PHONY: demo test test-slow lint bench clean
+
+$(STAMP): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e ".[test]"
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(VENV)/bin/fowt-mdao run cases/verification.yaml --design inputs/oc3_reference.yaml --out results/verification
+
+test: $(STAMP)
+	$(VENV)/bin/ruff check fowt_mdao tests benchmarks
+	$(PY) -m pytest
+
+test-slow: $(STAMP)
+	$(PY) -m pytest -m slow
+
+bench: $(STAMP)
+	$(PY) benchmarks/bench_c1.py
+
+clean:
+	rm -rf $(VENV) results .pytest_cache

@@ -1,0 +1,80 @@
+"""Quasi-static catenary mooring with MoorPy: forces, stiffness and fairlead tensions at an offset."""
+
+import contextlib
+import io
+from dataclasses import dataclass
+
+import numpy as np
+
+from fowt_mdao.adapters import require
+from fowt_mdao.physics.errors import MooringError
+from fowt_mdao.physics.mooring import MooringLayout
+
+_DOFS = [0, 2, 4]  # surge, heave, pitch within MoorPy's 6-DOF body vector
+
+
+@dataclass(frozen=True)
+class MooringState:
+    """Mooring response at one platform position (surge, heave, pitch)."""
+
+    force: np.ndarray  # (3,) [N, N, N m] on the platform about the origin
+    stiffness: np.ndarray  # (3, 3) -dF/d(eta)
+    fairlead_tension: np.ndarray  # (n_lines,) [N]
+    fairlead_force: np.ndarray  # (n_lines, 3) force of each line on the platform at the fairlead [N]
+
+
+class MoorPyMooring:
+    """A MoorPy system for a :class:`MooringLayout`, built once and re-positioned per call."""
+
+    def __init__(self, layout: MooringLayout, water_depth: float, rho: float, g: float):
+        mp = require("moorpy", "core")
+        self.layout = layout
+        chain = layout.chain
+        d = layout.nominal_diameter
+        with contextlib.redirect_stdout(io.StringIO()):
+            system = mp.System(depth=water_depth, rho=rho, g=g)
+            system.addLineType(
+                "chain", chain.volumetric_diameter(d), chain.mass_per_length(d), chain.axial_stiffness(d)
+            )
+            body = system.addBody(-1, np.zeros(6))
+            for heading in layout.headings:
+                c, s = np.cos(heading), np.sin(heading)
+                anchor = system.addPoint(
+                    1, [layout.anchor_radius * c, layout.anchor_radius * s, layout.anchor_z]
+                )
+                rel = np.array([layout.fairlead_radius * c, layout.fairlead_radius * s, layout.fairlead_z])
+                fairlead = system.addPoint(1, rel)
+                body.attachPoint(fairlead.number, rel)
+                system.addLine(layout.unstretched_length, "chain", pointA=anchor.number, pointB=fairlead.number)
+            system.initialize()
+        self._system = system
+        self._body = body
+
+    def state(self, eta: np.ndarray) -> MooringState:
+        """Mooring forces, stiffness and tensions with the platform at ``eta`` = (surge, heave, pitch).
+
+        Raises
+        ------
+        MooringError
+            If MoorPy's catenary solve fails or returns non-finite values.
+        """
+        r6 = np.zeros(6)
+        r6[_DOFS] = np.asarray(eta, float)
+        try:
+            with contextlib.redirect_stdout(io.StringIO()):
+                self._body.setPosition(r6)
+                for line in self._system.lineList:
+                    line.staticSolve()
+                f6 = self._body.getForces(lines_only=True)
+                k6 = self._body.getStiffnessA(lines_only=True)
+        except Exception as exc:  # MoorPy raises CatenaryError, ValueError or worse
+            raise MooringError(f"MoorPy catenary solve failed at offset {np.round(eta, 4)}: {exc}") from exc
+        lines = self._system.lineList
+        tension = np.array([line.TB for line in lines])
+        fair = np.array([line.fB for line in lines])
+        out = MooringState(
+            force=f6[_DOFS], stiffness=k6[np.ix_(_DOFS, _DOFS)], fairlead_tension=tension, fairlead_force=fair
+        )
+        if not (np.all(np.isfinite(out.force)) and np.all(np.isfinite(out.stiffness))):
+            raise MooringError(f"MoorPy returned non-finite forces at offset {np.round(eta, 4)}")
+        return out

@@ -1,0 +1,1 @@
+"""Thin OpenMDAO ExplicitComponents: move data between OpenMDAO variables and physics functions."""

@@ -1,0 +1,109 @@
+"""CapytaineBEM: potential-flow coefficients of the spar on the BEM frequency grid (cached)."""
+
+import importlib.metadata
+
+import numpy as np
+import openmdao.api as om
+
+from fowt_mdao.adapters.bem_cache import cache_key, cached
+from fowt_mdao.adapters.capytaine_bem import mesh_spec, panel_size_for, solve_bem
+from fowt_mdao.components._dof import DOFS
+from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficients
+from fowt_mdao.physics.spar_geometry import SparProfile
+
+_A_UNITS = {(0, 0): "kg", (0, 2): "kg*m", (1, 1): "kg", (2, 2): "kg*m**2"}
+_B_UNITS = {(0, 0): "N*s/m", (0, 2): "N*s/rad", (1, 1): "N*s/m", (2, 2): "N*m*s/rad"}
+_X_UNITS = ("N/m", "N/m", "N*m/m")
+
+
+def bem_variables(n: int) -> list[tuple[str, int, str, str]]:
+    """The contract of every hydrodynamic-coefficient provider: (name, size, units, description)."""
+    spec = [("bem_omega", n, "rad/s", "BEM frequencies")]
+    for (i, j), u in _A_UNITS.items():
+        tag, pair = f"{2 * i + 1}{2 * j + 1}", f"{DOFS[i]}-{DOFS[j]}"
+        spec += [(f"A{tag}", n, u, f"added mass {pair}"),
+                 (f"A{tag}_inf", 1, u, f"infinite-frequency added mass {pair}"),
+                 (f"B{tag}", n, _B_UNITS[(i, j)], f"radiation damping {pair}")]
+    for i, u in enumerate(_X_UNITS):
+        for part in ("re", "im"):
+            spec.append((f"X{2 * i + 1}_{part}", n, u,
+                         f"wave excitation {DOFS[i]} per unit amplitude, {part} part (exp(+i w t), heading 0)"))
+    return spec
+
+
+def add_bem_outputs(comp: om.ExplicitComponent, n: int) -> None:
+    """Declare the BEM contract as outputs."""
+    for name, size, units, desc in bem_variables(n):
+        comp.add_output(name, np.zeros(size), units=units, desc=desc)
+
+
+def add_bem_inputs(comp: om.ExplicitComponent, n: int) -> None:
+    """Declare the BEM contract as inputs."""
+    for name, size, units, desc in bem_variables(n):
+        comp.add_input(name, np.zeros(size), units=units, desc=desc)
+
+
+def write_bem_outputs(outputs, coeffs: HydroCoefficients) -> None:
+    """Copy :class:`HydroCoefficients` into the contract outputs."""
+    outputs["bem_omega"] = coeffs.omega
+    for i, j in RADIATION_PAIRS:
+        tag = f"{2 * i + 1}{2 * j + 1}"
+        outputs[f"A{tag}"] = coeffs.added_mass[:, i, j]
+        outputs[f"A{tag}_inf"] = coeffs.added_mass_inf[i, j]
+        outputs[f"B{tag}"] = coeffs.damping[:, i, j]
+    for i in range(3):
+        outputs[f"X{2 * i + 1}_re"] = coeffs.excitation[:, i].real
+        outputs[f"X{2 * i + 1}_im"] = coeffs.excitation[:, i].imag
+
+
+def read_bem_inputs(inputs) -> HydroCoefficients:
+    """Inverse of the contract: rebuild :class:`HydroCoefficients` from the BEM variables."""
+    n = inputs["bem_omega"].size
+    a, b = np.zeros((n, 3, 3)), np.zeros((n, 3, 3))
+    a_inf = np.zeros((3, 3))
+    for i, j in RADIATION_PAIRS:
+        tag = f"{2 * i + 1}{2 * j + 1}"
+        a_inf[i, j] = a_inf[j, i] = inputs[f"A{tag}_inf"].item()
+        a[:, i, j] = a[:, j, i] = inputs[f"A{tag}"]
+        b[:, i, j] = b[:, j, i] = inputs[f"B{tag}"]
+    x = np.stack([inputs[f"X{2 * i + 1}_re"] + 1j * inputs[f"X{2 * i + 1}_im"] for i in range(3)], axis=-1)
+    return HydroCoefficients(omega=inputs["bem_omega"].copy(), added_mass=a, damping=b, excitation=x,
+                             added_mass_inf=a_inf)
+
+
+class CapytaineBEM(om.ExplicitComponent):
+    """Radiation and diffraction with Capytaine on an axisymmetric mesh; cached on disk."""
+
+    def initialize(self):
+        self.options.declare("n_hull", types=int, desc="number of hull stations")
+        self.options.declare("omega", types=np.ndarray, desc="BEM frequencies [rad/s]")
+        self.options.declare("water_depth", types=float, desc="water depth [m]")
+        self.options.declare("rho", types=float, desc="water density [kg/m^3]")
+        self.options.declare("g", types=float, desc="gravity [m/s^2]")
+        self.options.declare("max_panel_size", types=float, default=2.5, desc="largest panel edge [m]")
+        self.options.declare("n_azimuth", types=int, default=64, desc="minimum number of azimuthal sectors")
+        self.options.declare("cache_dir", default=None, allow_none=True, desc="BEM cache folder")
+
+    def setup(self):
+        nh = self.options["n_hull"]
+        self.add_input("hull_stations_z", np.linspace(-1, 0, nh), units="m", desc="hull station heights, keel to waterline")
+        self.add_input("hull_radii", np.ones(nh), units="m", desc="hull outer radius at the stations")
+        add_bem_outputs(self, self.options["omega"].size)
+        self.n_panels = 0
+        self.cache_hit = False
+
+    def compute(self, inputs, outputs):
+        opt = self.options
+        profile = SparProfile(z=inputs["hull_stations_z"].copy(), r=inputs["hull_radii"].copy())
+        omega = opt["omega"]
+        panel = panel_size_for(float(omega.max()), opt["water_depth"], opt["g"], opt["max_panel_size"])
+        self.n_panels = mesh_spec(profile, panel, opt["n_azimuth"]).n_panels
+        key = cache_key(solver="capytaine", capytaine=importlib.metadata.version("capytaine"),
+                        z=profile.z, r=profile.r, omega=omega, depth=opt["water_depth"], rho=opt["rho"],
+                        g=opt["g"], panel=panel, n_azimuth=opt["n_azimuth"])
+        coeffs, self.cache_hit = cached(
+            key,
+            lambda: solve_bem(profile, omega, opt["water_depth"], opt["rho"], opt["g"], panel, opt["n_azimuth"]),
+            opt["cache_dir"],
+        )
+        write_bem_outputs(outputs, coeffs)

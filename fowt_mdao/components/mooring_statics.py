@@ -1,0 +1,86 @@
+"""MooringStatics: MoorPy quasi-static mooring force and stiffness at the current mean offset."""
+
+import numpy as np
+import openmdao.api as om
+
+from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
+from fowt_mdao.components._dof import ALL_PAIRS, add_matrix_outputs, entry_name
+from fowt_mdao.physics.errors import MooringError
+from fowt_mdao.physics.mooring import ChainProperties, MooringLayout
+
+
+MOORING_GEOMETRY = ["chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"]
+
+
+class MooringStatics(om.ExplicitComponent):
+    """Mean mooring force on the platform and 3x3 linear stiffness at (surge, heave, pitch)."""
+
+    def initialize(self):
+        self.options.declare("headings_deg", types=tuple, desc="anchor headings [deg]")
+        self.options.declare("chain", types=ChainProperties, desc="chain coefficients (Table 11)")
+        self.options.declare("water_depth", types=float, desc="water depth = -anchor z [m]")
+        self.options.declare("rho", types=float, desc="water density [kg/m^3]")
+        self.options.declare("g", types=float, desc="gravity [m/s^2]")
+
+    def setup(self):
+        n = len(self.options["headings_deg"])
+        self.add_input("chain_diameter", 0.07, units="m", desc="nominal chain diameter")
+        self.add_input("fairlead_radius", 5.0, units="m", desc="fairlead radius from the spar axis")
+        self.add_input("fairlead_z", -70.0, units="m", desc="fairlead height (negative below the waterline)")
+        self.add_input("anchor_radius", 800.0, units="m", desc="anchor radius from the spar axis")
+        self.add_input("line_length", 900.0, units="m", desc="unstretched line length")
+        self.add_input("mean_surge", 0.0, units="m", desc="platform surge at which the mooring is evaluated")
+        self.add_input("mean_heave", 0.0, units="m", desc="platform heave at which the mooring is evaluated")
+        self.add_input("mean_pitch", 0.0, units="rad", desc="platform pitch at which the mooring is evaluated")
+        self.add_output("mooring_force_surge", 0.0, units="N", desc="mooring force on the platform, surge")
+        self.add_output("mooring_force_heave", 0.0, units="N", desc="mooring force on the platform, heave")
+        self.add_output("mooring_moment_pitch", 0.0, units="N*m", desc="mooring moment on the platform about the origin, pitch")
+        add_matrix_outputs(self, "k_moor", "stiffness", ALL_PAIRS, "linearised mooring stiffness -dF/d(eta)")
+        self.add_output("fairlead_tension", np.zeros(n), units="N", desc="tension at each fairlead")
+        self.add_output("upwind_fairlead_tension", 0.0, units="N", desc="tension at the upwind line's fairlead")
+        self._model: MoorPyMooring | None = None
+        self._geometry: tuple | None = None
+
+    def setup_partials(self):
+        forces = ["mooring_force_surge", "mooring_force_heave", "mooring_moment_pitch"]
+        self.declare_partials(forces, ["mean_surge", "mean_heave", "mean_pitch"])  # = -K, analytic
+        self.declare_partials(forces, MOORING_GEOMETRY, method="fd", step=1e-4, form="central")
+        others = ["fairlead_tension", "upwind_fairlead_tension"] + [entry_name("k_moor", i, j) for i, j in ALL_PAIRS]
+        self.declare_partials(others, "*", method="fd", step=1e-5, form="central")
+
+    def compute_partials(self, inputs, partials):
+        k = self._model.state(self._eta(inputs)).stiffness
+        for i, f in enumerate(["mooring_force_surge", "mooring_force_heave", "mooring_moment_pitch"]):
+            for j, dof in enumerate(["mean_surge", "mean_heave", "mean_pitch"]):
+                partials[f, dof] = -k[i, j]
+
+    @staticmethod
+    def _eta(inputs) -> np.ndarray:
+        return np.array([inputs["mean_surge"].item(), inputs["mean_heave"].item(), inputs["mean_pitch"].item()])
+
+    def layout(self, inputs) -> MooringLayout:
+        """The mooring layout for the current geometry inputs."""
+        o = self.options
+        return MooringLayout(
+            headings_deg=o["headings_deg"], fairlead_radius=inputs["fairlead_radius"].item(),
+            fairlead_z=inputs["fairlead_z"].item(), anchor_radius=inputs["anchor_radius"].item(),
+            anchor_z=-o["water_depth"], unstretched_length=inputs["line_length"].item(),
+            nominal_diameter=inputs["chain_diameter"].item(), chain=o["chain"],
+        )
+
+    def compute(self, inputs, outputs):
+        layout = self.layout(inputs)
+        geometry = (layout.fairlead_radius, layout.fairlead_z, layout.anchor_radius,
+                    layout.unstretched_length, layout.nominal_diameter)
+        if self._model is None or geometry != self._geometry:
+            self._model = MoorPyMooring(layout, self.options["water_depth"], self.options["rho"], self.options["g"])
+            self._geometry = geometry
+        try:
+            state = self._model.state(self._eta(inputs))
+        except MooringError as exc:
+            raise om.AnalysisError(str(exc)) from exc
+        outputs["mooring_force_surge"], outputs["mooring_force_heave"], outputs["mooring_moment_pitch"] = state.force
+        for i, j in ALL_PAIRS:
+            outputs[entry_name("k_moor", i, j)] = state.stiffness[i, j]
+        outputs["fairlead_tension"] = state.fairlead_tension
+        outputs["upwind_fairlead_tension"] = state.fairlead_tension[layout.upwind_line]

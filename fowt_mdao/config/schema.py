@@ -1,0 +1,160 @@
+"""Pydantic schemas of the design and cases files (units in the key names, SI throughout)."""
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+_STRICT = ConfigDict(extra="forbid", frozen=True, strict=False)
+
+
+class _Model(BaseModel):
+    model_config = _STRICT
+
+
+class Environment(_Model):
+    """Site and fluid constants."""
+
+    water_depth_m: float = Field(gt=0)
+    rho_water_kg_m3: float = Field(1025.0, gt=0)
+    gravity_m_s2: float = Field(9.80665, gt=0)
+
+
+class Hull(_Model):
+    """Wetted hull: radii at stations from the keel (-draft) to the still waterline (0)."""
+
+    draft_m: float = Field(gt=0)
+    radii_m: list[float] = Field(min_length=2)
+    stations_z_m: list[float] | None = None
+    freeboard_m: float = Field(10.0, ge=0)
+
+
+class AdditionalDamping(_Model):
+    """Additional linear damping (OC3: surge 1.0e5 N s/m, heave 1.3e5 N s/m)."""
+
+    surge_N_s_m: float = Field(0.0, ge=0)
+    heave_N_s_m: float = Field(0.0, ge=0)
+    pitch_N_m_s_rad: float = Field(0.0, ge=0)
+
+
+class Platform(_Model):
+    """Platform including ballast."""
+
+    hull: Hull
+    mass_kg: float = Field(gt=0)
+    cg_z_m: float
+    pitch_inertia_cg_kg_m2: float = Field(gt=0)
+    drag_coefficient: float = Field(ge=0)
+    additional_damping: AdditionalDamping = AdditionalDamping()
+
+
+class Rna(_Model):
+    """Rotor-nacelle assembly as a point mass with rotary inertia."""
+
+    mass_kg: float = Field(gt=0)
+    cg_z_m: float
+    pitch_inertia_cg_kg_m2: float = Field(0.0, ge=0)
+
+
+class Tower(_Model):
+    """Tapered tubular steel tower; diameter and thickness linear between stations."""
+
+    stations_z_m: list[float] = Field(min_length=2)
+    outer_diameter_m: list[float] = Field(min_length=2)
+    wall_thickness_m: list[float] = Field(min_length=2)
+    material_density_kg_m3: float = Field(gt=0)
+
+
+class Turbine(_Model):
+    """Turbine above the platform."""
+
+    hub_height_m: float = Field(gt=0)
+    rna: Rna
+    tower: Tower
+
+
+class Chain(_Model):
+    """Studless chain (Table 11): m = m2 d^2, EA = EA2 d^2 + EA3 d^3."""
+
+    grade: str = "R3"
+    nominal_diameter_m: float = Field(gt=0)
+    mass_per_d2_kg_m3: float = Field(gt=0)
+    ea_per_d2_N_m2: float = Field(gt=0)
+    ea_per_d3_N_m3: float
+    volumetric_diameter_ratio: float = Field(gt=0)
+    normal_drag_coefficient: float = Field(ge=0)
+    axial_drag_coefficient: float = Field(ge=0)
+    normal_added_mass_coefficient: float = Field(ge=0)
+    axial_added_mass_coefficient: float = Field(ge=0)
+
+
+class Mooring(_Model):
+    """Catenary lines of one chain type; anchor headings measured from +x."""
+
+    line_headings_deg: list[float] = Field(min_length=3)
+    fairlead_radius_m: float = Field(gt=0)
+    fairlead_z_m: float
+    anchor_radius_m: float = Field(gt=0)
+    anchor_z_m: float = Field(lt=0)
+    unstretched_length_m: float = Field(gt=0)
+    chain: Chain
+
+
+class Hydro(_Model):
+    """Potential-flow settings: solver, BEM frequencies and mesh."""
+
+    solver: Literal["capytaine"] = "capytaine"
+    omega_rad_s: list[float] = Field(min_length=2)
+    max_panel_size_m: float = Field(2.5, gt=0)
+    n_azimuth: int = Field(64, ge=8, le=512)
+
+
+class Design(_Model):
+    """A complete FOWT design file."""
+
+    name: str
+    environment: Environment
+    platform: Platform
+    turbine: Turbine
+    mooring: Mooring
+    hydro: Hydro
+
+
+class Analysis(_Model):
+    """Settings shared by all cases of a cases file."""
+
+    duration_s: float = Field(3600.0, gt=0)
+    time_step_s: float = Field(0.05, gt=0)
+    seed: int = Field(1, ge=0)
+    omega_min_rad_s: float = Field(0.01, gt=0)
+    omega_max_rad_s: float = Field(2.5, gt=0)
+    viscous_rtol: float = Field(1e-4, gt=0, lt=0.1)
+
+
+class Case(_Model):
+    """One environmental condition (waves from JONSWAP, wind as mean speed and TI)."""
+
+    description: str = ""
+    hs_m: float | None = Field(None, gt=0)
+    tp_s: float | None = Field(None, gt=0)
+    gamma: float | None = Field(None, ge=1)
+    wind_speed_m_s: float | None = Field(None, gt=0)
+    turbulence_intensity: float | None = Field(None, gt=0, lt=1)
+    seed: int | None = Field(None, ge=0)
+
+    @property
+    def has_waves(self) -> bool:
+        """True when the case has a sea state."""
+        return self.hs_m is not None
+
+    @property
+    def has_wind(self) -> bool:
+        """True when the case has wind."""
+        return self.wind_speed_m_s is not None
+
+
+class CasesFile(_Model):
+    """A cases file: analysis settings and named cases."""
+
+    name: str
+    analysis: Analysis = Analysis()
+    cases: dict[str, Case] = Field(min_length=1)

@@ -1,0 +1,158 @@
+"""Frequency-domain equation of motion (Eq. 3) with Borgman-linearised viscous drag (Eqs 4-9).
+
+Time dependence exp(+i omega t): Z(omega) = -omega^2 (M + A) + i omega B + C, eta = Z^-1 F.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+
+from fowt_mdao.physics.errors import LinearisationError, UnstableDesignError
+
+
+@dataclass(frozen=True)
+class Excitation:
+    """A stochastic load channel: complex force per unit input amplitude and the input's PSD."""
+
+    force: np.ndarray  # (n_omega, 3) complex [N, N, N m] per unit amplitude
+    psd: np.ndarray  # (n_omega,) one-sided PSD of the input amplitude
+
+
+@dataclass(frozen=True)
+class DragStrips:
+    """Strip-theory drag: slice heights [m], lengths [m], diameters [m], drag coefficient, rho."""
+
+    z: np.ndarray
+    length: np.ndarray
+    diameter: np.ndarray
+    cd: float
+    rho: float
+
+
+@dataclass(frozen=True)
+class MotionSolution:
+    """Converged frequency-domain response."""
+
+    raos: list[np.ndarray]  # per excitation channel, (n_omega, 3) complex
+    psd: np.ndarray  # (n_omega, 3) total motion PSD
+    viscous_damping: np.ndarray  # (3, 3) converged Borgman damping
+    iterations: int
+
+
+def impedance(omega: np.ndarray, m: np.ndarray, a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
+    """Z(omega) for all frequencies: (n_omega, 3, 3) complex; ``a`` and ``b`` are (n_omega, 3, 3)."""
+    w = omega[:, None, None]
+    return -(w**2) * (m[None] + a) + 1j * w * b + c[None]
+
+
+def solve_motion(z: np.ndarray, force: np.ndarray) -> np.ndarray:
+    """Complex response amplitudes eta (n_omega, 3) = Z^-1 F."""
+    return np.linalg.solve(z, force[..., None])[..., 0]
+
+
+def borgman_damping(strips: DragStrips, velocity_std: np.ndarray) -> np.ndarray:
+    """Linearised drag damping matrix from the std of the relative normal velocity per strip (Eq. 4, 9)."""
+    b = 0.5 * strips.rho * strips.cd * strips.diameter * strips.length * np.sqrt(8.0 / np.pi) * velocity_std
+    zz = strips.z
+    return np.array(
+        [
+            [b.sum(), 0.0, (b * zz).sum()],
+            [0.0, 0.0, 0.0],
+            [(b * zz).sum(), 0.0, (b * zz**2).sum()],
+        ]
+    )
+
+
+def strip_velocity_std(strips: DragStrips, omega: np.ndarray, raos: list[np.ndarray], psds: list) -> np.ndarray:
+    """Std of the horizontal structural velocity at each strip (Eqs 5-8), wave kinematics ignored."""
+    d_omega = np.gradient(omega)
+    var = np.zeros(strips.z.size)
+    for rao, psd in zip(raos, psds):
+        u = 1j * omega[:, None] * (rao[:, 0:1] + strips.z[None, :] * rao[:, 2:3])
+        var += np.sum(np.abs(u) ** 2 * (psd * d_omega)[:, None], axis=0)
+    return np.sqrt(var)
+
+
+def solve_linearised(
+    omega: np.ndarray,
+    m: np.ndarray,
+    a: np.ndarray,
+    b: np.ndarray,
+    c: np.ndarray,
+    excitations: list[Excitation],
+    strips: DragStrips,
+    rtol: float = 1e-4,
+    max_iter: int = 50,
+) -> MotionSolution:
+    """Iterate motion response and Borgman viscous damping to a relative tolerance ``rtol``.
+
+    Raises
+    ------
+    LinearisationError
+        If the viscous damping does not converge within ``max_iter`` iterations.
+    """
+    b_visc = np.zeros((3, 3))
+    for it in range(1, max_iter + 1):
+        zmat = impedance(omega, m, a, b + b_visc[None], c)
+        raos = [solve_motion(zmat, ex.force) for ex in excitations]
+        sigma = strip_velocity_std(strips, omega, raos, [ex.psd for ex in excitations])
+        b_new = borgman_damping(strips, sigma)
+        scale = max(np.abs(b_new).max(), 1e-30)
+        change = np.abs(b_new - b_visc).max() / scale
+        b_visc = b_new
+        if change < rtol:
+            break
+    else:
+        raise LinearisationError(f"viscous drag linearisation not converged after {max_iter} iterations")
+    zmat = impedance(omega, m, a, b + b_visc[None], c)
+    raos = [solve_motion(zmat, ex.force) for ex in excitations]
+    psd = sum(np.abs(r) ** 2 * ex.psd[:, None] for r, ex in zip(raos, excitations))
+    return MotionSolution(raos=raos, psd=psd, viscous_damping=b_visc, iterations=it)
+
+
+def natural_frequencies(
+    m: np.ndarray, c: np.ndarray, omega: np.ndarray, a: np.ndarray, n_iter: int = 30
+) -> dict[str, float]:
+    """Undamped natural frequencies [rad/s] of surge, heave and pitch with A(omega_n) iterated.
+
+    Modes are labelled by their eigenvectors: the one with the largest heave kinetic-energy
+    share is heave; of the other two the lower is surge, the higher pitch.
+    """
+    if not (c[1, 1] > 0 and c[2, 2] > 0):
+        raise UnstableDesignError("heave and pitch restoring must be positive for natural frequencies")
+
+    def a_at(w: float) -> np.ndarray:
+        return np.array([[np.interp(w, omega, a[:, i, j]) for j in range(3)] for i in range(3)])
+
+    def modes(mm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        lam, vec = scipy.linalg.eig(c, mm)
+        lam, vec = np.real(lam), np.real(vec)
+        order = np.argsort(lam)
+        return lam[order], vec[:, order]
+
+    def labels(mm: np.ndarray, vec: np.ndarray) -> dict[str, int]:
+        ke = (vec**2) * np.diag(mm)[:, None]
+        heave = int(np.argmax(ke[1] / ke.sum(axis=0)))
+        others = [k for k in range(3) if k != heave]
+        return {"surge": others[0], "heave": heave, "pitch": others[1]}
+
+    lam, vec = modes(m + a_at(omega[0]))
+    names = labels(m + a_at(omega[0]), vec)
+    result = {}
+    for name, k in names.items():
+        w = np.sqrt(max(lam[k], 0.0))
+        for _ in range(n_iter):
+            mm = m + a_at(w)
+            lam_k, vec_k = modes(mm)
+            w_new = np.sqrt(max(lam_k[labels(mm, vec_k)[name]], 0.0))
+            if abs(w_new - w) < 1e-10:
+                break
+            w = w_new
+        result[name] = float(w)
+    return result
+
+
+def spectral_std(omega: np.ndarray, psd: np.ndarray) -> np.ndarray:
+    """Standard deviation from a one-sided PSD on a (possibly non-uniform) grid."""
+    return np.sqrt(np.trapezoid(psd, omega, axis=0))

@@ -1,0 +1,57 @@
+"""Potential-flow coefficients on a frequency grid and their interpolation to the response grid."""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+#: (i, j) DOF pairs of the 3-DOF model that the BEM solvers and surrogates provide (Table 6).
+RADIATION_PAIRS = ((0, 0), (0, 2), (1, 1), (2, 2))
+
+
+@dataclass(frozen=True)
+class HydroCoefficients:
+    """A(omega), B(omega) (n_omega, 3, 3), X(omega) (n_omega, 3) complex per unit wave amplitude.
+
+    Convention: exp(+i omega t), waves travelling towards +x, DOFs (surge, heave, pitch) about
+    the origin on the still waterline.
+    """
+
+    omega: np.ndarray
+    added_mass: np.ndarray
+    damping: np.ndarray
+    excitation: np.ndarray
+    added_mass_inf: np.ndarray
+
+    def interpolate(self, omega_new: np.ndarray, c33_froude_krylov: float) -> "HydroCoefficients":
+        """Linear interpolation to ``omega_new`` with the omega -> 0 limits appended.
+
+        Below the lowest BEM frequency A is held constant, B goes linearly to 0 and X to its
+        long-wave limit (0, rho g A_wp, 0); above the highest, A and B are held and X -> 0.
+        """
+        w = np.concatenate([[0.0], self.omega])
+        a = np.concatenate([self.added_mass[:1], self.added_mass])
+        b = np.concatenate([np.zeros((1, 3, 3)), self.damping])
+        x0 = np.array([[0.0, c33_froude_krylov, 0.0]], dtype=complex)
+        x = np.concatenate([x0, self.excitation])
+
+        def interp(values: np.ndarray, right_zero: bool) -> np.ndarray:
+            flat = values.reshape(values.shape[0], -1)
+            cols = []
+            for col in flat.T:
+                right = 0.0 if right_zero else col[-1]
+                if np.iscomplexobj(col):
+                    cols.append(
+                        np.interp(omega_new, w, col.real, right=right)
+                        + 1j * np.interp(omega_new, w, col.imag, right=right)
+                    )
+                else:
+                    cols.append(np.interp(omega_new, w, col, right=right))
+            return np.stack(cols, axis=-1).reshape((omega_new.size,) + values.shape[1:])
+
+        return HydroCoefficients(
+            omega=np.asarray(omega_new, float),
+            added_mass=interp(a, False),
+            damping=interp(b, False),
+            excitation=interp(x, True),
+            added_mass_inf=self.added_mass_inf,
+        )

@@ -4,7 +4,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.config.schema import CasesFile, Design
-from fowt_mdao.groups.c1 import C1Group, case_group_name
+from fowt_mdao.groups.c1 import C1Group, HydroGroup, case_group_name
 
 MODELS = ("C1",)
 
@@ -45,18 +45,38 @@ def supported_cases(cases: CasesFile) -> tuple[dict, dict]:
     return ok, skipped
 
 
-def build_problem(design: Design, cases: CasesFile, case_ids: list[str] | None = None, model: str = "C1",
-                  cache_dir=None) -> om.Problem:
+def _set_design(prob: om.Problem, design: Design) -> None:
+    for name, (value, units) in design_values(design).items():
+        prob.set_val(name, value, units=units)
+
+
+def build_hydro_problem(design: Design, cache_dir=None) -> om.Problem:
+    """Problem for ``fowt-mdao hydro``: hydrostatics, BEM, still-water mooring, natural frequencies."""
+    prob = om.Problem(HydroGroup(design=design, cache_dir=cache_dir), reports=False)
+    prob.setup()
+    _set_design(prob, design)
+    return prob
+
+
+def build_problem(
+    design: Design,
+    cases: CasesFile,
+    case_ids: list[str] | None = None,
+    model: str = "C1",
+    cache_dir=None,
+    progress=None,
+) -> om.Problem:
     """A set-up problem for ``model`` with the design's values and each case's sea state."""
     if model not in MODELS:
         raise ValueError(f"model {model!r} is not available yet; allowed: {', '.join(MODELS)}")
     ok, _ = supported_cases(cases)
     chosen = {cid: ok[cid] for cid in (case_ids or list(ok))}
-    prob = om.Problem(C1Group(design=design, cases=chosen, analysis=cases.analysis, cache_dir=cache_dir),
-                      reports=False)
+    prob = om.Problem(
+        C1Group(design=design, cases=chosen, analysis=cases.analysis, cache_dir=cache_dir, progress=progress),
+        reports=False,
+    )
     prob.setup()
-    for name, (value, units) in design_values(design).items():
-        prob.set_val(name, value, units=units)
+    _set_design(prob, design)
     for cid, case in chosen.items():
         base = f"cases.{case_group_name(cid)}"
         prob.set_val(f"{base}.hs", case.hs_m, units="m")

@@ -22,6 +22,7 @@ def default_cache_dir() -> Path:
 
 def cache_key(**parts) -> str:
     """SHA-256 of the JSON of ``parts`` (arrays rounded to 1e-9 relative via repr of floats)."""
+
     def norm(v):
         if isinstance(v, np.ndarray | list | tuple):
             return [norm(x) for x in np.asarray(v, float).ravel()]
@@ -33,7 +34,9 @@ def cache_key(**parts) -> str:
     return hashlib.sha256(text.encode()).hexdigest()[:32]
 
 
-def cached(key: str, compute: Callable[[], HydroCoefficients], cache_dir: Path | None) -> tuple[HydroCoefficients, bool]:
+def cached(
+    key: str, compute: Callable[[], HydroCoefficients], cache_dir: Path | None
+) -> tuple[HydroCoefficients, bool]:
     """Return ``(coefficients, hit)``; a miss computes and writes the file atomically."""
     folder = Path(cache_dir) if cache_dir else default_cache_dir()
     path = folder / f"{key}.npz"
@@ -44,7 +47,13 @@ def cached(key: str, compute: Callable[[], HydroCoefficients], cache_dir: Path |
     folder.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp.npz")
     os.close(fd)
-    np.savez(tmp, omega=coeffs.omega, added_mass=coeffs.added_mass, damping=coeffs.damping,
-             excitation=coeffs.excitation, added_mass_inf=coeffs.added_mass_inf)
+    np.savez(
+        tmp,
+        omega=coeffs.omega,
+        added_mass=coeffs.added_mass,
+        damping=coeffs.damping,
+        excitation=coeffs.excitation,
+        added_mass_inf=coeffs.added_mass_inf,
+    )
     os.replace(tmp, path)
     return coeffs, False

@@ -37,8 +37,9 @@ def panel_size_for(omega_max: float, water_depth: float, g: float, max_panel_siz
 def mesh_spec(profile: SparProfile, panel_size: float, n_azimuth: int) -> MeshSpec:
     """Meridian points from the keel's axis outward, then up the side to the waterline.
 
-    The azimuthal count is ``n_azimuth`` or more if the panel size requires it. That order makes Capytaine's rotation of the profile produce normals pointing into the
-    water on the bottom disk and on the side (checked in the tests).
+    That order makes Capytaine's rotation of the profile produce normals pointing into the
+    water on the bottom disk and on the side (checked in the tests). The azimuthal count is
+    ``n_azimuth``, or more if the panel size requires it.
     """
     points = []
     n_r = max(3, int(np.ceil(3.0 * profile.r[0] / panel_size)))  # the keel disk sets heave added mass
@@ -89,6 +90,7 @@ def solve_bem(
     ------
     BEMError
         If Capytaine fails or returns non-finite coefficients.
+
     """
     cpt = require("capytaine", "core")
     froude_krylov = require("capytaine.bem.airy_waves", "core").froude_krylov_force

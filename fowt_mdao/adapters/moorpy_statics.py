@@ -39,9 +39,7 @@ class MoorPyMooring:
             body = system.addBody(-1, np.zeros(6))
             for heading in layout.headings:
                 c, s = np.cos(heading), np.sin(heading)
-                anchor = system.addPoint(
-                    1, [layout.anchor_radius * c, layout.anchor_radius * s, layout.anchor_z]
-                )
+                anchor = system.addPoint(1, [layout.anchor_radius * c, layout.anchor_radius * s, layout.anchor_z])
                 rel = np.array([layout.fairlead_radius * c, layout.fairlead_radius * s, layout.fairlead_z])
                 fairlead = system.addPoint(1, rel)
                 body.attachPoint(fairlead.number, rel)
@@ -57,6 +55,7 @@ class MoorPyMooring:
         ------
         MooringError
             If MoorPy's catenary solve fails or returns non-finite values.
+
         """
         r6 = np.zeros(6)
         r6[_DOFS] = np.asarray(eta, float)

@@ -21,15 +21,23 @@ def entry_name(prefix: str, i: int, j: int) -> str:
 def add_matrix_inputs(comp, prefix: str, kind: str, pairs, desc: str, shape=1) -> None:
     """Declare one input per (i, j) pair."""
     for i, j in pairs:
-        comp.add_input(entry_name(prefix, i, j), val=np.zeros(shape), units=entry_units(kind, i, j),
-                       desc=f"{desc}, {DOFS[i]}-{DOFS[j]}")
+        comp.add_input(
+            entry_name(prefix, i, j),
+            val=np.zeros(shape),
+            units=entry_units(kind, i, j),
+            desc=f"{desc}, {DOFS[i]}-{DOFS[j]}",
+        )
 
 
 def add_matrix_outputs(comp, prefix: str, kind: str, pairs, desc: str, shape=1) -> None:
     """Declare one output per (i, j) pair."""
     for i, j in pairs:
-        comp.add_output(entry_name(prefix, i, j), val=np.zeros(shape), units=entry_units(kind, i, j),
-                        desc=f"{desc}, {DOFS[i]}-{DOFS[j]}")
+        comp.add_output(
+            entry_name(prefix, i, j),
+            val=np.zeros(shape),
+            units=entry_units(kind, i, j),
+            desc=f"{desc}, {DOFS[i]}-{DOFS[j]}",
+        )
 
 
 ALL_PAIRS = tuple((i, j) for i in range(3) for j in range(3))

@@ -21,13 +21,21 @@ def bem_variables(n: int) -> list[tuple[str, int, str, str]]:
     spec = [("bem_omega", n, "rad/s", "BEM frequencies")]
     for (i, j), u in _A_UNITS.items():
         tag, pair = f"{2 * i + 1}{2 * j + 1}", f"{DOFS[i]}-{DOFS[j]}"
-        spec += [(f"A{tag}", n, u, f"added mass {pair}"),
-                 (f"A{tag}_inf", 1, u, f"infinite-frequency added mass {pair}"),
-                 (f"B{tag}", n, _B_UNITS[(i, j)], f"radiation damping {pair}")]
+        spec += [
+            (f"A{tag}", n, u, f"added mass {pair}"),
+            (f"A{tag}_inf", 1, u, f"infinite-frequency added mass {pair}"),
+            (f"B{tag}", n, _B_UNITS[(i, j)], f"radiation damping {pair}"),
+        ]
     for i, u in enumerate(_X_UNITS):
         for part in ("re", "im"):
-            spec.append((f"X{2 * i + 1}_{part}", n, u,
-                         f"wave excitation {DOFS[i]} per unit amplitude, {part} part (exp(+i w t), heading 0)"))
+            spec.append(
+                (
+                    f"X{2 * i + 1}_{part}",
+                    n,
+                    u,
+                    f"wave excitation {DOFS[i]} per unit amplitude, {part} part (exp(+i w t), heading 0)",
+                )
+            )
     return spec
 
 
@@ -67,8 +75,9 @@ def read_bem_inputs(inputs) -> HydroCoefficients:
         a[:, i, j] = a[:, j, i] = inputs[f"A{tag}"]
         b[:, i, j] = b[:, j, i] = inputs[f"B{tag}"]
     x = np.stack([inputs[f"X{2 * i + 1}_re"] + 1j * inputs[f"X{2 * i + 1}_im"] for i in range(3)], axis=-1)
-    return HydroCoefficients(omega=inputs["bem_omega"].copy(), added_mass=a, damping=b, excitation=x,
-                             added_mass_inf=a_inf)
+    return HydroCoefficients(
+        omega=inputs["bem_omega"].copy(), added_mass=a, damping=b, excitation=x, added_mass_inf=a_inf
+    )
 
 
 class CapytaineBEM(om.ExplicitComponent):
@@ -84,9 +93,14 @@ class CapytaineBEM(om.ExplicitComponent):
         self.options.declare("n_azimuth", types=int, default=64, desc="minimum number of azimuthal sectors")
         self.options.declare("cache_dir", default=None, allow_none=True, desc="BEM cache folder")
 
+        self.options.declare("label", types=str, default="design", desc="label passed to on_done")
+        self.options.declare("on_done", default=None, allow_none=True, desc="callback(label) after compute (progress)")
+
     def setup(self):
         nh = self.options["n_hull"]
-        self.add_input("hull_stations_z", np.linspace(-1, 0, nh), units="m", desc="hull station heights, keel to waterline")
+        self.add_input(
+            "hull_stations_z", np.linspace(-1, 0, nh), units="m", desc="hull station heights, keel to waterline"
+        )
         self.add_input("hull_radii", np.ones(nh), units="m", desc="hull outer radius at the stations")
         add_bem_outputs(self, self.options["omega"].size)
         self.n_panels = 0
@@ -98,12 +112,23 @@ class CapytaineBEM(om.ExplicitComponent):
         omega = opt["omega"]
         panel = panel_size_for(float(omega.max()), opt["water_depth"], opt["g"], opt["max_panel_size"])
         self.n_panels = mesh_spec(profile, panel, opt["n_azimuth"]).n_panels
-        key = cache_key(solver="capytaine", capytaine=importlib.metadata.version("capytaine"),
-                        z=profile.z, r=profile.r, omega=omega, depth=opt["water_depth"], rho=opt["rho"],
-                        g=opt["g"], panel=panel, n_azimuth=opt["n_azimuth"])
+        key = cache_key(
+            solver="capytaine",
+            capytaine=importlib.metadata.version("capytaine"),
+            z=profile.z,
+            r=profile.r,
+            omega=omega,
+            depth=opt["water_depth"],
+            rho=opt["rho"],
+            g=opt["g"],
+            panel=panel,
+            n_azimuth=opt["n_azimuth"],
+        )
         coeffs, self.cache_hit = cached(
             key,
             lambda: solve_bem(profile, omega, opt["water_depth"], opt["rho"], opt["g"], panel, opt["n_azimuth"]),
             opt["cache_dir"],
         )
         write_bem_outputs(outputs, coeffs)
+        if self.options["on_done"] is not None:
+            self.options["on_done"](self.options["label"])

@@ -50,8 +50,12 @@ class FrequencyDomainDynamics(om.ExplicitComponent):
         self.add_output("wave_psd", np.zeros(n), units="m**2*s/rad", desc="JONSWAP wave elevation PSD")
         for dof in ("surge", "heave", "pitch"):
             for part in ("re", "im"):
-                self.add_output(f"rao_{dof}_{part}", np.zeros(n), units=_RAO_UNITS[dof],
-                                   desc=f"{dof} RAO per unit wave amplitude, {part} part")
+                self.add_output(
+                    f"rao_{dof}_{part}",
+                    np.zeros(n),
+                    units=_RAO_UNITS[dof],
+                    desc=f"{dof} RAO per unit wave amplitude, {part} part",
+                )
             self.add_output(f"psd_{dof}", np.zeros(n), units=_PSD_UNITS[dof], desc=f"{dof} response PSD")
             self.add_output(f"std_{dof}", 0.0, units=_RAO_UNITS[dof].split("/")[0], desc=f"{dof} std (spectral)")
         self.add_output("psd_nacelle_acc", np.zeros(n), units="m**2/s**3", desc="nacelle fore-aft acceleration PSD")
@@ -66,8 +70,9 @@ class FrequencyDomainDynamics(om.ExplicitComponent):
         grid: FftGrid = o["grid"]
         omega = grid.omega
         hydro = read_bem_inputs(inputs).interpolate(omega, c33_froude_krylov=inputs["c33"].item())
-        m = np.array([[inputs["m11"][0], 0, inputs["m15"][0]], [0, inputs["m33"][0], 0],
-                      [inputs["m15"][0], 0, inputs["m55"][0]]])
+        m = np.array(
+            [[inputs["m11"][0], 0, inputs["m15"][0]], [0, inputs["m33"][0], 0], [inputs["m15"][0], 0, inputs["m55"][0]]]
+        )
         c = np.diag([0.0, inputs["c33"][0], inputs["c55_total"][0]]) + gather(inputs, "k_moor", ALL_PAIRS, False)
         b_add = np.diag([inputs[f"additional_damping_{d}"][0] for d in ("surge", "heave", "pitch")])
         try:
@@ -75,8 +80,16 @@ class FrequencyDomainDynamics(om.ExplicitComponent):
             z, length, dia = drag_strips(SparProfile(z=inputs["hull_stations_z"].copy(), r=inputs["hull_radii"].copy()))
             strips = DragStrips(z=z, length=length, diameter=dia, cd=o["drag_coefficient"], rho=o["rho"])
             wave = jonswap(omega, inputs["hs"].item(), inputs["tp"].item(), o["gamma"])
-            sol = solve_linearised(omega, m, hydro.added_mass, hydro.damping + b_add[None], c,
-                                   [Excitation(force=hydro.excitation, psd=wave)], strips, rtol=o["viscous_rtol"])
+            sol = solve_linearised(
+                omega,
+                m,
+                hydro.added_mass,
+                hydro.damping + b_add[None],
+                c,
+                [Excitation(force=hydro.excitation, psd=wave)],
+                strips,
+                rtol=o["viscous_rtol"],
+            )
         except PhysicsError as exc:
             raise om.AnalysisError(f"{type(exc).__name__}: {exc}") from exc
         rao = sol.raos[0]

@@ -33,10 +33,12 @@ class StaticEquilibrium(om.ExplicitComponent):
 
     def compute(self, inputs, outputs):
         outputs["residual_surge"] = inputs["mooring_force_surge"] + inputs["aero_force_surge"]
-        outputs["residual_heave"] = (inputs["net_buoyancy"] + inputs["mooring_force_heave"]
-                                     - inputs["c33"] * inputs["mean_heave"])
-        outputs["residual_pitch"] = (inputs["mooring_moment_pitch"] + inputs["aero_moment_pitch"]
-                                     - inputs["c55_total"] * inputs["mean_pitch"])
+        outputs["residual_heave"] = (
+            inputs["net_buoyancy"] + inputs["mooring_force_heave"] - inputs["c33"] * inputs["mean_heave"]
+        )
+        outputs["residual_pitch"] = (
+            inputs["mooring_moment_pitch"] + inputs["aero_moment_pitch"] - inputs["c55_total"] * inputs["mean_pitch"]
+        )
 
     def compute_partials(self, inputs, partials):
         partials["residual_heave", "mean_heave"] = -inputs["c33"]

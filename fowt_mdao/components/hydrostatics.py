@@ -25,7 +25,9 @@ class SparHydrostatics(om.ExplicitComponent):
 
     def setup(self):
         nh, nt = self.options["n_hull"], self.options["n_tower"]
-        self.add_input("hull_stations_z", np.linspace(-1, 0, nh), units="m", desc="hull station heights, keel to waterline")
+        self.add_input(
+            "hull_stations_z", np.linspace(-1, 0, nh), units="m", desc="hull station heights, keel to waterline"
+        )
         self.add_input("hull_radii", np.ones(nh), units="m", desc="hull outer radius at the stations")
         self.add_input("platform_mass", 1.0, units="kg", desc="platform mass including ballast")
         self.add_input("platform_cg_z", 0.0, units="m", desc="platform centre of gravity height")
@@ -35,16 +37,27 @@ class SparHydrostatics(om.ExplicitComponent):
         self.add_input("rna_pitch_inertia", 0.0, units="kg*m**2", desc="RNA pitch inertia about its CG")
         self.add_input("tower_stations_z", np.linspace(0, 1, nt), units="m", desc="tower station heights")
         self.add_input("tower_outer_diameter", np.ones(nt), units="m", desc="tower outer diameter at the stations")
-        self.add_input("tower_wall_thickness", np.full(nt, 0.01), units="m", desc="tower wall thickness at the stations")
+        self.add_input(
+            "tower_wall_thickness", np.full(nt, 0.01), units="m", desc="tower wall thickness at the stations"
+        )
         self.add_input("tower_density", 7850.0, units="kg/m**3", desc="tower material density")
 
         self.add_output("displaced_volume", 0.0, units="m**3", desc="displaced volume of the undisplaced hull")
         self.add_output("cb_z", 0.0, units="m", desc="vertical centre of buoyancy")
         self.add_output("waterplane_area", 0.0, units="m**2", desc="waterplane area")
         self.add_output("c33", 0.0, units="N/m", desc="hydrostatic heave stiffness rho g A_wp")
-        self.add_output("c55_hydrostatic", 0.0, units="N*m/rad", desc="hydrostatic pitch stiffness rho g (I_wp + V z_B)")
-        self.add_output("c55_gravitational", 0.0, units="N*m/rad", desc="gravitational pitch stiffness -g sum(m z_G) of platform, tower, RNA")
-        self.add_output("c55_total", 0.0, units="N*m/rad", desc="hydrostatic + gravitational pitch stiffness (no mooring)")
+        self.add_output(
+            "c55_hydrostatic", 0.0, units="N*m/rad", desc="hydrostatic pitch stiffness rho g (I_wp + V z_B)"
+        )
+        self.add_output(
+            "c55_gravitational",
+            0.0,
+            units="N*m/rad",
+            desc="gravitational pitch stiffness -g sum(m z_G) of platform, tower, RNA",
+        )
+        self.add_output(
+            "c55_total", 0.0, units="N*m/rad", desc="hydrostatic + gravitational pitch stiffness (no mooring)"
+        )
         self.add_output("metacentric_height", 0.0, units="m", desc="platform metacentric height z_B - z_G + I_wp/V")
         self.add_output("total_mass", 0.0, units="kg", desc="platform + tower + RNA mass")
         self.add_output("total_cg_z", 0.0, units="m", desc="system centre of gravity height")
@@ -60,10 +73,15 @@ class SparHydrostatics(om.ExplicitComponent):
         rho, g = self.options["rho"], self.options["g"]
         profile = SparProfile(z=inputs["hull_stations_z"].copy(), r=inputs["hull_radii"].copy())
         hs = hydrostatics(profile, rho, g)
-        tower = tower_mass_item(inputs["tower_stations_z"], inputs["tower_outer_diameter"],
-                                inputs["tower_wall_thickness"], inputs["tower_density"].item())
-        platform = MassItem(inputs["platform_mass"].item(), inputs["platform_cg_z"].item(),
-                            inputs["platform_pitch_inertia"].item())
+        tower = tower_mass_item(
+            inputs["tower_stations_z"],
+            inputs["tower_outer_diameter"],
+            inputs["tower_wall_thickness"],
+            inputs["tower_density"].item(),
+        )
+        platform = MassItem(
+            inputs["platform_mass"].item(), inputs["platform_cg_z"].item(), inputs["platform_pitch_inertia"].item()
+        )
         rna = MassItem(inputs["rna_mass"].item(), inputs["rna_cg_z"].item(), inputs["rna_pitch_inertia"].item())
         items = [platform, tower, rna]
         m = mass_matrix(items)

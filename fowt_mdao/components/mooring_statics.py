@@ -8,7 +8,6 @@ from fowt_mdao.components._dof import ALL_PAIRS, add_matrix_outputs, entry_name
 from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout
 
-
 MOORING_GEOMETRY = ["chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"]
 
 
@@ -34,7 +33,9 @@ class MooringStatics(om.ExplicitComponent):
         self.add_input("mean_pitch", 0.0, units="rad", desc="platform pitch at which the mooring is evaluated")
         self.add_output("mooring_force_surge", 0.0, units="N", desc="mooring force on the platform, surge")
         self.add_output("mooring_force_heave", 0.0, units="N", desc="mooring force on the platform, heave")
-        self.add_output("mooring_moment_pitch", 0.0, units="N*m", desc="mooring moment on the platform about the origin, pitch")
+        self.add_output(
+            "mooring_moment_pitch", 0.0, units="N*m", desc="mooring moment on the platform about the origin, pitch"
+        )
         add_matrix_outputs(self, "k_moor", "stiffness", ALL_PAIRS, "linearised mooring stiffness -dF/d(eta)")
         self.add_output("fairlead_tension", np.zeros(n), units="N", desc="tension at each fairlead")
         self.add_output("upwind_fairlead_tension", 0.0, units="N", desc="tension at the upwind line's fairlead")
@@ -42,11 +43,10 @@ class MooringStatics(om.ExplicitComponent):
         self._geometry: tuple | None = None
 
     def setup_partials(self):
+        # Only what the Newton/Broyden equilibrium needs: dF/d(eta) = -K, analytic from MoorPy.
+        # Optimisation uses finite-difference totals, so no other partials are declared.
         forces = ["mooring_force_surge", "mooring_force_heave", "mooring_moment_pitch"]
-        self.declare_partials(forces, ["mean_surge", "mean_heave", "mean_pitch"])  # = -K, analytic
-        self.declare_partials(forces, MOORING_GEOMETRY, method="fd", step=1e-4, form="central")
-        others = ["fairlead_tension", "upwind_fairlead_tension"] + [entry_name("k_moor", i, j) for i, j in ALL_PAIRS]
-        self.declare_partials(others, "*", method="fd", step=1e-5, form="central")
+        self.declare_partials(forces, ["mean_surge", "mean_heave", "mean_pitch"])
 
     def compute_partials(self, inputs, partials):
         k = self._model.state(self._eta(inputs)).stiffness
@@ -62,16 +62,25 @@ class MooringStatics(om.ExplicitComponent):
         """The mooring layout for the current geometry inputs."""
         o = self.options
         return MooringLayout(
-            headings_deg=o["headings_deg"], fairlead_radius=inputs["fairlead_radius"].item(),
-            fairlead_z=inputs["fairlead_z"].item(), anchor_radius=inputs["anchor_radius"].item(),
-            anchor_z=-o["water_depth"], unstretched_length=inputs["line_length"].item(),
-            nominal_diameter=inputs["chain_diameter"].item(), chain=o["chain"],
+            headings_deg=o["headings_deg"],
+            fairlead_radius=inputs["fairlead_radius"].item(),
+            fairlead_z=inputs["fairlead_z"].item(),
+            anchor_radius=inputs["anchor_radius"].item(),
+            anchor_z=-o["water_depth"],
+            unstretched_length=inputs["line_length"].item(),
+            nominal_diameter=inputs["chain_diameter"].item(),
+            chain=o["chain"],
         )
 
     def compute(self, inputs, outputs):
         layout = self.layout(inputs)
-        geometry = (layout.fairlead_radius, layout.fairlead_z, layout.anchor_radius,
-                    layout.unstretched_length, layout.nominal_diameter)
+        geometry = (
+            layout.fairlead_radius,
+            layout.fairlead_z,
+            layout.anchor_radius,
+            layout.unstretched_length,
+            layout.nominal_diameter,
+        )
         if self._model is None or geometry != self._geometry:
             self._model = MoorPyMooring(layout, self.options["water_depth"], self.options["rho"], self.options["g"])
             self._geometry = geometry

@@ -16,6 +16,9 @@ class TimeSeries(om.ExplicitComponent):
         self.options.declare("seed", types=int, desc="seed of the random wave phases")
         self.options.declare("hub_height", types=float, desc="hub height [m]")
 
+        self.options.declare("label", types=str, default="design", desc="label passed to on_done")
+        self.options.declare("on_done", default=None, allow_none=True, desc="callback(label) after compute (progress)")
+
     def setup(self):
         grid: FftGrid = self.options["grid"]
         n, nt = grid.k_hi - grid.k_lo, grid.n_time
@@ -28,8 +31,9 @@ class TimeSeries(om.ExplicitComponent):
         self.add_output("wave_elevation", np.zeros(nt), units="m", desc="wave elevation at the origin")
         for dof, u in _UNITS.items():
             self.add_output(f"{dof}_ts", np.zeros(nt), units=u, desc=f"platform {dof} time series")
-        self.add_output("nacelle_acc_ts", np.zeros(nt), units="m/s**2",
-                        desc="nacelle fore-aft kinematic acceleration at hub height")
+        self.add_output(
+            "nacelle_acc_ts", np.zeros(nt), units="m/s**2", desc="nacelle fore-aft kinematic acceleration at hub height"
+        )
 
     def compute(self, inputs, outputs):
         grid: FftGrid = self.options["grid"]
@@ -45,3 +49,5 @@ class TimeSeries(om.ExplicitComponent):
         for k, dof in enumerate(_UNITS):
             outputs[f"{dof}_ts"] = inputs[f"mean_{dof}"] + series[:, k + 1]
         outputs["nacelle_acc_ts"] = series[:, 4]
+        if self.options["on_done"] is not None:
+            self.options["on_done"](self.options["label"])

@@ -102,26 +102,44 @@ def _check_design(path: Path, d: Design) -> None:
     if hull.stations_z_m is not None:
         z = hull.stations_z_m
         if len(z) != len(hull.radii_m):
-            raise InputError(path, "platform.hull.stations_z_m", z, f"needs {len(hull.radii_m)} values (one per radius)")
+            raise InputError(
+                path, "platform.hull.stations_z_m", z, f"needs {len(hull.radii_m)} values (one per radius)"
+            )
         _increasing(path, "platform.hull.stations_z_m", z)
         if not np.isclose(z[0], -hull.draft_m) or not np.isclose(z[-1], 0.0):
-            raise InputError(path, "platform.hull.stations_z_m", z, f"must run from the keel ({-hull.draft_m}) to the waterline (0)")
+            raise InputError(
+                path, "platform.hull.stations_z_m", z, f"must run from the keel ({-hull.draft_m}) to the waterline (0)"
+            )
     if hull.draft_m >= d.environment.water_depth_m:
         raise InputError(path, "platform.hull.draft_m", hull.draft_m, "must be less than environment.water_depth_m")
     if not -hull.draft_m < d.platform.cg_z_m < hull.freeboard_m:
-        raise InputError(path, "platform.cg_z_m", d.platform.cg_z_m, f"must lie within the hull ({-hull.draft_m} to {hull.freeboard_m} m)")
+        raise InputError(
+            path,
+            "platform.cg_z_m",
+            d.platform.cg_z_m,
+            f"must lie within the hull ({-hull.draft_m} to {hull.freeboard_m} m)",
+        )
     tower = d.turbine.tower
     for key in ("outer_diameter_m", "wall_thickness_m"):
         vals = getattr(tower, key)
         if len(vals) != len(tower.stations_z_m):
-            raise InputError(path, f"turbine.tower.{key}", vals, f"needs {len(tower.stations_z_m)} values (one per station)")
+            raise InputError(
+                path, f"turbine.tower.{key}", vals, f"needs {len(tower.stations_z_m)} values (one per station)"
+            )
         if any(v <= 0 for v in vals):
             raise InputError(path, f"turbine.tower.{key}", vals, "every value must be > 0")
     _increasing(path, "turbine.tower.stations_z_m", tower.stations_z_m)
     if any(2 * t >= dia for t, dia in zip(tower.wall_thickness_m, tower.outer_diameter_m)):
-        raise InputError(path, "turbine.tower.wall_thickness_m", tower.wall_thickness_m, "must be less than half the outer diameter")
+        raise InputError(
+            path, "turbine.tower.wall_thickness_m", tower.wall_thickness_m, "must be less than half the outer diameter"
+        )
     if d.turbine.hub_height_m <= tower.stations_z_m[-1]:
-        raise InputError(path, "turbine.hub_height_m", d.turbine.hub_height_m, f"must be above the tower top ({tower.stations_z_m[-1]} m)")
+        raise InputError(
+            path,
+            "turbine.hub_height_m",
+            d.turbine.hub_height_m,
+            f"must be above the tower top ({tower.stations_z_m[-1]} m)",
+        )
     _check_mooring(path, d)
     if any(w <= 0 for w in d.hydro.omega_rad_s):
         raise InputError(path, "hydro.omega_rad_s", d.hydro.omega_rad_s, "every frequency must be > 0")
@@ -135,22 +153,48 @@ def _check_mooring(path: Path, d: Design) -> None:
     if m.fairlead_z_m <= -hull.draft_m:
         raise InputError(path, "mooring.fairlead_z_m", m.fairlead_z_m, f"must be above the keel (> {-hull.draft_m})")
     if not np.isclose(m.anchor_z_m, -d.environment.water_depth_m):
-        raise InputError(path, "mooring.anchor_z_m", m.anchor_z_m, f"anchors sit on the seabed: must equal -water_depth_m = {-d.environment.water_depth_m}")
+        raise InputError(
+            path,
+            "mooring.anchor_z_m",
+            m.anchor_z_m,
+            f"anchors sit on the seabed: must equal -water_depth_m = {-d.environment.water_depth_m}",
+        )
     if m.anchor_radius_m <= m.fairlead_radius_m:
-        raise InputError(path, "mooring.anchor_radius_m", m.anchor_radius_m, f"must exceed the fairlead radius ({m.fairlead_radius_m})")
+        raise InputError(
+            path,
+            "mooring.anchor_radius_m",
+            m.anchor_radius_m,
+            f"must exceed the fairlead radius ({m.fairlead_radius_m})",
+        )
     span_h = m.anchor_radius_m - m.fairlead_radius_m
     span_v = m.fairlead_z_m - m.anchor_z_m
     straight = float(np.hypot(span_h, span_v))
     if m.unstretched_length_m <= straight:
-        raise InputError(path, "mooring.unstretched_length_m", m.unstretched_length_m, f"must exceed the fairlead-anchor distance {straight:.2f} m (a shorter line cannot reach)")
+        raise InputError(
+            path,
+            "mooring.unstretched_length_m",
+            m.unstretched_length_m,
+            f"must exceed the fairlead-anchor distance {straight:.2f} m (a shorter line cannot reach)",
+        )
     if m.unstretched_length_m >= span_h + span_v:
-        raise InputError(path, "mooring.unstretched_length_m", m.unstretched_length_m, f"must be below {span_h + span_v:.2f} m (horizontal + vertical span); a longer line hangs slack with no catenary restoring")
+        raise InputError(
+            path,
+            "mooring.unstretched_length_m",
+            m.unstretched_length_m,
+            f"must be below {span_h + span_v:.2f} m (horizontal + vertical span); "
+            "a longer line hangs slack with no catenary restoring",
+        )
     if len(set(np.round(np.mod(m.line_headings_deg, 360.0), 6))) != len(m.line_headings_deg):
         raise InputError(path, "mooring.line_headings_deg", m.line_headings_deg, "headings must be distinct")
     chain = m.chain
     ea = chain.ea_per_d2_N_m2 * chain.nominal_diameter_m**2 + chain.ea_per_d3_N_m3 * chain.nominal_diameter_m**3
     if ea <= 0:
-        raise InputError(path, "mooring.chain.nominal_diameter_m", chain.nominal_diameter_m, "gives EA <= 0 with these chain coefficients")
+        raise InputError(
+            path,
+            "mooring.chain.nominal_diameter_m",
+            chain.nominal_diameter_m,
+            "gives EA <= 0 with these chain coefficients",
+        )
 
 
 def _check_cases(path: Path, c: CasesFile) -> None:
@@ -160,15 +204,30 @@ def _check_cases(path: Path, c: CasesFile) -> None:
     if a.omega_max_rad_s <= a.omega_min_rad_s:
         raise InputError(path, "analysis.omega_max_rad_s", a.omega_max_rad_s, "must exceed omega_min_rad_s")
     if a.omega_max_rad_s >= np.pi / a.time_step_s:
-        raise InputError(path, "analysis.omega_max_rad_s", a.omega_max_rad_s, f"must be below the Nyquist frequency pi/time_step_s = {np.pi / a.time_step_s:.3f}")
+        raise InputError(
+            path,
+            "analysis.omega_max_rad_s",
+            a.omega_max_rad_s,
+            f"must be below the Nyquist frequency pi/time_step_s = {np.pi / a.time_step_s:.3f}",
+        )
     for cid, case in c.cases.items():
         if (case.hs_m is None) != (case.tp_s is None):
             key = "tp_s" if case.tp_s is None else "hs_m"
             raise InputError(path, f"cases.{cid}.{key}", None, "hs_m and tp_s must be given together")
         if not case.has_waves and not case.has_wind:
-            raise InputError(path, f"cases.{cid}", case.model_dump(exclude_none=True), "a case needs waves (hs_m, tp_s) or wind (wind_speed_m_s)")
+            raise InputError(
+                path,
+                f"cases.{cid}",
+                case.model_dump(exclude_none=True),
+                "a case needs waves (hs_m, tp_s) or wind (wind_speed_m_s)",
+            )
         if case.has_waves and case.tp_s < 2.0 * np.pi / a.omega_max_rad_s:
-            raise InputError(path, f"cases.{cid}.tp_s", case.tp_s, f"peak frequency lies above analysis.omega_max_rad_s ({a.omega_max_rad_s})")
+            raise InputError(
+                path,
+                f"cases.{cid}.tp_s",
+                case.tp_s,
+                f"peak frequency lies above analysis.omega_max_rad_s ({a.omega_max_rad_s})",
+            )
 
 
 def load_design(path: str | Path) -> Design:
@@ -178,6 +237,7 @@ def load_design(path: str | Path) -> Design:
     ------
     InputError
         For unreadable files, unknown/missing keys, wrong types and non-physical values.
+
     """
     path = Path(path)
     design = _parse(path, Design)

@@ -91,9 +91,10 @@ def solve_linearised(
     ------
     LinearisationError
         If the viscous damping does not converge within ``max_iter`` iterations.
+
     """
     b_visc = np.zeros((3, 3))
-    for it in range(1, max_iter + 1):
+    for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned
         zmat = impedance(omega, m, a, b + b_visc[None], c)
         raos = [solve_motion(zmat, ex.force) for ex in excitations]
         sigma = strip_velocity_std(strips, omega, raos, [ex.psd for ex in excitations])

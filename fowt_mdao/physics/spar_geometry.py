@@ -19,6 +19,7 @@ class SparProfile:
         Station heights [m], strictly increasing from the keel (``-draft``) to the waterline (0).
     r : ndarray
         Outer radius at each station [m]; linear in between.
+
     """
 
     z: np.ndarray
@@ -82,6 +83,7 @@ def drag_strips(profile: SparProfile, max_length: float = 1.0) -> tuple[np.ndarr
     -------
     z_mid, length, diameter : ndarray
         Slice mid-heights [m], slice lengths [m] and local diameters at the mid-heights [m].
+
     """
     z_mid, length, diameter = [], [], []
     for z0, z1, r0, r1 in zip(profile.z[:-1], profile.z[1:], profile.r[:-1], profile.r[1:]):

@@ -1,0 +1,1 @@
+"""Result files (JSON, CSV) and plots; every file is written atomically."""

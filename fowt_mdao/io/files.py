@@ -1,0 +1,46 @@
+"""Atomic writers: write to a temporary file in the target folder, then rename."""
+
+import json
+import os
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+
+def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
+    """Call ``write(tmp_path)`` then move the temporary file onto ``path``."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        write(Path(tmp))
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return path
+
+
+def write_json(path: Path, data: dict) -> Path:
+    """Atomically write ``data`` as indented JSON."""
+    return atomic_write(path, lambda p: p.write_text(json.dumps(data, indent=2, default=_jsonable) + "\n"))
+
+
+def write_csv(path: Path, columns: dict[str, np.ndarray], fmt: str = "%.6g") -> Path:
+    """Atomically write equal-length columns with a header row."""
+    names = list(columns)
+    table = np.column_stack([np.asarray(columns[n], float) for n in names])
+    return atomic_write(
+        path, lambda p: np.savetxt(p, table, delimiter=",", header=",".join(names), comments="", fmt=fmt)
+    )
+
+
+def _jsonable(obj):
+    if isinstance(obj, np.ndarray):
+        return obj.tolist()
+    if isinstance(obj, np.floating | np.integer):
+        return obj.item()
+    raise TypeError(f"not JSON serialisable: {type(obj).__name__}")

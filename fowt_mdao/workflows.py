@@ -1,0 +1,175 @@
+"""User-level workflows behind the CLI: run cases, hydrostatic/hydrodynamic report."""
+
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import openmdao.api as om
+
+from fowt_mdao.config import load_cases, load_design
+from fowt_mdao.groups.c1 import case_group_name
+from fowt_mdao.io.files import write_csv, write_json
+from fowt_mdao.io.plots import plot_psd, plot_raos, plot_time_series
+from fowt_mdao.model import build_hydro_problem, build_problem, supported_cases
+from fowt_mdao.physics.errors import EquilibriumError, PhysicsError
+
+_TS = {  # summary key -> (time-series output, scale to the key's unit)
+    "surge_m": ("surge_ts", 1.0),
+    "heave_m": ("heave_ts", 1.0),
+    "pitch_deg": ("pitch_ts", 180.0 / np.pi),
+    "nacelle_acc_ms2": ("nacelle_acc_ts", 1.0),
+}
+
+
+class Timer:
+    """Progress callback: prints each finished step and records the time since the previous one."""
+
+    def __init__(self, total: int, echo: Callable[[str], None] = print):
+        self.total, self.echo = total, echo
+        self.last = self.start = time.perf_counter()
+        self.seconds: dict[str, float] = {}
+
+    def __call__(self, label: str) -> None:
+        now = time.perf_counter()
+        self.seconds[label] = now - self.last
+        self.last = now
+        if label != "design":
+            done = len(self.seconds) - ("design" in self.seconds)
+            self.echo(f"  [{done}/{self.total}] case {label} done in {self.seconds[label]:.2f} s")
+        else:
+            self.echo(f"  design: hydrostatics + BEM in {self.seconds[label]:.2f} s")
+
+
+def _run(prob: om.Problem) -> None:
+    try:
+        prob.run_model()
+    except om.AnalysisError as exc:
+        if "BROYDEN" in str(exc).upper():
+            raise EquilibriumError(f"no static equilibrium: {exc}") from exc
+        raise PhysicsError(str(exc)) from exc
+
+
+def run_cases(
+    cases_path: str, design_path: str, out: str, model: str = "C1", cache_dir=None, echo: Callable[[str], None] = print
+) -> dict:
+    """Run the supported cases of a cases file; write summary.json, time series and plots.
+
+    Cases the current model cannot compute (wind) are reported and left out of the summary.
+    """
+    design, cases = load_design(design_path), load_cases(cases_path)
+    ok, skipped = supported_cases(cases)
+    for cid in skipped:
+        echo(f"  case {cid}: wind is not supported yet (aerodynamics lands with the aero issue); skipped")
+    if not ok:
+        raise PhysicsError("none of the cases is supported by this model yet")
+    timer = Timer(len(ok), echo)
+    prob = build_problem(design, cases, list(ok), model=model, cache_dir=cache_dir, progress=timer)
+    t0 = time.perf_counter()
+    _run(prob)
+    total = time.perf_counter() - t0
+    out_dir = Path(out)
+    summary = {
+        "model": model,
+        "design": str(design_path),
+        "cases_file": str(cases_path),
+        "cases": {},
+        "skipped_cases": {cid: "wind not supported yet" for cid in skipped},
+        "timing_s": {
+            "total": total,
+            "design": timer.seconds.get("design", 0.0),
+            "per_case": {cid: timer.seconds.get(cid) for cid in ok},
+        },
+    }
+    raos = {}
+    for cid, case in ok.items():
+        base = f"cases.{case_group_name(cid)}."
+        get = lambda name, b=base: np.asarray(prob.get_val(b + name))  # noqa: E731
+        series = {key: get(src) * scale for key, (src, scale) in _TS.items()}
+        summary["cases"][cid] = {
+            "description": case.description,
+            "environment": {"hs_m": case.hs_m, "tp_s": case.tp_s},
+            "mean": {k: float(v.mean()) for k, v in series.items()},
+            "std": {k: float(v.std()) for k, v in series.items()},
+            "max": {k: float(v.max()) for k, v in series.items()},
+            "equilibrium": {
+                "surge_m": float(get("mean_surge")[0]),
+                "heave_m": float(get("mean_heave")[0]),
+                "pitch_deg": float(np.rad2deg(get("mean_pitch")[0])),
+                "upwind_fairlead_tension_kN": float(get("upwind_fairlead_tension")[0] / 1e3),
+            },
+            "viscous_iterations": int(get("viscous_iterations")[0]),
+        }
+        time_s = get("time")
+        write_csv(
+            out_dir / f"timeseries_{cid}.csv", {"time_s": time_s, "wave_elevation_m": get("wave_elevation"), **series}
+        )
+        omega = get("omega")
+        raos[cid] = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in ("surge", "heave", "pitch")}
+        plot_psd(
+            out_dir / f"psd_{cid}.png",
+            cid,
+            omega,
+            {"wave": get("wave_psd"), "surge": get("psd_surge"), "heave": get("psd_heave"), "pitch": get("psd_pitch")},
+            {"wave": "m² s/rad", "surge": "m² s/rad", "heave": "m² s/rad", "pitch": "rad² s/rad"},
+        )
+        plot_time_series(
+            out_dir / f"timeseries_{cid}.png",
+            cid,
+            time_s,
+            {
+                "wave [m]": get("wave_elevation"),
+                "surge [m]": series["surge_m"],
+                "heave [m]": series["heave_m"],
+                "pitch [deg]": series["pitch_deg"],
+                "nacelle acc. [m/s²]": series["nacelle_acc_ms2"],
+            },
+        )
+    plot_raos(out_dir / "rao.png", np.asarray(prob.get_val(f"cases.{case_group_name(next(iter(ok)))}.omega")), raos)
+    write_json(out_dir / "summary.json", summary)
+    return summary
+
+
+def hydro_report(design_path: str, solver: str | None = None, cache_dir=None) -> dict:
+    """Hydrostatics, still-water natural frequencies and BEM coefficients (the ``hydro`` JSON)."""
+    design = load_design(design_path)
+    if solver and solver != design.hydro.solver:
+        design = design.model_copy(update={"hydro": design.hydro.model_copy(update={"solver": solver})})
+    prob = build_hydro_problem(design, cache_dir=cache_dir)
+    _run(prob)
+    v = lambda name: np.asarray(prob.get_val(name))  # noqa: E731
+    bem_comp = prob.model.design.bem
+    return {
+        "design": str(design_path),
+        "solver": design.hydro.solver,
+        "hydrostatics": {
+            "displaced_volume_m3": v("displaced_volume").item(),
+            "cb_z_m": v("cb_z").item(),
+            "waterplane_area_m2": v("waterplane_area").item(),
+            "c33_N_per_m": v("c33").item(),
+            "c55_hydrostatic_Nm_per_rad": v("c55_hydrostatic").item(),
+            "c55_gravitational_Nm_per_rad": v("c55_gravitational").item(),
+            "c55_total_Nm_per_rad": v("c55_total").item(),
+            "metacentric_height_m": v("metacentric_height").item(),
+            "mass_kg": v("total_mass").item(),
+            "cg_z_m": v("total_cg_z").item(),
+            "platform_mass_kg": design.platform.mass_kg,
+            "platform_cg_z_m": design.platform.cg_z_m,
+            "tower_mass_kg": v("tower_mass").item(),
+            "tower_cg_z_m": v("tower_cg_z").item(),
+        },
+        "mooring": {
+            "equilibrium_heave_m": v("mean_heave").item(),
+            "fairlead_tension_kN": (v("fairlead_tension") / 1e3).tolist(),
+            "stiffness_surge_N_per_m": v("k_moor_11").item(),
+        },
+        "natural_frequencies_hz": {d: v(f"natural_frequency_{d}").item() for d in ("surge", "heave", "pitch")},
+        "bem": {
+            "omega_rad_s": v("bem_omega").tolist(),
+            "n_panels": int(getattr(bem_comp, "n_panels", 0)),
+            "added_mass": {k: v(f"A{k}").tolist() for k in ("11", "15", "33", "55")},
+            "radiation_damping": {k: v(f"B{k}").tolist() for k in ("11", "15", "33", "55")},
+            "excitation": {k: np.column_stack([v(f"X{k}_re"), v(f"X{k}_im")]).tolist() for k in ("1", "3", "5")},
+        },
+        "added_mass_inf": {k: v(f"A{k}_inf").item() for k in ("11", "15", "33", "55")},
+    }

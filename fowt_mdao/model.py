@@ -45,16 +45,20 @@ def supported_cases(cases: CasesFile) -> tuple[dict, dict]:
     return ok, skipped
 
 
-def _set_design(prob: om.Problem, design: Design) -> None:
+_DYNAMICS_ONLY = {"additional_damping_surge", "additional_damping_heave", "additional_damping_pitch"}
+
+
+def _set_design(prob: om.Problem, design: Design, skip: frozenset = frozenset()) -> None:
     for name, (value, units) in design_values(design).items():
-        prob.set_val(name, value, units=units)
+        if name not in skip:
+            prob.set_val(name, value, units=units)
 
 
 def build_hydro_problem(design: Design, cache_dir=None) -> om.Problem:
     """Problem for ``fowt-mdao hydro``: hydrostatics, BEM, still-water mooring, natural frequencies."""
     prob = om.Problem(HydroGroup(design=design, cache_dir=cache_dir), reports=False)
     prob.setup()
-    _set_design(prob, design)
+    _set_design(prob, design, skip=frozenset(_DYNAMICS_ONLY))
     return prob
 
 

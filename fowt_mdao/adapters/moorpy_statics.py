@@ -24,11 +24,14 @@ class MooringState:
 
 
 class MoorPyMooring:
-    """A MoorPy system for a :class:`MooringLayout`, built once and re-positioned per call."""
+    """A MoorPy system for a :class:`MooringLayout`, built once and re-positioned per call.
 
-    def __init__(self, layout: MooringLayout, water_depth: float, rho: float, g: float):
+    ``max_strain`` bounds the line strain T/EA; chain reaches its breaking load near 1 %.
+    """
+
+    def __init__(self, layout: MooringLayout, water_depth: float, rho: float, g: float, max_strain: float = 0.02):
         mp = require("moorpy", "core")
-        self.layout = layout
+        self.layout, self.max_strain = layout, max_strain
         chain = layout.chain
         d = layout.nominal_diameter
         with contextlib.redirect_stdout(io.StringIO()):
@@ -76,4 +79,13 @@ class MoorPyMooring:
         )
         if not (np.all(np.isfinite(out.force)) and np.all(np.isfinite(out.stiffness))):
             raise MooringError(f"MoorPy returned non-finite forces at offset {np.round(eta, 4)}")
+        # MoorPy itself rarely fails: it stretches an over-taut line elastically and clamps a
+        # fairlead pushed into the seabed. Both are outside the catenary model's validity.
+        strain = tension.max() / self.layout.chain.axial_stiffness(self.layout.nominal_diameter)
+        if strain > self.max_strain:
+            raise MooringError(
+                f"line taut beyond {self.max_strain:.0%} strain ({strain:.1%}) at offset {np.round(eta, 4)}"
+            )
+        if tension.min() <= 0.0:
+            raise MooringError(f"a line carries no tension at offset {np.round(eta, 4)} (fairlead on the seabed?)")
         return out

@@ -41,6 +41,7 @@ class StaticsGroup(om.Group):
         for dof, units, force in (("surge", "m", "N"), ("heave", "m", "N"), ("pitch", "rad", "N*m")):
             balance.add_balance(
                 f"mean_{dof}",
+                val=0.0,
                 units=units,
                 lhs_name=f"residual_{dof}",
                 rhs_val=0.0,

@@ -27,6 +27,8 @@ class HydroCoefficients:
 
         Below the lowest BEM frequency A is held constant, B goes linearly to 0 and X to its
         long-wave limit (0, rho g A_wp, 0); above the highest, A and B are held and X -> 0.
+        X is interpolated in omega^2 (i.e. in deep-water wavenumber), in which the long-wave
+        Froude-Krylov force is linear.
         """
         w = np.concatenate([[0.0], self.omega])
         a = np.concatenate([self.added_mass[:1], self.added_mass])
@@ -34,24 +36,25 @@ class HydroCoefficients:
         x0 = np.array([[0.0, c33_froude_krylov, 0.0]], dtype=complex)
         x = np.concatenate([x0, self.excitation])
 
-        def interp(values: np.ndarray, right_zero: bool) -> np.ndarray:
+        def interp(values: np.ndarray, right_zero: bool, squared: bool = False) -> np.ndarray:
+            x_new, x_old = (omega_new**2, w**2) if squared else (omega_new, w)
             flat = values.reshape(values.shape[0], -1)
             cols = []
             for col in flat.T:
                 right = 0.0 if right_zero else col[-1]
                 if np.iscomplexobj(col):
                     cols.append(
-                        np.interp(omega_new, w, col.real, right=right)
-                        + 1j * np.interp(omega_new, w, col.imag, right=right)
+                        np.interp(x_new, x_old, col.real, right=right)
+                        + 1j * np.interp(x_new, x_old, col.imag, right=right)
                     )
                 else:
-                    cols.append(np.interp(omega_new, w, col, right=right))
+                    cols.append(np.interp(x_new, x_old, col, right=right))
             return np.stack(cols, axis=-1).reshape((omega_new.size,) + values.shape[1:])
 
         return HydroCoefficients(
             omega=np.asarray(omega_new, float),
             added_mass=interp(a, False),
             damping=interp(b, False),
-            excitation=interp(x, True),
+            excitation=interp(x, True, squared=True),
             added_mass_inf=self.added_mass_inf,
         )

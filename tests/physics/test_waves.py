@@ -1,0 +1,30 @@
+"""JONSWAP normalisation and the dispersion relation."""
+
+import numpy as np
+import pytest
+from openmdao.utils.assert_utils import assert_near_equal
+
+from fowt_mdao.physics.waves import dnv_peak_enhancement, jonswap, wavenumber
+
+
+@pytest.mark.parametrize(("hs", "tp"), [(1.0, 8.0), (2.68, 7.63), (1.0, 32.0)])
+def test_jonswap_zeroth_moment_is_hs_squared_over_16(hs, tp):
+    w = np.linspace(1e-3, 30.0, 400_001)
+    assert_near_equal(np.trapezoid(jonswap(w, hs, tp), w), hs**2 / 16.0, 1e-3)
+
+
+def test_jonswap_peaks_at_tp():
+    w = np.linspace(0.2, 3.0, 28_001)
+    assert_near_equal(w[np.argmax(jonswap(w, 2.0, 8.0))], 2 * np.pi / 8.0, 1e-3)
+
+
+def test_dnv_gamma_limits():
+    assert dnv_peak_enhancement(4.0, 6.0) == 5.0  # Tp/sqrt(Hs) = 3 <= 3.6
+    assert dnv_peak_enhancement(1.0, 8.0) == 1.0  # >= 5: Pierson-Moskowitz
+
+
+def test_dispersion_deep_and_shallow_limits():
+    g = 9.80665
+    assert_near_equal(wavenumber(2.0, 320.0, g), 4.0 / g, 1e-9)
+    h, w = 5.0, 0.05  # shallow water: k = w / sqrt(g h)
+    assert_near_equal(wavenumber(w, h, g), w / np.sqrt(g * h), 2e-3)

@@ -23,7 +23,7 @@ test-slow: $(STAMP)
 	$(PY) -m pytest -m slow
 
 bench: $(STAMP)
-	$(PY) benchmarks/bench_c1.py
+	$(PY) benchmarks/bench_c1.py $(if $(RAFT_PYTHON),--raft-python $(RAFT_PYTHON),)
 
 clean:
 	rm -rf $(VENV) results .pytest_cache

@@ -64,7 +64,7 @@ def _cmd_n2(args) -> int:
     prob = build_problem(design, example, model=args.model, cache_dir=args.cache_dir)
     prob.final_setup()
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
-    om.n2(prob, outfile=args.out, display_in_browser=False)
+    om.n2(prob, outfile=args.out, show_browser=False, display_in_notebook=False)
     print(f"written {args.out} (model {args.model}, one example wave case)")
     return 0
 

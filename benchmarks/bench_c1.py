@@ -1,0 +1,128 @@
+"""Benchmark of the C1 wave chain on one core: BEM solve, a wave-only case with BEM cached, RAFT peer.
+
+Run ``make bench`` (or ``.venv/bin/python benchmarks/bench_c1.py [--raft-python PATH]``). Results
+are printed and written to ``benchmarks/results_c1.json``; the README quotes them. Not a test.
+"""
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_var] = "1"  # one core, set before numpy loads
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import platform  # noqa: E402
+import statistics  # noqa: E402
+import subprocess  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+from fowt_mdao.config import load_cases, load_design  # noqa: E402
+from fowt_mdao.model import build_problem  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def bench_bem(design) -> dict:
+    """Full-grid Capytaine solve of the design with an empty cache (first call pays the tabulation)."""
+    from fowt_mdao.adapters.capytaine_bem import mesh_spec, panel_size_for, solve_bem
+    from fowt_mdao.physics.spar_geometry import make_profile
+
+    hull, env = design.platform.hull, design.environment
+    profile = make_profile(np.array(hull.radii_m), hull.draft_m, np.array(hull.stations_z_m))
+    omega = np.array(design.hydro.omega_rad_s)
+    panel = panel_size_for(omega.max(), env.water_depth_m, env.gravity_m_s2, design.hydro.max_panel_size_m)
+    solve_bem(profile, omega[:1], env.water_depth_m, env.rho_water_kg_m3, env.gravity_m_s2, panel, 64)  # warm-up
+    times = []
+    for _ in range(2):
+        t0 = time.perf_counter()
+        solve_bem(
+            profile, omega, env.water_depth_m, env.rho_water_kg_m3, env.gravity_m_s2, panel, design.hydro.n_azimuth
+        )
+        times.append(time.perf_counter() - t0)
+    t = min(times)
+    return {
+        "n_frequencies": int(omega.size),
+        "n_panels": mesh_spec(profile, panel, design.hydro.n_azimuth).n_panels,
+        "total_s": t,
+        "per_frequency_s": t / omega.size,
+    }
+
+
+def bench_wave_case(design, cases, cache_dir: str) -> dict:
+    """Case 1.1 with the BEM cached: problem set-up + run, and run_model alone (median of 5)."""
+    build_problem(design, cases, ["1.1"], cache_dir=cache_dir).run_model()  # fills the cache
+    full, run = [], []
+    for _ in range(5):
+        t0 = time.perf_counter()
+        prob = build_problem(design, cases, ["1.1"], cache_dir=cache_dir)
+        t1 = time.perf_counter()
+        prob.run_model()
+        t2 = time.perf_counter()
+        full.append(t2 - t0)
+        run.append(t2 - t1)
+    std = {d: float(prob.get_val(f"cases.case_1_1.std_{d}")[0]) for d in ("surge", "heave", "pitch")}
+    std["pitch"] = float(np.rad2deg(std["pitch"]))
+    return {
+        "setup_and_run_s": statistics.median(full),
+        "run_model_s": statistics.median(run),
+        "std": {"surge_m": std["surge"], "heave_m": std["heave"], "pitch_deg": std["pitch"]},
+    }
+
+
+def bench_raft(raft_python: str) -> dict | None:
+    """Run benchmarks/raft_peer.py in the RAFT virtualenv (same machine, same case)."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "raft.json"
+        env = os.environ | {"OMP_NUM_THREADS": "1"}
+        subprocess.run(
+            [raft_python, str(ROOT / "benchmarks" / "raft_peer.py"), "--out", str(out)],
+            check=True,
+            cwd=ROOT,
+            env=env,
+            capture_output=True,
+        )
+        return json.loads(out.read_text())
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--raft-python", default=None, help="python of a venv with openraft==2.0.4 (optional)")
+    parser.add_argument("--out", default=str(ROOT / "benchmarks" / "results_c1.json"))
+    args = parser.parse_args()
+    design = load_design(ROOT / "inputs" / "oc3_reference.yaml")
+    cases = load_cases(ROOT / "cases" / "verification.yaml")
+    result = {
+        "machine": platform.processor() or platform.machine(),
+        "python": platform.python_version(),
+        "bem": bench_bem(design),
+    }
+    with tempfile.TemporaryDirectory() as cache:
+        result["wave_case_1_1"] = bench_wave_case(design, cases, cache)
+    if args.raft_python:
+        raft = bench_raft(args.raft_python)
+        result["raft_case_1_1"] = {
+            "case_s": raft["timing_s"]["case_median"],
+            "setup_s": raft["timing_s"]["setup"],
+            "std": raft["std"],
+            "grid_hz": raft["frequency_grid_hz"],
+        }
+        result["raft_ratio"] = raft["timing_s"]["case_median"] / result["wave_case_1_1"]["setup_and_run_s"]
+    Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
+    b, w = result["bem"], result["wave_case_1_1"]
+    print(
+        f"BEM: {b['n_frequencies']} frequencies, {b['n_panels']} panels: {b['total_s']:.2f} s "
+        f"({b['per_frequency_s']:.3f} s per frequency)"
+    )
+    print(f"wave-only case 1.1, BEM cached: {w['setup_and_run_s']:.2f} s (run_model {w['run_model_s']:.2f} s)")
+    if "raft_ratio" in result:
+        print(
+            f"RAFT case 1.1: {result['raft_case_1_1']['case_s']:.2f} s -> RAFT / fowt_mdao = {result['raft_ratio']:.1f}"
+        )
+
+
+if __name__ == "__main__":
+    main()

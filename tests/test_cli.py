@@ -1,0 +1,65 @@
+"""End-to-end CLI: run, hydro and n2 write their documented files."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from fowt_mdao.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+DESIGN = str(ROOT / "inputs" / "oc3_reference.yaml")
+
+
+def test_run_writes_summary_time_series_and_plots_and_skips_wind(tmp_path, cache_dir, capsys):
+    cases = {
+        "name": "mini",
+        "analysis": {"duration_s": 600.0, "seed": 4},
+        "cases": {"w": {"hs_m": 2.0, "tp_s": 10.0}, "wind": {"wind_speed_m_s": 11.4, "turbulence_intensity": 0.14}},
+    }
+    path = tmp_path / "cases.yaml"
+    path.write_text(yaml.safe_dump(cases))
+    out = tmp_path / "out"
+    assert main(["--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "case wind: wind is not supported yet" in printed and "[1/1] case w done" in printed
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["model"] == "C1" and list(summary["cases"]) == ["w"] and "wind" in summary["skipped_cases"]
+    stats = summary["cases"]["w"]
+    for block in ("mean", "std", "max"):
+        assert set(stats[block]) == {"surge_m", "heave_m", "pitch_deg", "nacelle_acc_ms2"}
+    assert "fairlead_tension_kN" not in stats["std"]  # not computed yet: omitted, never zero-filled
+    assert set(summary["timing_s"]) == {"total", "design", "per_case"}
+    table = np.genfromtxt(out / "timeseries_w.csv", delimiter=",", names=True)
+    assert table.dtype.names == ("time_s", "wave_elevation_m", "surge_m", "heave_m", "pitch_deg", "nacelle_acc_ms2")
+    assert table.size == 12000
+    assert np.isclose(table["surge_m"].std(), stats["std"]["surge_m"], rtol=1e-4)
+    for png in ("rao.png", "psd_w.png", "timeseries_w.png"):
+        assert (out / png).stat().st_size > 10_000
+
+
+def test_hydro_json_contract(tmp_path, cache_dir):
+    out = tmp_path / "hydro.json"
+    assert main(["--cache-dir", str(cache_dir), "hydro", DESIGN, "--out", str(out)]) == 0
+    data = json.loads(out.read_text())
+    assert {
+        "displaced_volume_m3",
+        "cb_z_m",
+        "c33_N_per_m",
+        "c55_hydrostatic_Nm_per_rad",
+        "c55_total_Nm_per_rad",
+        "mass_kg",
+        "cg_z_m",
+    } <= set(data["hydrostatics"])
+    assert set(data["natural_frequencies_hz"]) == {"surge", "heave", "pitch"}
+    n = len(data["bem"]["omega_rad_s"])
+    assert all(len(v) == n for v in data["bem"]["added_mass"].values())
+    assert set(data["bem"]["excitation"]) == {"1", "3", "5"} and len(data["bem"]["excitation"]["3"][0]) == 2
+    assert set(data["added_mass_inf"]) == {"11", "15", "33", "55"}
+
+
+def test_n2_diagram(tmp_path, cache_dir):
+    out = tmp_path / "n2.html"
+    assert main(["--cache-dir", str(cache_dir), "n2", DESIGN, "--out", str(out)]) == 0
+    assert "StaticEquilibrium" in out.read_text() or out.stat().st_size > 100_000

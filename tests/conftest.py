@@ -1,5 +1,11 @@
 """Shared fixtures: the reference design, one BEM cache per test session, the hydro problem."""
 
+import os
+
+# gfortran (Capytaine, HAMS) buffers stdout until exit, which would print HAMS's banner after
+# pytest's closing summary; unbuffered units let pytest capture it. Must precede those imports.
+os.environ.setdefault("GFORTRAN_UNBUFFERED_PRECONNECTED", "y")
+
 from pathlib import Path
 
 import numpy as np

@@ -54,3 +54,20 @@ def gather(inputs, prefix: str, pairs, symmetric: bool) -> np.ndarray:
         if symmetric:
             out[..., j, i] = val
     return out
+
+
+def add_mass_stiffness_inputs(comp) -> None:
+    """Inputs of the moored system's mass and restoring: m11..m55, c33, c55_total, k_moor_ij."""
+    for name, units in (("m11", "kg"), ("m15", "kg*m"), ("m33", "kg"), ("m55", "kg*m**2")):
+        comp.add_input(name, 0.0, units=units, desc=f"system mass matrix entry {name}")
+    comp.add_input("c33", 0.0, units="N/m", desc="hydrostatic heave stiffness")
+    comp.add_input("c55_total", 0.0, units="N*m/rad", desc="hydrostatic + gravitational pitch stiffness")
+    add_matrix_inputs(comp, "k_moor", "stiffness", ALL_PAIRS, "mooring stiffness at the mean position")
+
+
+def mass_and_stiffness(inputs) -> tuple[np.ndarray, np.ndarray]:
+    """3x3 mass matrix and total restoring (hydrostatic + gravitational + mooring)."""
+    m11, m15, m33, m55 = (inputs[k][0] for k in ("m11", "m15", "m33", "m55"))
+    m = np.array([[m11, 0.0, m15], [0.0, m33, 0.0], [m15, 0.0, m55]])
+    c = np.diag([0.0, inputs["c33"][0], inputs["c55_total"][0]]) + gather(inputs, "k_moor", ALL_PAIRS, False)
+    return m, c

@@ -3,7 +3,7 @@
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.components._dof import ALL_PAIRS, add_matrix_inputs, gather
+from fowt_mdao.components._dof import add_mass_stiffness_inputs, mass_and_stiffness
 from fowt_mdao.components.bem import add_bem_inputs, read_bem_inputs
 from fowt_mdao.physics.errors import PhysicsError
 from fowt_mdao.physics.frequency_domain import DragStrips, Excitation, solve_linearised, spectral_std
@@ -35,11 +35,7 @@ class FrequencyDomainDynamics(om.ExplicitComponent):
         add_bem_inputs(self, self.options["n_bem"])
         self.add_input("hull_stations_z", np.linspace(-1, 0, nh), units="m", desc="hull station heights")
         self.add_input("hull_radii", np.ones(nh), units="m", desc="hull outer radius at the stations")
-        for name, units in (("m11", "kg"), ("m15", "kg*m"), ("m33", "kg"), ("m55", "kg*m**2")):
-            self.add_input(name, 0.0, units=units, desc=f"system mass matrix entry {name}")
-        self.add_input("c33", 0.0, units="N/m", desc="hydrostatic heave stiffness")
-        self.add_input("c55_total", 0.0, units="N*m/rad", desc="hydrostatic + gravitational pitch stiffness")
-        add_matrix_inputs(self, "k_moor", "stiffness", ALL_PAIRS, "mooring stiffness at the mean position")
+        add_mass_stiffness_inputs(self)
         self.add_input("additional_damping_surge", 0.0, units="N*s/m", desc="additional linear damping, surge")
         self.add_input("additional_damping_heave", 0.0, units="N*s/m", desc="additional linear damping, heave")
         self.add_input("additional_damping_pitch", 0.0, units="N*m*s/rad", desc="additional linear damping, pitch")
@@ -70,10 +66,7 @@ class FrequencyDomainDynamics(om.ExplicitComponent):
         grid: FftGrid = o["grid"]
         omega = grid.omega
         hydro = read_bem_inputs(inputs).interpolate(omega, c33_froude_krylov=inputs["c33"].item())
-        m = np.array(
-            [[inputs["m11"][0], 0, inputs["m15"][0]], [0, inputs["m33"][0], 0], [inputs["m15"][0], 0, inputs["m55"][0]]]
-        )
-        c = np.diag([0.0, inputs["c33"][0], inputs["c55_total"][0]]) + gather(inputs, "k_moor", ALL_PAIRS, False)
+        m, c = mass_and_stiffness(inputs)
         b_add = np.diag([inputs[f"additional_damping_{d}"][0] for d in ("surge", "heave", "pitch")])
         try:
             check_stable(c)

@@ -55,10 +55,12 @@ def test_bad_design_gives_exit_2_and_one_clear_message(tmp_path, capsys, edits, 
 
 @pytest.mark.parametrize(
     ("case", "key", "hint"),
-    [({"hs_m": 0.0, "tp_s": 8.0}, "cases.x.hs_m", "greater than 0"),
-     ({"hs_m": 1.0}, "cases.x.tp_s", "together"),
-     ({"description": "calm"}, "cases.x", "needs waves"),
-     ({"hs_m": 1.0, "tp_s": 8.0, "wind": 3}, "cases.x.wind", "allowed keys here: description, hs_m")],
+    [
+        ({"hs_m": 0.0, "tp_s": 8.0}, "cases.x.hs_m", "greater than 0"),
+        ({"hs_m": 1.0}, "cases.x.tp_s", "together"),
+        ({"description": "calm"}, "cases.x", "needs waves"),
+        ({"hs_m": 1.0, "tp_s": 8.0, "wind": 3}, "cases.x.wind", "allowed keys here: description, hs_m"),
+    ],
 )
 def test_bad_cases_give_exit_2(tmp_path, capsys, case, key, hint):
     path = _write(tmp_path, "cases.yaml", {"name": "bad", "cases": {"x": case}})

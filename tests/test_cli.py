@@ -63,3 +63,19 @@ def test_n2_diagram(tmp_path, cache_dir):
     out = tmp_path / "n2.html"
     assert main(["--cache-dir", str(cache_dir), "n2", DESIGN, "--out", str(out)]) == 0
     assert "StaticEquilibrium" in out.read_text() or out.stat().st_size > 100_000
+
+
+def test_unstable_design_exits_3_with_a_named_error(tmp_path, cache_dir, capsys):
+    data = yaml.safe_load(Path(DESIGN).read_text())
+    data["platform"]["cg_z_m"] = -20.0  # ballast raised: total pitch restoring C55 < 0
+    path = tmp_path / "unstable.yaml"
+    path.write_text(yaml.safe_dump(data))
+    cases = tmp_path / "cases.yaml"
+    cases.write_text(
+        yaml.safe_dump({"name": "one", "analysis": {"duration_s": 600.0}, "cases": {"w": {"hs_m": 1.0, "tp_s": 8.0}}})
+    )
+    out = tmp_path / "out"
+    code = main(["--cache-dir", str(cache_dir), "run", str(cases), "--design", str(path), "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 3 and "UnstableDesignError" in err and "pitch C55" in err
+    assert not (out / "summary.json").exists()

@@ -18,8 +18,15 @@ def hams(profile):
 
 @pytest.mark.parametrize(
     ("ours", "theirs", "i", "j", "tol"),
-    [("A11", "A11", 0, 0, 0.04), ("A33", "A33", 1, 1, 0.04), ("A55", "A55", 2, 2, 0.04), ("A15", "A15", 0, 2, 0.04),
-     ("B11", "B11", 0, 0, 0.06), ("B33", "B33", 1, 1, 0.06), ("B55", "B55", 2, 2, 0.06)],
+    [
+        ("A11", "A11", 0, 0, 0.04),
+        ("A33", "A33", 1, 1, 0.04),
+        ("A55", "A55", 2, 2, 0.04),
+        ("A15", "A15", 0, 2, 0.04),
+        ("B11", "B11", 0, 0, 0.06),
+        ("B33", "B33", 1, 1, 0.06),
+        ("B55", "B55", 2, 2, 0.06),
+    ],
 )
 def test_radiation_coefficients_agree_with_hams(hydro_problem, hams, ours, theirs, i, j, tol):
     k = int(np.argmin(np.abs(hydro_problem.get_val("bem_omega") - 1.0)))

@@ -53,11 +53,3 @@ class MooringLayout:
     def upwind_line(self) -> int:
         """Zero-based index of the upwind line (anchor heading closest to 180 deg; first on ties)."""
         return int(np.argmin(np.round(np.cos(self.headings) + 1.0, 9)))
-
-    def straight_distance(self) -> float:
-        """Straight-line fairlead-to-anchor distance at the undisplaced position [m]."""
-        return float(np.hypot(self.anchor_radius - self.fairlead_radius, self.anchor_z - self.fairlead_z))
-
-    def taut_free_length(self) -> float:
-        """Length of a line that touches neither slack bottom nor straight: horizontal + vertical span [m]."""
-        return float((self.anchor_radius - self.fairlead_radius) + (self.fairlead_z - self.anchor_z))

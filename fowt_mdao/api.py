@@ -1,0 +1,46 @@
+"""Curated public imports (like ``openmdao.api``)."""
+
+from fowt_mdao.components.bem import CapytaineBEM
+from fowt_mdao.components.dynamics import FrequencyDomainDynamics
+from fowt_mdao.components.equilibrium import StaticEquilibrium
+from fowt_mdao.components.hydrostatics import SparHydrostatics
+from fowt_mdao.components.mooring_statics import MooringStatics
+from fowt_mdao.components.natural_frequencies import NaturalFrequencies
+from fowt_mdao.components.time_series import TimeSeries
+from fowt_mdao.config import InputError, load_cases, load_design
+from fowt_mdao.groups.c1 import C1Group, DesignGroup, HydroGroup, StaticsGroup, WaveCaseGroup
+from fowt_mdao.model import build_hydro_problem, build_problem
+from fowt_mdao.physics.errors import (
+    BEMError,
+    EquilibriumError,
+    LinearisationError,
+    MooringError,
+    PhysicsError,
+    UnstableDesignError,
+)
+
+__all__ = [
+    "BEMError",
+    "C1Group",
+    "CapytaineBEM",
+    "DesignGroup",
+    "EquilibriumError",
+    "FrequencyDomainDynamics",
+    "HydroGroup",
+    "InputError",
+    "LinearisationError",
+    "MooringError",
+    "MooringStatics",
+    "NaturalFrequencies",
+    "PhysicsError",
+    "SparHydrostatics",
+    "StaticEquilibrium",
+    "StaticsGroup",
+    "TimeSeries",
+    "UnstableDesignError",
+    "WaveCaseGroup",
+    "build_hydro_problem",
+    "build_problem",
+    "load_cases",
+    "load_design",
+]

@@ -27,8 +27,12 @@ class Timer:
 
     def __init__(self, total: int, echo: Callable[[str], None] = print):
         self.total, self.echo = total, echo
-        self.last = self.start = time.perf_counter()
+        self.last = time.perf_counter()
         self.seconds: dict[str, float] = {}
+
+    def restart(self) -> None:
+        """Measure the next step from now."""
+        self.last = time.perf_counter()
 
     def __call__(self, label: str) -> None:
         now = time.perf_counter()
@@ -41,13 +45,24 @@ class Timer:
             self.echo(f"  design: hydrostatics + BEM in {self.seconds[label]:.2f} s")
 
 
+def _physics_cause(exc: BaseException | None) -> PhysicsError | None:
+    """The named physics error behind an OpenMDAO AnalysisError, if any."""
+    while exc is not None:
+        if isinstance(exc, PhysicsError):
+            return exc
+        exc = exc.__cause__ or exc.__context__
+    return None
+
+
 def _run(prob: om.Problem) -> None:
+    """Run the model; re-raise the named physics error behind a failure, else EquilibriumError."""
     try:
         prob.run_model()
     except om.AnalysisError as exc:
-        if "BROYDEN" in str(exc).upper():
-            raise EquilibriumError(f"no static equilibrium: {exc}") from exc
-        raise PhysicsError(str(exc)) from exc
+        cause = _physics_cause(exc)
+        if cause is not None:
+            raise cause from exc
+        raise EquilibriumError(f"no static equilibrium: {exc}") from exc
 
 
 def run_cases(
@@ -65,6 +80,7 @@ def run_cases(
         raise PhysicsError("none of the cases is supported by this model yet")
     timer = Timer(len(ok), echo)
     prob = build_problem(design, cases, list(ok), model=model, cache_dir=cache_dir, progress=timer)
+    timer.restart()
     t0 = time.perf_counter()
     _run(prob)
     total = time.perf_counter() - t0

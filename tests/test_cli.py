@@ -1,6 +1,9 @@
 """End-to-end CLI: run, hydro and n2 write their documented files."""
 
+import base64
 import json
+import re
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -62,7 +65,11 @@ def test_hydro_json_contract(tmp_path, cache_dir):
 def test_n2_diagram(tmp_path, cache_dir):
     out = tmp_path / "n2.html"
     assert main(["--cache-dir", str(cache_dir), "n2", DESIGN, "--out", str(out)]) == 0
-    assert "StaticEquilibrium" in out.read_text() or out.stat().st_size > 100_000
+    packed = re.search(r'var compressedModel = "([^"]+)"', out.read_text()).group(1)
+    model = json.loads(zlib.decompress(base64.b64decode(packed)))
+    assert model["tree"]["class"] == "fowt_mdao.groups.c1:C1Group"
+    text = json.dumps(model)
+    assert all(name in text for name in ("case_example", "equilibrium", "BROYDEN", "k_moor_15"))
 
 
 def test_unstable_design_exits_3_with_a_named_error(tmp_path, cache_dir, capsys):

@@ -3,14 +3,9 @@
 import numpy as np
 
 DOFS = ("surge", "heave", "pitch")
+ALL_PAIRS = tuple((i, j) for i in range(3) for j in range(3))
 _FORCE = ("N", "N", "N*m")
 _DISP = ("m", "m", "rad")
-_KIND_SUFFIX = {"stiffness": "", "damping": "*s", "mass": "*s**2"}
-
-
-def entry_units(kind: str, i: int, j: int) -> str:
-    """Units of entry (i, j) of a stiffness, damping or mass matrix (force_i per displacement_j)."""
-    return f"{_FORCE[i]}{_KIND_SUFFIX[kind]}/{_DISP[j]}"
 
 
 def entry_name(prefix: str, i: int, j: int) -> str:
@@ -18,42 +13,19 @@ def entry_name(prefix: str, i: int, j: int) -> str:
     return f"{prefix}_{2 * i + 1}{2 * j + 1}"
 
 
-def add_matrix_inputs(comp, prefix: str, kind: str, pairs, desc: str, shape=1) -> None:
-    """Declare one input per (i, j) pair."""
-    for i, j in pairs:
-        comp.add_input(
-            entry_name(prefix, i, j),
-            val=np.zeros(shape),
-            units=entry_units(kind, i, j),
-            desc=f"{desc}, {DOFS[i]}-{DOFS[j]}",
-        )
+def add_stiffness_vars(add, prefix: str, desc: str) -> None:
+    """Declare the nine entries of a stiffness matrix with ``add`` (a component's add_input or add_output).
+
+    Entry (i, j) has the units of force_i per displacement_j (N/m, N/rad, N*m/m, N*m/rad).
+    """
+    for i, j in ALL_PAIRS:
+        add(entry_name(prefix, i, j), val=0.0, units=f"{_FORCE[i]}/{_DISP[j]}", desc=f"{desc}, {DOFS[i]}-{DOFS[j]}")
 
 
-def add_matrix_outputs(comp, prefix: str, kind: str, pairs, desc: str, shape=1) -> None:
-    """Declare one output per (i, j) pair."""
-    for i, j in pairs:
-        comp.add_output(
-            entry_name(prefix, i, j),
-            val=np.zeros(shape),
-            units=entry_units(kind, i, j),
-            desc=f"{desc}, {DOFS[i]}-{DOFS[j]}",
-        )
-
-
-ALL_PAIRS = tuple((i, j) for i in range(3) for j in range(3))
-
-
-def gather(inputs, prefix: str, pairs, symmetric: bool) -> np.ndarray:
-    """Assemble a 3x3 (or (n, 3, 3) for array entries) matrix from entry variables."""
-    first = np.asarray(inputs[entry_name(prefix, *pairs[0])])
-    out = np.zeros(first.shape[:1] + (3, 3) if first.size > 1 else (3, 3), dtype=first.dtype)
-    for i, j in pairs:
-        val = np.asarray(inputs[entry_name(prefix, i, j)])
-        val = val if first.size > 1 else val.item()
-        out[..., i, j] = val
-        if symmetric:
-            out[..., j, i] = val
-    return out
+def stiffness_matrix(inputs, prefix: str) -> np.ndarray:
+    """Assemble the 3x3 matrix from its nine entry variables (complex-step safe)."""
+    entries = [inputs[entry_name(prefix, i, j)][0] for i, j in ALL_PAIRS]
+    return np.array(entries).reshape(3, 3)
 
 
 def add_mass_stiffness_inputs(comp) -> None:
@@ -62,12 +34,12 @@ def add_mass_stiffness_inputs(comp) -> None:
         comp.add_input(name, 0.0, units=units, desc=f"system mass matrix entry {name}")
     comp.add_input("c33", 0.0, units="N/m", desc="hydrostatic heave stiffness")
     comp.add_input("c55_total", 0.0, units="N*m/rad", desc="hydrostatic + gravitational pitch stiffness")
-    add_matrix_inputs(comp, "k_moor", "stiffness", ALL_PAIRS, "mooring stiffness at the mean position")
+    add_stiffness_vars(comp.add_input, "k_moor", "mooring stiffness at the mean position")
 
 
 def mass_and_stiffness(inputs) -> tuple[np.ndarray, np.ndarray]:
     """3x3 mass matrix and total restoring (hydrostatic + gravitational + mooring)."""
     m11, m15, m33, m55 = (inputs[k][0] for k in ("m11", "m15", "m33", "m55"))
     m = np.array([[m11, 0.0, m15], [0.0, m33, 0.0], [m15, 0.0, m55]])
-    c = np.diag([0.0, inputs["c33"][0], inputs["c55_total"][0]]) + gather(inputs, "k_moor", ALL_PAIRS, False)
+    c = np.diag([0.0, inputs["c33"][0], inputs["c55_total"][0]]) + stiffness_matrix(inputs, "k_moor")
     return m, c

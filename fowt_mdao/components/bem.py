@@ -104,7 +104,6 @@ class CapytaineBEM(om.ExplicitComponent):
         self.add_input("hull_radii", np.ones(nh), units="m", desc="hull outer radius at the stations")
         add_bem_outputs(self, self.options["omega"].size)
         self.n_panels = 0
-        self.cache_hit = False
 
     def compute(self, inputs, outputs):
         opt = self.options
@@ -124,7 +123,7 @@ class CapytaineBEM(om.ExplicitComponent):
             panel=panel,
             n_azimuth=opt["n_azimuth"],
         )
-        coeffs, self.cache_hit = cached(
+        coeffs, _ = cached(
             key,
             lambda: solve_bem(profile, omega, opt["water_depth"], opt["rho"], opt["g"], panel, opt["n_azimuth"]),
             opt["cache_dir"],

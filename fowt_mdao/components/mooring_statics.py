@@ -4,7 +4,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
-from fowt_mdao.components._dof import ALL_PAIRS, add_matrix_outputs, entry_name
+from fowt_mdao.components._dof import ALL_PAIRS, add_stiffness_vars, entry_name
 from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout
 
@@ -36,7 +36,7 @@ class MooringStatics(om.ExplicitComponent):
         self.add_output(
             "mooring_moment_pitch", 0.0, units="N*m", desc="mooring moment on the platform about the origin, pitch"
         )
-        add_matrix_outputs(self, "k_moor", "stiffness", ALL_PAIRS, "linearised mooring stiffness -dF/d(eta)")
+        add_stiffness_vars(self.add_output, "k_moor", "linearised mooring stiffness -dF/d(eta)")
         self.add_output("fairlead_tension", np.zeros(n), units="N", desc="tension at each fairlead")
         self.add_output("upwind_fairlead_tension", 0.0, units="N", desc="tension at the upwind line's fairlead")
         self._model: MoorPyMooring | None = None

@@ -7,14 +7,13 @@ from fowt_mdao.components.bem import bem_variables
 from fowt_mdao.components.dynamics import FrequencyDomainDynamics
 from fowt_mdao.components.equilibrium import StaticEquilibrium
 from fowt_mdao.components.hydrostatics import SparHydrostatics
-from fowt_mdao.components.mooring_statics import MooringStatics
+from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY, MooringStatics
 from fowt_mdao.components.natural_frequencies import NaturalFrequencies
 from fowt_mdao.components.time_series import TimeSeries
 from fowt_mdao.physics.mooring import ChainProperties
-from fowt_mdao.physics.time_series import FftGrid, fft_grid
+from fowt_mdao.physics.time_series import fft_grid
 from fowt_mdao.registry import hydro_component
 
-MOORING_INPUTS = ["chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"]
 DYNAMICS_DESIGN_INPUTS = [
     "hull_stations_z",
     "hull_radii",
@@ -165,7 +164,7 @@ class C1Group(om.Group):
             "design", DesignGroup(design=d, cache_dir=self.options["cache_dir"], progress=progress), promotes=["*"]
         )
         mooring = mooring_options(d)
-        grid = _grid(a)
+        grid = fft_grid(a.duration_s, a.time_step_s, a.omega_min_rad_s, a.omega_max_rad_s)
         bem_names = [name for name, *_ in bem_variables(omega_bem.size)]
         cases = self.add_subsystem("cases", om.ParallelGroup())
         for cid, case in self.options["cases"].items():
@@ -187,14 +186,10 @@ class C1Group(om.Group):
                 on_done=progress,
             )
             cases.add_subsystem(case_group_name(cid), WaveCaseGroup(mooring=mooring, dynamics=dyn, time_series=ts))
-            for name in MOORING_INPUTS + DYNAMICS_DESIGN_INPUTS + bem_names + ["net_buoyancy"]:
+            for name in MOORING_GEOMETRY + DYNAMICS_DESIGN_INPUTS + bem_names + ["net_buoyancy"]:
                 self.promotes("cases", inputs=[(f"{case_group_name(cid)}.{name}", name)])
 
 
 def case_group_name(case_id: str) -> str:
     """Subsystem name of a case: '1.1' -> 'case_1_1'."""
     return "case_" + "".join(ch if ch.isalnum() else "_" for ch in case_id)
-
-
-def _grid(a) -> FftGrid:
-    return fft_grid(a.duration_s, a.time_step_s, a.omega_min_rad_s, a.omega_max_rad_s)

@@ -12,16 +12,20 @@ from fowt_mdao.physics.errors import PhysicsError
 
 
 def _table(summary: dict) -> str:
-    rows = [
-        f"{'case':>5} {'Hs [m]':>7} {'Tp [s]':>7} {'surge std [m]':>14} {'heave std [m]':>14} "
-        f"{'pitch std [deg]':>16} {'nac. acc. std [m/s2]':>21} {'time [s]':>9}"
-    ]
+    def num(v, fmt):
+        return format(v, fmt) if v is not None else "-"
+
+    head = (f"{'case':>5} {'Hs':>5} {'Tp':>6} {'U':>5} | {'surge mean/std [m]':>18} | {'pitch mean/std [deg]':>20} | "
+            f"{'T_fair mean/std [kN]':>20} | {'My mean/std [MNm]':>18} | {'acc std':>7} | {'t [s]':>5}")
+    rows = [head]
     for cid, c in summary["cases"].items():
-        s = c["std"]
+        e, m, s = c["environment"], c["mean"], c["std"]
         t = summary["timing_s"]["per_case"].get(cid) or 0.0
         rows.append(
-            f"{cid:>5} {c['environment']['hs_m']:7.2f} {c['environment']['tp_s']:7.2f} {s['surge_m']:14.4f} "
-            f"{s['heave_m']:14.4f} {s['pitch_deg']:16.4f} {s['nacelle_acc_ms2']:21.4f} {t:9.2f}"
+            f"{cid:>5} {num(e['hs_m'], '5.2f')} {num(e['tp_s'], '6.2f')} {num(e['wind_speed_m_s'], '5.1f')} | "
+            f"{m['surge_m']:9.3f}{s['surge_m']:9.3f} | {m['pitch_deg']:10.3f}{s['pitch_deg']:10.3f} | "
+            f"{m['fairlead_tension_kN']:10.1f}{s['fairlead_tension_kN']:10.2f} | "
+            f"{m['tower_base_my_MNm']:9.2f}{s['tower_base_my_MNm']:9.2f} | {s['nacelle_acc_ms2']:7.4f} | {t:5.2f}"
         )
     return "\n".join(rows)
 
@@ -69,6 +73,31 @@ def _cmd_n2(args) -> int:
     return 0
 
 
+def _cmd_aero_precompute(args) -> int:
+    from fowt_mdao.aero_precompute import precompute
+    from fowt_mdao.config import load_rotor
+
+    rotor = load_rotor(args.rotor)
+    wind = tuple(float(v) for v in args.wind.split(",")) if args.wind else None
+    extra = {"wind": wind} if wind else {}
+    table = precompute(
+        rotor,
+        Path(args.out),
+        Path(args.work),
+        args.hub_height,
+        duration=args.duration,
+        dt=args.dt,
+        seed=args.seed,
+        n_grid=args.n_grid,
+        **extra,
+    )
+    print(
+        f"written {args.out}: {table.wind_speed.size} wind speeds x {table.turbulence_intensity.size} TI x "
+        f"{table.inclination_deg.size} inclinations, {table.thrust_fft.shape[-1]} Fourier bins"
+    )
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``fowt-mdao``."""
     p = argparse.ArgumentParser(prog="fowt-mdao", description=__doc__)
@@ -92,6 +121,17 @@ def build_parser() -> argparse.ArgumentParser:
     n.add_argument("--model", default="C1", choices=["C1"])
     n.add_argument("--out", default="n2.html")
     n.set_defaults(func=_cmd_n2)
+    a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
+    a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
+    a.add_argument("--hub-height", type=float, default=90.0)
+    a.add_argument("--out", default="fowt_mdao/data/aero_nrel5mw.npz")
+    a.add_argument("--work", default="results/aero_work", help="shard folder (resumable)")
+    a.add_argument("--wind", default=None, help="comma-separated mean wind speeds (default 3-25 m/s)")
+    a.add_argument("--duration", type=float, default=3600.0)
+    a.add_argument("--dt", type=float, default=0.25)
+    a.add_argument("--seed", type=int, default=1)
+    a.add_argument("--n-grid", type=int, default=7)
+    a.set_defaults(func=_cmd_aero_precompute)
     return p
 
 

@@ -3,8 +3,12 @@
 import numpy as np
 import openmdao.api as om
 
+from fowt_mdao.config import InputError, load_rotor
+from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
 from fowt_mdao.groups.c1 import C1Group, HydroGroup, case_group_name
+from fowt_mdao.io.aero_table_file import provenance, read_aero_table
+from fowt_mdao.physics.aero import AeroTable
 
 MODELS = ("C1",)
 
@@ -39,10 +43,44 @@ def design_values(d: Design) -> dict[str, tuple[object, str]]:
 
 
 def supported_cases(cases: CasesFile) -> tuple[dict, dict]:
-    """Split cases into those the current model computes (waves only) and those it cannot (wind)."""
-    ok = {cid: c for cid, c in cases.cases.items() if c.has_waves and not c.has_wind}
+    """Split cases into those the model computes and those it cannot (none at present)."""
+    ok = {cid: c for cid, c in cases.cases.items() if c.has_waves or c.has_wind}
     skipped = {cid: c for cid, c in cases.cases.items() if cid not in ok}
     return ok, skipped
+
+
+def load_aero(design: Design, cases: dict, analysis, cases_path: str = "<cases>") -> tuple[Rotor, AeroTable]:
+    """Rotor file and aero table of a design, checked against the wind cases (no extrapolation)."""
+    rotor = load_rotor(design.turbine.rotor_file)
+    table = read_aero_table(design.turbine.aero_table)
+    prov = provenance(table)
+    if abs(prov["hub_height"] - design.turbine.hub_height_m) > 1e-6:
+        raise InputError(
+            design.turbine.aero_table,
+            "hub_height",
+            prov["hub_height"],
+            f"the table was made for this hub height, the design has {design.turbine.hub_height_m} m",
+        )
+    if abs(table.duration - analysis.duration_s) > 1e-6:
+        raise InputError(
+            cases_path,
+            "analysis.duration_s",
+            analysis.duration_s,
+            f"must equal the aero table's record length {table.duration:g} s",
+        )
+    for cid, case in cases.items():
+        for key, value, grid in (
+            ("wind_speed_m_s", case.wind_speed_m_s, table.wind_speed),
+            ("turbulence_intensity", case.turbulence_intensity, table.turbulence_intensity),
+        ):
+            if value is None or not grid[0] <= value <= grid[-1]:
+                raise InputError(
+                    cases_path,
+                    f"cases.{cid}.{key}",
+                    value,
+                    f"must lie within the aero table range [{grid[0]:g}, {grid[-1]:g}]",
+                )
+    return rotor, table
 
 
 _DYNAMICS_ONLY = {"additional_damping_surge", "additional_damping_heave", "additional_damping_pitch"}
@@ -69,20 +107,33 @@ def build_problem(
     model: str = "C1",
     cache_dir=None,
     progress=None,
+    cases_path: str = "<cases>",
 ) -> om.Problem:
-    """A set-up problem for ``model`` with the design's values and each case's sea state."""
+    """A set-up problem for ``model`` with the design's values and each case's environment."""
     if model not in MODELS:
         raise ValueError(f"model {model!r} is not available yet; allowed: {', '.join(MODELS)}")
     ok, _ = supported_cases(cases)
     chosen = {cid: ok[cid] for cid in (case_ids or list(ok))}
-    prob = om.Problem(
-        C1Group(design=design, cases=chosen, analysis=cases.analysis, cache_dir=cache_dir, progress=progress),
-        reports=False,
+    windy = {cid: c for cid, c in chosen.items() if c.has_wind}
+    rotor, table = load_aero(design, windy, cases.analysis, cases_path) if windy else (None, None)
+    group = C1Group(
+        design=design,
+        cases=chosen,
+        analysis=cases.analysis,
+        rotor=rotor,
+        aero_table=table,
+        cache_dir=cache_dir,
+        progress=progress,
     )
+    prob = om.Problem(group, reports=False)
     prob.setup()
     _set_design(prob, design)
     for cid, case in chosen.items():
         base = f"cases.{case_group_name(cid)}"
-        prob.set_val(f"{base}.hs", case.hs_m, units="m")
-        prob.set_val(f"{base}.tp", case.tp_s, units="s")
+        if case.has_waves:
+            prob.set_val(f"{base}.hs", case.hs_m, units="m")
+            prob.set_val(f"{base}.tp", case.tp_s, units="s")
+        if case.has_wind:
+            prob.set_val(f"{base}.wind_speed", case.wind_speed_m_s, units="m/s")
+            prob.set_val(f"{base}.turbulence_intensity", case.turbulence_intensity)
     return prob

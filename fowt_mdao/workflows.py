@@ -19,6 +19,18 @@ _TS = {  # summary key -> (time-series output, scale to the key's unit)
     "heave_m": ("heave_ts", 1.0),
     "pitch_deg": ("pitch_ts", 180.0 / np.pi),
     "nacelle_acc_ms2": ("nacelle_acc_ts", 1.0),
+    "fairlead_tension_kN": ("fairlead_tension_ts", 1e-3),
+    "tower_base_my_MNm": ("tower_base_my_ts", 1e-6),
+    "aero_thrust_kN": ("thrust_ts", 1e-3),
+}
+_LABELS = {
+    "surge_m": "surge [m]",
+    "heave_m": "heave [m]",
+    "pitch_deg": "pitch [deg]",
+    "nacelle_acc_ms2": "nacelle acc. [m/s²]",
+    "fairlead_tension_kN": "upwind fairlead\ntension [kN]",
+    "tower_base_my_MNm": "tower-base My [MN m]",
+    "aero_thrust_kN": "thrust [kN]",
 }
 
 
@@ -75,11 +87,13 @@ def run_cases(
     design, cases = load_design(design_path), load_cases(cases_path)
     ok, skipped = supported_cases(cases)
     for cid in skipped:
-        echo(f"  case {cid}: wind is not supported yet (aerodynamics lands with the aero issue); skipped")
+        echo(f"  case {cid}: not supported by this model; skipped")
     if not ok:
         raise PhysicsError("none of the cases is supported by this model yet")
     timer = Timer(len(ok), echo)
-    prob = build_problem(design, cases, list(ok), model=model, cache_dir=cache_dir, progress=timer)
+    prob = build_problem(
+        design, cases, list(ok), model=model, cache_dir=cache_dir, progress=timer, cases_path=str(cases_path)
+    )
     timer.restart()
     t0 = time.perf_counter()
     _run(prob)
@@ -90,60 +104,75 @@ def run_cases(
         "design": str(design_path),
         "cases_file": str(cases_path),
         "cases": {},
-        "skipped_cases": {cid: "wind not supported yet" for cid in skipped},
+        "skipped_cases": {cid: "not supported by this model" for cid in skipped},
         "timing_s": {
             "total": total,
             "design": timer.seconds.get("design", 0.0),
             "per_case": {cid: timer.seconds.get(cid) for cid in ok},
         },
     }
-    raos = {}
+    raos, omega = {}, None
     for cid, case in ok.items():
-        base = f"cases.{case_group_name(cid)}."
-        get = lambda name, b=base: np.asarray(prob.get_val(b + name))  # noqa: E731
-        series = {key: get(src) * scale for key, (src, scale) in _TS.items()}
-        summary["cases"][cid] = {
-            "description": case.description,
-            "environment": {"hs_m": case.hs_m, "tp_s": case.tp_s},
-            "mean": {k: float(v.mean()) for k, v in series.items()},
-            "std": {k: float(v.std()) for k, v in series.items()},
-            "max": {k: float(v.max()) for k, v in series.items()},
-            "equilibrium": {
-                "surge_m": float(get("mean_surge")[0]),
-                "heave_m": float(get("mean_heave")[0]),
-                "pitch_deg": float(np.rad2deg(get("mean_pitch")[0])),
-                "upwind_fairlead_tension_kN": float(get("upwind_fairlead_tension")[0] / 1e3),
-            },
-            "viscous_iterations": int(get("viscous_iterations")[0]),
-        }
-        time_s = get("time")
-        write_csv(
-            out_dir / f"timeseries_{cid}.csv", {"time_s": time_s, "wave_elevation_m": get("wave_elevation"), **series}
-        )
-        omega = get("omega")
-        raos[cid] = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in ("surge", "heave", "pitch")}
-        plot_psd(
-            out_dir / f"psd_{cid}.png",
-            cid,
-            omega,
-            {"wave": get("wave_psd"), "surge": get("psd_surge"), "heave": get("psd_heave"), "pitch": get("psd_pitch")},
-            {"wave": "m² s/rad", "surge": "m² s/rad", "heave": "m² s/rad", "pitch": "rad² s/rad"},
-        )
-        plot_time_series(
-            out_dir / f"timeseries_{cid}.png",
-            cid,
-            time_s,
-            {
-                "wave [m]": get("wave_elevation"),
-                "surge [m]": series["surge_m"],
-                "heave [m]": series["heave_m"],
-                "pitch [deg]": series["pitch_deg"],
-                "nacelle acc. [m/s²]": series["nacelle_acc_ms2"],
-            },
-        )
-    plot_raos(out_dir / "rao.png", np.asarray(prob.get_val(f"cases.{case_group_name(next(iter(ok)))}.omega")), raos)
+        summary["cases"][cid] = _case_results(prob, cid, case, out_dir)
+        if case.has_waves:
+            get = _getter(prob, cid)
+            omega = get("omega")
+            raos[cid] = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in ("surge", "heave", "pitch")}
+    if raos:
+        plot_raos(out_dir / "rao.png", omega, raos)
     write_json(out_dir / "summary.json", summary)
     return summary
+
+
+def _getter(prob: om.Problem, cid: str) -> Callable[[str], np.ndarray]:
+    base = f"cases.{case_group_name(cid)}."
+    return lambda name: np.asarray(prob.get_val(base + name))
+
+
+def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
+    """Statistics of one case; writes its CSV and plots."""
+    get = _getter(prob, cid)
+    keys = [k for k in _TS if k != "aero_thrust_kN" or case.has_wind]
+    series = {k: get(_TS[k][0]) * _TS[k][1] for k in keys}
+    result = {
+        "description": case.description,
+        "environment": {
+            "hs_m": case.hs_m,
+            "tp_s": case.tp_s,
+            "wind_speed_m_s": case.wind_speed_m_s,
+            "turbulence_intensity": case.turbulence_intensity,
+        },
+        "mean": {k: float(v.mean()) for k, v in series.items()},
+        "std": {k: float(v.std()) for k, v in series.items()},
+        "max": {k: float(v.max()) for k, v in series.items()},
+        "equilibrium": {
+            "surge_m": float(get("mean_surge")[0]),
+            "heave_m": float(get("mean_heave")[0]),
+            "pitch_deg": float(np.rad2deg(get("mean_pitch")[0])),
+            "upwind_fairlead_tension_kN": float(get("upwind_fairlead_tension")[0] / 1e3),
+        },
+        "viscous_iterations": int(get("viscous_iterations")[0]),
+    }
+    if case.has_wind:
+        result["rotor"] = {
+            "thrust_kN": float(get("aero_thrust")[0] / 1e3),
+            "power_MW": float(get("aero_power")[0] / 1e6),
+            "rotor_speed_rpm": float(get("rotor_speed")[0]),
+            "blade_pitch_deg": float(get("blade_pitch")[0]),
+            "dthrust_du_kN_s_per_m": float(get("dthrust_du")[0] / 1e3),
+        }
+    time_s = get("time")
+    write_csv(
+        out_dir / f"timeseries_{cid}.csv", {"time_s": time_s, "wave_elevation_m": get("wave_elevation"), **series}
+    )
+    psds = {d: get(f"psd_{d}") for d in ("surge", "heave", "pitch")}
+    units = {"wave": "m² s/rad", "surge": "m² s/rad", "heave": "m² s/rad", "pitch": "rad² s/rad"}
+    if case.has_waves:
+        psds = {"wave": get("wave_psd"), **psds}
+    plot_psd(out_dir / f"psd_{cid}.png", cid, get("omega"), psds, units)
+    shown = ({"wave [m]": get("wave_elevation")} if case.has_waves else {}) | {_LABELS[k]: v for k, v in series.items()}
+    plot_time_series(out_dir / f"timeseries_{cid}.png", cid, time_s, shown)
+    return result
 
 
 def hydro_report(design_path: str, solver: str | None = None, cache_dir=None) -> dict:

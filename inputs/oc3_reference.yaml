@@ -28,6 +28,8 @@ platform:
 
 turbine:
   hub_height_m: 90.0                 # Table 2
+  rotor_file: nrel5mw_rotor.yaml     # NREL 5 MW blade, polars, schedule limits (CCBlade)
+  aero_table: aero_nrel5mw           # fowt_mdao/data/aero_nrel5mw.npz from `fowt-mdao aero-precompute`
   rna:
     mass_kg: 3.5e5                   # Table 2
     cg_z_m: 90.0                     # taken at hub height (RAFT OC3: xCG_RNA = 0, hHub = 90)
@@ -38,8 +40,12 @@ turbine:
     wall_thickness_m: [0.027, 0.0262, 0.0254, 0.0246, 0.0238, 0.023, 0.0222, 0.0214, 0.0206, 0.0198, 0.019]
     material_density_kg_m3: 8500.0
 
-mooring:                             # Table 1; OC3 headings, so line 2 (and 3) is upwind for +x loads
-  line_headings_deg: [0.0, 120.0, 240.0]
+mooring:                             # Table 1
+  # Anchor headings: line 1 directly upwind (anchor on -x), so the most loaded line lies in the plane
+  # of the 3-DOF motion, as the paper's in-plane upwind-line tension and mooring surrogate assume.
+  # (OC3's own layout, 0/120/240 deg, puts two lines at 60 deg to the wind: 1,189 kN mean upwind
+  # tension in case 3.2 instead of 1,392 kN; the paper's OpenFAST value, Table 17, is 1,660 kN.)
+  line_headings_deg: [180.0, 300.0, 60.0]
   fairlead_radius_m: 5.2
   fairlead_z_m: -70.0
   anchor_radius_m: 845.2

@@ -7,6 +7,7 @@ import zlib
 from pathlib import Path
 
 import numpy as np
+import pytest
 import yaml
 
 from fowt_mdao.cli import main
@@ -15,31 +16,50 @@ ROOT = Path(__file__).resolve().parents[1]
 DESIGN = str(ROOT / "inputs" / "oc3_reference.yaml")
 
 
-def test_run_writes_summary_time_series_and_plots_and_skips_wind(tmp_path, cache_dir, capsys):
+def test_run_writes_summary_time_series_and_plots(tmp_path, cache_dir, capsys):
     cases = {
         "name": "mini",
-        "analysis": {"duration_s": 600.0, "seed": 4},
-        "cases": {"w": {"hs_m": 2.0, "tp_s": 10.0}, "wind": {"wind_speed_m_s": 11.4, "turbulence_intensity": 0.14}},
+        "analysis": {"seed": 4},
+        "cases": {
+            "w": {"hs_m": 2.0, "tp_s": 10.0},
+            "ww": {"hs_m": 1.87, "tp_s": 7.48, "wind_speed_m_s": 11.4, "turbulence_intensity": 0.14},
+        },
     }
     path = tmp_path / "cases.yaml"
     path.write_text(yaml.safe_dump(cases))
     out = tmp_path / "out"
     assert main(["--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--out", str(out)]) == 0
     printed = capsys.readouterr().out
-    assert "case wind: wind is not supported yet" in printed and "[1/1] case w done" in printed
+    assert "[1/2] case w done" in printed and "[2/2] case ww done" in printed
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["model"] == "C1" and list(summary["cases"]) == ["w"] and "wind" in summary["skipped_cases"]
-    stats = summary["cases"]["w"]
+    assert summary["model"] == "C1" and list(summary["cases"]) == ["w", "ww"] and not summary["skipped_cases"]
+    keys = {"surge_m", "heave_m", "pitch_deg", "nacelle_acc_ms2", "fairlead_tension_kN", "tower_base_my_MNm"}
     for block in ("mean", "std", "max"):
-        assert set(stats[block]) == {"surge_m", "heave_m", "pitch_deg", "nacelle_acc_ms2"}
-    assert "fairlead_tension_kN" not in stats["std"]  # not computed yet: omitted, never zero-filled
+        assert set(summary["cases"]["w"][block]) == keys  # no rotor in a wave-only case: no thrust key
+        assert set(summary["cases"]["ww"][block]) == keys | {"aero_thrust_kN"}
     assert set(summary["timing_s"]) == {"total", "design", "per_case"}
-    table = np.genfromtxt(out / "timeseries_w.csv", delimiter=",", names=True)
-    assert table.dtype.names == ("time_s", "wave_elevation_m", "surge_m", "heave_m", "pitch_deg", "nacelle_acc_ms2")
-    assert table.size == 12000
-    assert np.isclose(table["surge_m"].std(), stats["std"]["surge_m"], rtol=1e-4)
-    for png in ("rao.png", "psd_w.png", "timeseries_w.png"):
+    table = np.genfromtxt(out / "timeseries_ww.csv", delimiter=",", names=True)
+    assert table.dtype.names == ("time_s", "wave_elevation_m", *summary["cases"]["ww"]["mean"])
+    assert table.size == 72000
+    assert np.isclose(table["surge_m"].std(), summary["cases"]["ww"]["std"]["surge_m"], rtol=1e-4)
+    for png in ("rao.png", "psd_w.png", "timeseries_w.png", "timeseries_ww.png"):
         assert (out / png).stat().st_size > 10_000
+
+
+@pytest.mark.parametrize(
+    ("case", "analysis", "key", "hint"),
+    [
+        ({"wind_speed_m_s": 30.0, "turbulence_intensity": 0.14}, {}, "cases.x.wind_speed_m_s", "[3, 25]"),
+        ({"wind_speed_m_s": 10.0, "turbulence_intensity": 0.2}, {}, "cases.x.turbulence_intensity", "[0.12, 0.16]"),
+        ({"wind_speed_m_s": 10.0, "turbulence_intensity": 0.14}, {"duration_s": 600.0}, "analysis.duration_s", "3600"),
+    ],
+)
+def test_wind_outside_the_aero_table_is_an_input_error(tmp_path, cache_dir, capsys, case, analysis, key, hint):
+    path = tmp_path / "cases.yaml"
+    path.write_text(yaml.safe_dump({"name": "bad", "analysis": analysis, "cases": {"x": case}}))
+    code = main(["--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--out", str(tmp_path / "o")])
+    err = capsys.readouterr().err
+    assert code == 2 and key in err and hint in err and str(path) in err and "Traceback" not in err
 
 
 def test_hydro_json_contract(tmp_path, cache_dir):
@@ -75,6 +95,7 @@ def test_n2_diagram(tmp_path, cache_dir):
 def test_unstable_design_exits_3_with_a_named_error(tmp_path, cache_dir, capsys):
     data = yaml.safe_load(Path(DESIGN).read_text())
     data["platform"]["cg_z_m"] = -20.0  # ballast raised: total pitch restoring C55 < 0
+    data["turbine"]["rotor_file"] = str(ROOT / "inputs" / "nrel5mw_rotor.yaml")
     path = tmp_path / "unstable.yaml"
     path.write_text(yaml.safe_dump(data))
     cases = tmp_path / "cases.yaml"

@@ -22,11 +22,12 @@ class StaticEquilibrium(om.ExplicitComponent):
         self.add_input("mooring_force_heave", 0.0, units="N", desc="mooring force, heave")
         self.add_input("mooring_moment_pitch", 0.0, units="N*m", desc="mooring moment, pitch")
         self.add_input("aero_force_surge", 0.0, units="N", desc="mean aerodynamic force, surge (rotor thrust)")
+        self.add_input("aero_force_heave", 0.0, units="N", desc="mean aerodynamic force, heave (tilted thrust)")
         self.add_input("aero_moment_pitch", 0.0, units="N*m", desc="mean aerodynamic moment about the origin, pitch")
 
     def setup_partials(self):
         self.declare_partials("residual_surge", ["mooring_force_surge", "aero_force_surge"], val=1.0)
-        self.declare_partials("residual_heave", ["net_buoyancy", "mooring_force_heave"], val=1.0)
+        self.declare_partials("residual_heave", ["net_buoyancy", "mooring_force_heave", "aero_force_heave"], val=1.0)
         self.declare_partials("residual_heave", ["mean_heave", "c33"])
         self.declare_partials("residual_pitch", ["mooring_moment_pitch", "aero_moment_pitch"], val=1.0)
         self.declare_partials("residual_pitch", ["mean_pitch", "c55_total"])
@@ -34,7 +35,10 @@ class StaticEquilibrium(om.ExplicitComponent):
     def compute(self, inputs, outputs):
         outputs["residual_surge"] = inputs["mooring_force_surge"] + inputs["aero_force_surge"]
         outputs["residual_heave"] = (
-            inputs["net_buoyancy"] + inputs["mooring_force_heave"] - inputs["c33"] * inputs["mean_heave"]
+            inputs["net_buoyancy"]
+            + inputs["mooring_force_heave"]
+            + inputs["aero_force_heave"]
+            - inputs["c33"] * inputs["mean_heave"]
         )
         outputs["residual_pitch"] = (
             inputs["mooring_moment_pitch"] + inputs["aero_moment_pitch"] - inputs["c55_total"] * inputs["mean_pitch"]

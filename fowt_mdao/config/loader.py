@@ -9,6 +9,7 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from fowt_mdao.config.errors import InputError
+from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
 
 
@@ -214,6 +215,8 @@ def _check_cases(path: Path, c: CasesFile) -> None:
         if (case.hs_m is None) != (case.tp_s is None):
             key = "tp_s" if case.tp_s is None else "hs_m"
             raise InputError(path, f"cases.{cid}.{key}", None, "hs_m and tp_s must be given together")
+        if case.has_wind and case.turbulence_intensity is None:
+            raise InputError(path, f"cases.{cid}.turbulence_intensity", None, "required with wind_speed_m_s")
         if not case.has_waves and not case.has_wind:
             raise InputError(
                 path,
@@ -242,7 +245,28 @@ def load_design(path: str | Path) -> Design:
     path = Path(path)
     design = _parse(path, Design)
     _check_design(path, design)
-    return design
+    return _resolve_turbine_files(path, design)
+
+
+def _resolve_turbine_files(path: Path, design: Design) -> Design:
+    """Make rotor_file and aero_table absolute (relative to the design file / the shipped data)."""
+    t = design.turbine
+    rotor = (path.parent / t.rotor_file).resolve()
+    if not rotor.is_file():
+        raise InputError(path, "turbine.rotor_file", t.rotor_file, f"file not found ({rotor})")
+    if t.aero_table.endswith(".npz"):
+        table = (path.parent / t.aero_table).resolve()
+    else:
+        table = Path(__file__).resolve().parents[1] / "data" / f"{t.aero_table}.npz"
+    if not table.is_file():
+        raise InputError(
+            path,
+            "turbine.aero_table",
+            t.aero_table,
+            f"no aero table at {table}; run `fowt-mdao aero-precompute` or give a .npz path",
+        )
+    update = {"rotor_file": str(rotor), "aero_table": str(table)}
+    return design.model_copy(update={"turbine": t.model_copy(update=update)})
 
 
 def load_cases(path: str | Path) -> CasesFile:
@@ -251,3 +275,38 @@ def load_cases(path: str | Path) -> CasesFile:
     cases = _parse(path, CasesFile)
     _check_cases(path, cases)
     return cases
+
+
+def _check_rotor(path: Path, r: Rotor) -> None:
+    geo = np.array(r.blade.stations_r_chord_twist)
+    _increasing(path, "blade.stations_r_chord_twist", list(geo[:, 0]))
+    if not (r.hub_radius_m < geo[0, 0] and geo[-1, 0] < r.tip_radius_m):
+        raise InputError(
+            path,
+            "blade.stations_r_chord_twist",
+            list(geo[[0, -1], 0]),
+            f"stations must lie between hub_radius_m ({r.hub_radius_m}) and tip_radius_m ({r.tip_radius_m})",
+        )
+    for k, (_, name) in enumerate(r.blade.airfoil_zones):
+        if name not in r.airfoils:
+            raise InputError(
+                path, f"blade.airfoil_zones[{k}]", name, f"unknown airfoil; defined: {', '.join(r.airfoils)}"
+            )
+    c = r.control
+    if not c.cut_in_m_s < c.rated_m_s < c.cut_out_m_s:
+        raise InputError(path, "control.rated_m_s", c.rated_m_s, "must lie between cut_in_m_s and cut_out_m_s")
+    if c.min_rotor_speed_rpm >= c.max_rotor_speed_rpm:
+        raise InputError(
+            path, "control.min_rotor_speed_rpm", c.min_rotor_speed_rpm, "must be below max_rotor_speed_rpm"
+        )
+    ops = r.operating_points
+    if not len(ops.wind_speed_m_s) == len(ops.pitch_deg) == len(ops.rotor_speed_rpm):
+        raise InputError(path, "operating_points", len(ops.pitch_deg), "the three lists need equal lengths")
+
+
+def load_rotor(path: str | Path) -> Rotor:
+    """Read and validate a rotor file (see :func:`load_design` for errors)."""
+    path = Path(path)
+    rotor = _parse(path, Rotor)
+    _check_rotor(path, rotor)
+    return rotor

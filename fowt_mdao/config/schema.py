@@ -70,6 +70,8 @@ class Turbine(_Model):
     hub_height_m: float = Field(gt=0)
     rna: Rna
     tower: Tower
+    rotor_file: str = Field(description="rotor file, relative to the design file")
+    aero_table: str = Field("aero_nrel5mw", description="shipped table name (fowt_mdao/data) or a .npz path")
 
 
 class Chain(_Model):

@@ -1,15 +1,14 @@
-"""C1Group: design-level hydrostatics and BEM, then one subgroup per load case."""
+"""C1Group: design-level hydrostatics and BEM, then one CaseGroup per load case."""
 
 import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.bem import bem_variables
-from fowt_mdao.components.dynamics import FrequencyDomainDynamics
-from fowt_mdao.components.equilibrium import StaticEquilibrium
 from fowt_mdao.components.hydrostatics import SparHydrostatics
-from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY, MooringStatics
+from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.natural_frequencies import NaturalFrequencies
-from fowt_mdao.components.time_series import TimeSeries
+from fowt_mdao.groups.case import CaseGroup
+from fowt_mdao.groups.statics import StaticsGroup
 from fowt_mdao.physics.mooring import ChainProperties
 from fowt_mdao.physics.time_series import fft_grid
 from fowt_mdao.registry import hydro_component
@@ -27,54 +26,15 @@ DYNAMICS_DESIGN_INPUTS = [
     "additional_damping_heave",
     "additional_damping_pitch",
 ]
-
-
-class StaticsGroup(om.Group):
-    """Eq. (2): MooringStatics and StaticEquilibrium residuals balanced by mean offsets (Broyden)."""
-
-    def initialize(self):
-        self.options.declare("mooring", types=dict, desc="MooringStatics options")
-
-    def setup(self):
-        balance = om.BalanceComp()
-        for dof, units, force in (("surge", "m", "N"), ("heave", "m", "N"), ("pitch", "rad", "N*m")):
-            balance.add_balance(
-                f"mean_{dof}",
-                val=0.0,
-                units=units,
-                lhs_name=f"residual_{dof}",
-                rhs_val=0.0,
-                res_ref=1e5,
-                eq_units=force,
-                desc=f"mean {dof} at static equilibrium",
-            )
-        self.add_subsystem("balance", balance, promotes=["*"])
-        self.add_subsystem("mooring", MooringStatics(**self.options["mooring"]), promotes=["*"])
-        self.add_subsystem("equilibrium", StaticEquilibrium(), promotes=["*"])
-        self.nonlinear_solver = om.BroydenSolver(
-            state_vars=["mean_surge", "mean_heave", "mean_pitch"],
-            compute_jacobian=True,
-            maxiter=30,
-            atol=1e-4,
-            rtol=1e-12,
-            iprint=-1,
-            err_on_non_converge=True,
-        )
-        self.linear_solver = om.DirectSolver()
-
-
-class WaveCaseGroup(om.Group):
-    """One wave case: statics cycle, frequency-domain dynamics, time series."""
-
-    def initialize(self):
-        self.options.declare("mooring", types=dict, desc="MooringStatics options")
-        self.options.declare("dynamics", types=dict, desc="FrequencyDomainDynamics options")
-        self.options.declare("time_series", types=dict, desc="TimeSeries options")
-
-    def setup(self):
-        self.add_subsystem("statics", StaticsGroup(mooring=self.options["mooring"]), promotes=["*"])
-        self.add_subsystem("dynamics", FrequencyDomainDynamics(**self.options["dynamics"]), promotes=["*"])
-        self.add_subsystem("time_series", TimeSeries(**self.options["time_series"]), promotes=["*"])
+TOWER_DESIGN_INPUTS = [
+    "tower_stations_z",
+    "tower_outer_diameter",
+    "tower_wall_thickness",
+    "tower_density",
+    "rna_mass",
+    "rna_cg_z",
+    "rna_pitch_inertia",
+]
 
 
 class DesignGroup(om.Group):
@@ -140,7 +100,7 @@ def mooring_options(d) -> dict:
 
 
 class C1Group(om.Group):
-    """The physics-based model C1 for one design and a set of wave cases.
+    """The physics-based model C1 for one design and a set of cases (waves, wind or both).
 
     Options hold validated config objects; inputs are promoted with design-level names
     (hull_radii, platform_mass, chain_diameter, ...) so optimisers can drive them.
@@ -150,33 +110,47 @@ class C1Group(om.Group):
         self.options.declare("design", desc="validated Design (fowt_mdao.config.schema.Design)")
         self.options.declare("cases", types=dict, desc="case id -> validated Case")
         self.options.declare("analysis", desc="validated Analysis settings")
+        self.options.declare("rotor", default=None, allow_none=True, desc="validated Rotor (wind cases)")
+        self.options.declare("aero_table", default=None, allow_none=True, desc="AeroTable (wind cases)")
         self.options.declare("cache_dir", default=None, allow_none=True, desc="BEM cache folder")
         self.options.declare("progress", default=None, allow_none=True, desc="callback(label) per finished step")
 
     def setup(self):
-        d, a = self.options["design"], self.options["analysis"]
-        rho = d.environment.rho_water_kg_m3
-        n_hull = len(d.platform.hull.radii_m)
-        omega_bem = np.asarray(d.hydro.omega_rad_s, float)
-
+        d, a, rotor = self.options["design"], self.options["analysis"], self.options["rotor"]
         progress = self.options["progress"]
         self.add_subsystem(
             "design", DesignGroup(design=d, cache_dir=self.options["cache_dir"], progress=progress), promotes=["*"]
         )
-        mooring = mooring_options(d)
         grid = fft_grid(a.duration_s, a.time_step_s, a.omega_min_rad_s, a.omega_max_rad_s)
-        bem_names = [name for name, *_ in bem_variables(omega_bem.size)]
+        n_bem = len(d.hydro.omega_rad_s)
+        rotor_geo = dict(
+            hub_height=d.turbine.hub_height_m,
+            overhang=rotor.overhang_m if rotor else 0.0,
+            shaft_tilt_deg=rotor.shaft_tilt_deg if rotor else 0.0,
+        )
+        tower = dict(
+            n_tower=len(d.turbine.tower.stations_z_m),
+            rho_air=rotor.air_density_kg_m3 if rotor else 1.225,
+            shear_exponent=rotor.shear_exponent if rotor else 0.2,
+            g=d.environment.gravity_m_s2,
+            **rotor_geo,
+        )
+        shared = MOORING_GEOMETRY + DYNAMICS_DESIGN_INPUTS + TOWER_DESIGN_INPUTS + ["net_buoyancy"]
+        shared += [name for name, *_ in bem_variables(n_bem)]
         cases = self.add_subsystem("cases", om.ParallelGroup())
         for cid, case in self.options["cases"].items():
+            flags = dict(waves=case.has_waves, wind=case.has_wind)
+            aero = dict(table=self.options["aero_table"], grid=grid, **rotor_geo) if case.has_wind else None
             dyn = dict(
                 grid=grid,
-                n_bem=omega_bem.size,
-                n_hull=n_hull,
-                rho=rho,
+                n_bem=n_bem,
+                n_hull=len(d.platform.hull.radii_m),
+                rho=d.environment.rho_water_kg_m3,
                 drag_coefficient=d.platform.drag_coefficient,
-                hub_height=d.turbine.hub_height_m,
                 gamma=case.gamma,
                 viscous_rtol=a.viscous_rtol,
+                **rotor_geo,
+                **flags,
             )
             ts = dict(
                 grid=grid,
@@ -184,10 +158,13 @@ class C1Group(om.Group):
                 hub_height=d.turbine.hub_height_m,
                 label=cid,
                 on_done=progress,
+                **flags,
             )
-            cases.add_subsystem(case_group_name(cid), WaveCaseGroup(mooring=mooring, dynamics=dyn, time_series=ts))
-            for name in MOORING_GEOMETRY + DYNAMICS_DESIGN_INPUTS + bem_names + ["net_buoyancy"]:
-                self.promotes("cases", inputs=[(f"{case_group_name(cid)}.{name}", name)])
+            name = case_group_name(cid)
+            cases.add_subsystem(
+                name, CaseGroup(mooring=mooring_options(d), aero=aero, dynamics=dyn, time_series=ts, tower=tower)
+            )
+            self.promotes("cases", inputs=[(f"{name}.{v}", v) for v in shared])
 
 
 def case_group_name(case_id: str) -> str:

@@ -46,17 +46,24 @@ def plot_psd(path: Path, case_id: str, omega: np.ndarray, psds: dict[str, np.nda
     return _save(fig, path)
 
 
-def plot_time_series(
-    path: Path, case_id: str, time: np.ndarray, series: dict[str, np.ndarray], window_s: float = 600.0
-) -> Path:
-    """The first ``window_s`` seconds of each record."""
-    keep = time <= window_s
-    fig, axes = plt.subplots(len(series), 1, figsize=(8, 1.8 * len(series)), sharex=True)
-    for ax, (name, values) in zip(axes, series.items()):
-        ax.plot(time[keep], values[keep], lw=0.7)
-        ax.set_ylabel(name)
-        ax.grid(alpha=0.3)
-    axes[-1].set_xlabel("time [s]")
-    fig.suptitle(f"Case {case_id}: first {window_s:.0f} s of the 1 h record")
+def plot_time_series(path: Path, case_id: str, time: np.ndarray, series: dict[str, np.ndarray]) -> Path:
+    """Time series (left) and one-sided Fourier amplitudes (right) of each record, like the paper's Fig. 12."""
+    fig, axes = plt.subplots(
+        len(series), 2, figsize=(11, 1.9 * len(series)), sharex="col", gridspec_kw={"width_ratios": [1.6, 1.0]}
+    )
+    dt = time[1] - time[0]
+    freq = np.fft.rfftfreq(time.size, dt)
+    for (ax_t, ax_f), (name, values) in zip(axes, series.items()):
+        ax_t.plot(time, values, lw=0.4)
+        ax_t.set_ylabel(name)
+        amp = np.abs(np.fft.rfft(values - values.mean())) * 2.0 / values.size
+        ax_f.loglog(freq[1:], amp[1:], lw=0.5)
+        ax_f.set_xlim(1e-3, 0.5)
+        for ax in (ax_t, ax_f):
+            ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("time [s]")
+    axes[-1, 1].set_xlabel("frequency [Hz]")
+    axes[0, 1].set_title("Fourier amplitude")
+    fig.suptitle(f"Case {case_id}: 1 h records")
     fig.tight_layout()
     return _save(fig, path)

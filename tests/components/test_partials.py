@@ -47,4 +47,5 @@ def test_mooring_statics_force_partials_are_minus_stiffness(design):
     # Only the force-vs-offset partials are declared (tensions and K have none: FD totals are used).
     declared = {k: v for k, v in data["m"].items() if k[0].startswith("mooring_") and k[1].startswith("mean_")}
     assert len(declared) == 9
-    assert_check_partials({"m": declared}, atol=50.0, rtol=2e-3)
+    # abs: N per m or N m per rad against entries of 1e4-3e8; MoorPy's FD noise is ~300 N m/m on K53
+    assert_check_partials({"m": declared}, atol=500.0, rtol=5e-3)

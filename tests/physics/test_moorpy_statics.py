@@ -38,7 +38,7 @@ def test_surge_offset_is_restored_and_loads_the_upwind_line(mooring, design):
     state = mooring.state(np.array([10.0, 0.0, 0.0]))
     assert state.force[0] < 0
     up = layout(design).upwind_line
-    assert up == 1 and state.fairlead_tension[up] == state.fairlead_tension.max()
+    assert up == 0 and state.fairlead_tension[up] == state.fairlead_tension.max()  # line 1 anchors on -x
 
 
 def test_stiffness_matches_central_differences(mooring):

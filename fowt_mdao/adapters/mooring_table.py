@@ -1,0 +1,260 @@
+"""Tabulated MoorPy fairlead loads of one mooring line for long platform-motion records (Sec. 3.3).
+
+A quasi-static catenary on a flat seabed without current depends on the platform motion only
+through the position of its fairlead relative to its anchor: the horizontal span (fairlead to
+anchor) and the fairlead height. The 3-DOF motion (surge, heave, pitch) is therefore mapped
+exactly, by rigid-body kinematics, onto these two line coordinates, and MoorPy is tabulated on a
+2-D grid in them and interpolated with bicubic splines. This is MoorPy's own model, not a fit: on
+the OC3 reference design the table agrees with direct per-step MoorPy solves within 1.1e-6 of
+the tension (the catenary solver's tolerance) for wave-case records (6 x 6 or 7 x 6 nodes, about
+0.03 s to build, 0.06 s to evaluate 72,000 steps) and within 6e-5 over a surge -10..35 m, heave
++-2 m, pitch -2..10 deg envelope (32 x 15 nodes, 0.25 s).
+
+Sign conventions of :class:`FairleadLoads` (force of the line on the platform at the fairlead):
+``fx`` is the horizontal component along the horizontal direction from the fairlead to the
+anchor (positive: the line pulls the fairlead towards its anchor), ``fz`` the vertical component
+positive downward (a hanging catenary pulls the fairlead down), and ``tension`` = hypot(fx, fz).
+"""
+
+import dataclasses
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.interpolate import RectBivariateSpline
+
+from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
+from fowt_mdao.physics.errors import MooringError
+from fowt_mdao.physics.mooring import MooringLayout
+
+_MIN_POINTS = 5  # per axis; a bicubic spline needs 4, one more keeps the end intervals honest
+
+
+class OutsideTableError(ValueError):
+    """Motions outside the span/height box a :class:`MooringTable` was built for (no extrapolation)."""
+
+
+@dataclass(frozen=True)
+class FairleadLoads:
+    """Loads of one line on the platform at its fairlead, per time step [N] (module docstring: signs)."""
+
+    tension: np.ndarray
+    fx: np.ndarray  # horizontal, positive from the fairlead towards the anchor
+    fz: np.ndarray  # vertical, positive downward
+
+
+def fairlead_coordinates(
+    layout: MooringLayout, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray, line: int | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Horizontal fairlead-anchor span and fairlead height [m] of a line for platform motions.
+
+    Parameters
+    ----------
+    layout : MooringLayout
+        Mooring geometry (the fairleads move rigidly with the platform).
+    surge, heave : np.ndarray
+        Platform translations at the origin [m].
+    pitch : np.ndarray
+        Platform pitch [rad], positive moving points above the origin towards +x (MoorPy's rotation).
+    line : int, optional
+        Zero-based line index; the layout's upwind line by default.
+
+    Returns
+    -------
+    span, z : np.ndarray
+        Horizontal distance from the fairlead to the anchor and fairlead z (up) [m].
+
+    """
+    psi = layout.headings[layout.upwind_line if line is None else line]
+    c, s = math.cos(psi), math.sin(psi)
+    x0, y0, z0 = layout.fairlead_radius * c, layout.fairlead_radius * s, layout.fairlead_z
+    pitch = np.asarray(pitch, float)
+    cp, sp = np.cos(pitch), np.sin(pitch)
+    x = np.asarray(surge, float) + x0 * cp + z0 * sp
+    z = np.asarray(heave, float) - x0 * sp + z0 * cp
+    return np.hypot(layout.anchor_radius * c - x, layout.anchor_radius * s - y0), z
+
+
+@dataclass(frozen=True)
+class LineBox:
+    """Rectangle in (horizontal span, fairlead z) [m] covered by a table, bounds on a lattice."""
+
+    span: tuple[float, float]
+    z: tuple[float, float]
+
+    @classmethod
+    def around(cls, span: np.ndarray, z: np.ndarray, margin: float, spacing: tuple[float, float]) -> "LineBox":
+        """Smallest lattice-aligned box holding ``span``/``z`` widened by ``margin`` [m] on each side.
+
+        Bounds snap outwards to multiples of ``spacing``, so nearby records give the same box and
+        the same grid nodes (results depend on the current record only, not on earlier ones).
+        """
+        span, z = np.asarray(span, float), np.asarray(z, float)
+        if span.size == 0 or not (np.all(np.isfinite(span)) and np.all(np.isfinite(z))):
+            raise ValueError("mooring table: motions must be a non-empty, finite record")
+
+        def snap(values: np.ndarray, h: float) -> tuple[float, float]:
+            lo = math.floor((values.min() - margin) / h)
+            hi = math.ceil((values.max() + margin) / h)
+            missing = _MIN_POINTS - 1 - (hi - lo)
+            if missing > 0:
+                lo, hi = lo - missing // 2, hi + missing - missing // 2
+            return lo * h, hi * h
+
+        return cls(span=snap(span, spacing[0]), z=snap(z, spacing[1]))
+
+    def contains(self, span: np.ndarray, z: np.ndarray) -> bool:
+        """Whether every (span, z) lies inside the box (1 um tolerance)."""
+        tol = 1e-6
+        return bool(
+            np.all(span >= self.span[0] - tol)
+            and np.all(span <= self.span[1] + tol)
+            and np.all(z >= self.z[0] - tol)
+            and np.all(z <= self.z[1] + tol)
+        )
+
+
+class MooringTable:
+    """Fairlead tension and force components of one line, tabulated from MoorPy over a :class:`LineBox`.
+
+    Parameters
+    ----------
+    layout : MooringLayout
+        Mooring geometry; the table describes line ``line`` (the upwind line by default).
+    water_depth, rho, g : float
+        Environment as for :class:`MoorPyMooring` [m, kg/m^3, m/s^2].
+    box : LineBox
+        Region of (horizontal span, fairlead z) to tabulate; queries outside it raise.
+    spacing : tuple of float
+        Grid spacing in span and z [m]; with the defaults (1 m, 0.5 m) the bicubic error stays
+        below 1e-4 of the tension up to 1.5 MN on OC3 (1.7 times its pretension).
+    line : int, optional
+        Zero-based line index.
+
+    Raises
+    ------
+    MooringError
+        If MoorPy fails or the line is over-strained or slack at a grid node.
+
+    """
+
+    def __init__(
+        self,
+        layout: MooringLayout,
+        water_depth: float,
+        rho: float,
+        g: float,
+        box: LineBox,
+        spacing: tuple[float, float] = (1.0, 0.5),
+        line: int | None = None,
+    ):
+        start = time.perf_counter()
+        self.layout, self.box, self.line = layout, box, layout.upwind_line if line is None else line
+        n_span = max(_MIN_POINTS, round((box.span[1] - box.span[0]) / spacing[0]) + 1)
+        n_z = max(_MIN_POINTS, round((box.z[1] - box.z[0]) / spacing[1]) + 1)
+        self.span_grid = np.linspace(*box.span, n_span)
+        self.z_grid = np.linspace(*box.z, n_z)
+        values = _tabulate(layout, water_depth, rho, g, self.span_grid, self.z_grid)
+        self._splines = [RectBivariateSpline(self.span_grid, self.z_grid, v, kx=3, ky=3) for v in values]
+        self.build_time_s = time.perf_counter() - start
+
+    @classmethod
+    def for_motions(
+        cls,
+        layout: MooringLayout,
+        water_depth: float,
+        rho: float,
+        g: float,
+        surge: np.ndarray,
+        heave: np.ndarray,
+        pitch: np.ndarray,
+        margin: float = 0.5,
+        spacing: tuple[float, float] = (1.0, 0.5),
+        line: int | None = None,
+    ) -> "MooringTable":
+        """A table covering the given motions (a record, or samples of an envelope) plus ``margin`` [m].
+
+        The margin applies in span and fairlead height, after the exact kinematic mapping.
+        """
+        box = cls.box_for_motions(layout, surge, heave, pitch, margin, spacing, line)
+        return cls(layout, water_depth, rho, g, box, spacing, line)
+
+    @staticmethod
+    def box_for_motions(
+        layout: MooringLayout,
+        surge: np.ndarray,
+        heave: np.ndarray,
+        pitch: np.ndarray,
+        margin: float = 0.5,
+        spacing: tuple[float, float] = (1.0, 0.5),
+        line: int | None = None,
+    ) -> LineBox:
+        """The lattice-aligned :class:`LineBox` that :meth:`for_motions` would tabulate."""
+        span, z = fairlead_coordinates(layout, surge, heave, pitch, line)
+        return LineBox.around(span, z, margin, spacing)
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        """Grid size (span points, z points); each node is one MoorPy solve."""
+        return self.span_grid.size, self.z_grid.size
+
+    def covers(self, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray) -> bool:
+        """Whether every motion maps inside the tabulated box."""
+        return self.box.contains(*fairlead_coordinates(self.layout, surge, heave, pitch, self.line))
+
+    def at_coordinates(self, span: np.ndarray, z: np.ndarray) -> FairleadLoads:
+        """Loads at horizontal spans and fairlead heights [m].
+
+        Raises
+        ------
+        OutsideTableError
+            If any point lies outside the table's box.
+
+        """
+        span, z = np.asarray(span, float), np.asarray(z, float)
+        if not self.box.contains(span, z):
+            raise OutsideTableError(
+                f"mooring table covers span {self.box.span[0]:.2f}..{self.box.span[1]:.2f} m and fairlead z "
+                f"{self.box.z[0]:.2f}..{self.box.z[1]:.2f} m; the motions reach span "
+                f"{np.nanmin(span):.2f}..{np.nanmax(span):.2f} m, z {np.nanmin(z):.2f}..{np.nanmax(z):.2f} m "
+                "(build a table for these motions, e.g. MooringTable.for_motions)"
+            )
+        tension, fx, fz = (s.ev(span, z) for s in self._splines)
+        return FairleadLoads(tension=tension, fx=fx, fz=fz)
+
+    def __call__(self, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray) -> FairleadLoads:
+        """Loads for platform motions: surge, heave [m], pitch [rad] (same shapes).
+
+        Raises
+        ------
+        OutsideTableError
+            If any motion maps outside the table's box.
+
+        """
+        return self.at_coordinates(*fairlead_coordinates(self.layout, surge, heave, pitch, self.line))
+
+
+def _tabulate(
+    layout: MooringLayout, water_depth: float, rho: float, g: float, span_grid: np.ndarray, z_grid: np.ndarray
+) -> np.ndarray:
+    """MoorPy (tension, fx, fz) on the grid, shape (3, n_span, n_z).
+
+    One line with its anchor on -x is solved for every node: surge sets the span exactly
+    (span = anchor radius - fairlead radius + surge) and heave the fairlead height. A fresh
+    MoorPy system per table makes the values independent of earlier solves (warm starts).
+    """
+    single = MoorPyMooring(dataclasses.replace(layout, headings_deg=(180.0,)), water_depth, rho, g)
+    out = np.empty((3, span_grid.size, z_grid.size))
+    for i, span in enumerate(span_grid):
+        for j, z in enumerate(z_grid):
+            eta = np.array([span - (layout.anchor_radius - layout.fairlead_radius), z - layout.fairlead_z, 0.0])
+            try:
+                state = single.state(eta)
+            except MooringError as exc:
+                raise MooringError(
+                    f"mooring table node at horizontal span {span:.2f} m, fairlead z {z:.2f} m: {exc}"
+                ) from exc
+            f = state.fairlead_force[0]  # on the platform; the anchor lies towards -x
+            out[:, i, j] = state.fairlead_tension[0], -f[0], -f[2]
+    return out

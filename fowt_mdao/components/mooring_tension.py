@@ -1,0 +1,87 @@
+"""MooringTensionQuasiStatic: upwind-line fairlead tension and force time series from tabulated MoorPy."""
+
+import numpy as np
+import openmdao.api as om
+
+from fowt_mdao.adapters.mooring_table import MooringTable
+from fowt_mdao.physics.errors import MooringError
+from fowt_mdao.physics.mooring import ChainProperties, MooringLayout
+
+_MOTIONS = {"surge_ts": "m", "heave_ts": "m", "pitch_ts": "rad"}
+
+
+class MooringTensionQuasiStatic(om.ExplicitComponent):
+    """Quasi-static fairlead loads of the upwind line at every time step of a motion record (Sec. 3.3).
+
+    MoorPy is tabulated over the record's range of fairlead span and height and interpolated
+    (:class:`~fowt_mdao.adapters.mooring_table.MooringTable`, error ~1e-6 of the tension). The table
+    is rebuilt when the geometry changes or the record leaves it; its box depends only on the
+    current record, so results do not depend on the order of evaluations. No partials are declared
+    (optimisation uses finite-difference totals, as for :class:`MooringStatics`).
+    """
+
+    def initialize(self):
+        self.options.declare("n_time", types=int, desc="number of time steps of the motion records")
+        self.options.declare("headings_deg", types=tuple, desc="anchor headings [deg]")
+        self.options.declare("chain", types=ChainProperties, desc="chain coefficients (Table 11)")
+        self.options.declare("water_depth", types=float, desc="water depth = -anchor z [m]")
+        self.options.declare("rho", types=float, desc="water density [kg/m^3]")
+        self.options.declare("g", types=float, desc="gravity [m/s^2]")
+        self.options.declare("margin", types=float, default=0.5, desc="table margin beyond the record [m]")
+        self.options.declare(
+            "spacing", types=tuple, default=(1.0, 0.5), desc="table spacing in fairlead span and height [m]"
+        )
+
+    def setup(self):
+        nt = self.options["n_time"]
+        self.add_input("chain_diameter", 0.07, units="m", desc="nominal chain diameter")
+        self.add_input("fairlead_radius", 5.0, units="m", desc="fairlead radius from the spar axis")
+        self.add_input("fairlead_z", -70.0, units="m", desc="fairlead height (negative below the waterline)")
+        self.add_input("anchor_radius", 800.0, units="m", desc="anchor radius from the spar axis")
+        self.add_input("line_length", 900.0, units="m", desc="unstretched line length")
+        for name, units in _MOTIONS.items():
+            self.add_input(name, np.zeros(nt), units=units, desc=f"platform {name[:-3]} time series")
+        self.add_output("fairlead_tension_ts", np.zeros(nt), units="N", desc="upwind-line fairlead tension")
+        self.add_output(
+            "fairlead_fx_ts",
+            np.zeros(nt),
+            units="N",
+            desc="upwind-line force on the fairlead, horizontal, positive towards its anchor",
+        )
+        self.add_output(
+            "fairlead_fz_ts", np.zeros(nt), units="N", desc="upwind-line force on the fairlead, vertical, positive down"
+        )
+        self._table: MooringTable | None = None
+
+    def layout(self, inputs) -> MooringLayout:
+        """The mooring layout for the current geometry inputs."""
+        o = self.options
+        return MooringLayout(
+            headings_deg=o["headings_deg"],
+            fairlead_radius=inputs["fairlead_radius"].item(),
+            fairlead_z=inputs["fairlead_z"].item(),
+            anchor_radius=inputs["anchor_radius"].item(),
+            anchor_z=-o["water_depth"],
+            unstretched_length=inputs["line_length"].item(),
+            nominal_diameter=inputs["chain_diameter"].item(),
+            chain=o["chain"],
+        )
+
+    def compute(self, inputs, outputs):
+        o = self.options
+        layout = self.layout(inputs)
+        motions = [inputs[name] for name in _MOTIONS]
+        if not all(np.all(np.isfinite(m)) for m in motions):
+            raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
+        try:
+            candidate = MooringTable.box_for_motions(layout, *motions, margin=o["margin"], spacing=o["spacing"])
+            table = self._table
+            if table is None or table.layout != layout or table.box != candidate:
+                table = MooringTable(layout, o["water_depth"], o["rho"], o["g"], candidate, o["spacing"])
+                self._table = table
+            loads = table(*motions)
+        except MooringError as exc:
+            raise om.AnalysisError(str(exc)) from exc
+        outputs["fairlead_tension_ts"] = loads.tension
+        outputs["fairlead_fx_ts"] = loads.fx
+        outputs["fairlead_fz_ts"] = loads.fz

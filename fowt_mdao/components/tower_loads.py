@@ -1,0 +1,69 @@
+"""TowerBaseLoads: tower-base fore-aft bending moment time series (Eqs 13-15)."""
+
+import numpy as np
+import openmdao.api as om
+
+from fowt_mdao.physics.tower_loads import tower_base_moment, tower_drag_moment, tower_strips
+
+
+class TowerBaseLoads(om.ExplicitComponent):
+    """My(t) from rotor thrust, mean tower drag, inertia of tower and RNA and inclined weight."""
+
+    def initialize(self):
+        self.options.declare("n_time", types=int, desc="samples per record")
+        self.options.declare("n_tower", types=int, desc="number of tower stations")
+        self.options.declare("hub_height", types=float, desc="hub height [m]")
+        self.options.declare("overhang", types=float, desc="hub upwind of the tower axis [m]")
+        self.options.declare("shaft_tilt_deg", types=float, desc="shaft tilt [deg]")
+        self.options.declare("rho_air", types=float, desc="air density [kg/m^3]")
+        self.options.declare("shear_exponent", types=float, default=0.2, desc="tower drag wind shear exponent")
+        self.options.declare("g", types=float, desc="gravity [m/s^2]")
+
+    def setup(self):
+        nt, ntw = self.options["n_time"], self.options["n_tower"]
+        for name, units, desc in (
+            ("pitch_ts", "rad", "platform pitch"),
+            ("surge_acc_ts", "m/s**2", "surge acceleration"),
+            ("pitch_acc_ts", "rad/s**2", "pitch acceleration"),
+            ("thrust_ts", "N", "rotor thrust"),
+        ):
+            self.add_input(name, np.zeros(nt), units=units, desc=desc + " time series")
+        self.add_input("aero_hub_moment", 0.0, units="N*m", desc="mean rotor pitching moment about the hub")
+        self.add_input("wind_speed", 0.0, units="m/s", desc="mean hub-height wind speed (tower drag)")
+        self.add_input("tower_stations_z", np.linspace(0, 1, ntw), units="m", desc="tower station heights")
+        self.add_input("tower_outer_diameter", np.ones(ntw), units="m", desc="tower outer diameter")
+        self.add_input("tower_wall_thickness", np.full(ntw, 0.01), units="m", desc="tower wall thickness")
+        self.add_input("tower_density", 7850.0, units="kg/m**3", desc="tower material density")
+        self.add_input("rna_mass", 0.0, units="kg", desc="RNA mass")
+        self.add_input("rna_cg_z", 0.0, units="m", desc="RNA CG height")
+        self.add_input("rna_pitch_inertia", 0.0, units="kg*m**2", desc="RNA pitch inertia about its CG")
+        self.add_output("tower_base_my_ts", np.zeros(nt), units="N*m", desc="tower-base fore-aft bending moment")
+        self.add_output("tower_drag_moment", 0.0, units="N*m", desc="mean tower-base moment of the tower drag")
+
+    def compute(self, inputs, outputs):
+        o = self.options
+        z = inputs["tower_stations_z"]
+        strips = tower_strips(
+            z, inputs["tower_outer_diameter"], inputs["tower_wall_thickness"], inputs["tower_density"].item()
+        )
+        drag = tower_drag_moment(
+            strips, z[0], inputs["wind_speed"].item(), o["hub_height"], o["shear_exponent"], o["rho_air"]
+        )
+        outputs["tower_drag_moment"] = drag
+        outputs["tower_base_my_ts"] = tower_base_moment(
+            inputs["pitch_ts"],
+            inputs["surge_acc_ts"],
+            inputs["pitch_acc_ts"],
+            inputs["thrust_ts"],
+            inputs["aero_hub_moment"].item(),
+            strips,
+            inputs["rna_mass"].item(),
+            inputs["rna_cg_z"].item(),
+            inputs["rna_pitch_inertia"].item(),
+            z[0],
+            o["hub_height"],
+            o["overhang"],
+            np.deg2rad(o["shaft_tilt_deg"]),
+            drag,
+            o["g"],
+        )

@@ -1,0 +1,29 @@
+"""CaseGroup: one environmental condition from statics to time-domain loads."""
+
+import openmdao.api as om
+
+from fowt_mdao.components.dynamics import FrequencyDomainDynamics
+from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
+from fowt_mdao.components.time_series import TimeSeries
+from fowt_mdao.components.tower_loads import TowerBaseLoads
+from fowt_mdao.groups.statics import StaticsGroup
+
+
+class CaseGroup(om.Group):
+    """Statics cycle, frequency-domain dynamics, time series, fairlead tension and tower-base moment."""
+
+    def initialize(self):
+        self.options.declare("mooring", types=dict, desc="MooringStatics options")
+        self.options.declare("aero", default=None, allow_none=True, desc="AeroLookup options (wind cases)")
+        self.options.declare("dynamics", types=dict, desc="FrequencyDomainDynamics options")
+        self.options.declare("time_series", types=dict, desc="TimeSeries options")
+        self.options.declare("tower", types=dict, desc="TowerBaseLoads options")
+
+    def setup(self):
+        o = self.options
+        self.add_subsystem("statics", StaticsGroup(mooring=o["mooring"], aero=o["aero"]), promotes=["*"])
+        self.add_subsystem("dynamics", FrequencyDomainDynamics(**o["dynamics"]), promotes=["*"])
+        self.add_subsystem("time_series", TimeSeries(**o["time_series"]), promotes=["*"])
+        n_time = o["time_series"]["grid"].n_time
+        self.add_subsystem("mooring_tension", MooringTensionQuasiStatic(n_time=n_time, **o["mooring"]), promotes=["*"])
+        self.add_subsystem("tower_loads", TowerBaseLoads(n_time=n_time, **o["tower"]), promotes=["*"])

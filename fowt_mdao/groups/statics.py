@@ -1,0 +1,44 @@
+"""StaticsGroup: Eq. (2) as a cycle of mooring (and rotor) loads with the mean offsets, Broyden-solved."""
+
+import openmdao.api as om
+
+from fowt_mdao.components.aero_lookup import AeroLookup
+from fowt_mdao.components.equilibrium import StaticEquilibrium
+from fowt_mdao.components.mooring_statics import MooringStatics
+
+
+class StaticsGroup(om.Group):
+    """MooringStatics (+ AeroLookup for wind cases) and the force balance, states = mean offsets."""
+
+    def initialize(self):
+        self.options.declare("mooring", types=dict, desc="MooringStatics options")
+        self.options.declare("aero", default=None, allow_none=True, desc="AeroLookup options (wind cases)")
+
+    def setup(self):
+        balance = om.BalanceComp()
+        for dof, units, force in (("surge", "m", "N"), ("heave", "m", "N"), ("pitch", "rad", "N*m")):
+            balance.add_balance(
+                f"mean_{dof}",
+                val=0.0,
+                units=units,
+                lhs_name=f"residual_{dof}",
+                rhs_val=0.0,
+                res_ref=1e5,
+                eq_units=force,
+                desc=f"mean {dof} at static equilibrium",
+            )
+        self.add_subsystem("balance", balance, promotes=["*"])
+        self.add_subsystem("mooring", MooringStatics(**self.options["mooring"]), promotes=["*"])
+        if self.options["aero"] is not None:
+            self.add_subsystem("aero", AeroLookup(**self.options["aero"]), promotes=["*"])
+        self.add_subsystem("equilibrium", StaticEquilibrium(), promotes=["*"])
+        self.nonlinear_solver = om.BroydenSolver(
+            state_vars=["mean_surge", "mean_heave", "mean_pitch"],
+            compute_jacobian=True,
+            maxiter=30,
+            atol=1e-3,
+            rtol=1e-12,
+            iprint=-1,
+            err_on_non_converge=True,
+        )
+        self.linear_solver = om.DirectSolver()

@@ -1,4 +1,4 @@
-"""Benchmark of the C1 wave chain on one core: BEM solve, a wave-only case with BEM cached, RAFT peer.
+"""Benchmark of C1 on one core: BEM solve, a wave-only case and all 12 verification cases (BEM cached), RAFT.
 
 Run ``make bench`` (or ``.venv/bin/python benchmarks/bench_c1.py [--raft-python PATH]``). Results
 are printed and written to ``benchmarks/results_c1.json``; the README quotes them. Not a test.
@@ -73,6 +73,17 @@ def bench_wave_case(design, cases, cache_dir: str) -> dict:
     }
 
 
+def bench_verification(design, cases, cache_dir: str) -> dict:
+    """All 12 verification cases (wave, wind, wind + wave) with the BEM cached: set-up + run (median of 3)."""
+    build_problem(design, cases, ["1.1"], cache_dir=cache_dir).run_model()  # fills the cache
+    times = []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        build_problem(design, cases, cache_dir=cache_dir).run_model()
+        times.append(time.perf_counter() - t0)
+    return {"n_cases": len(cases.cases), "setup_and_run_s": statistics.median(times)}
+
+
 def bench_raft(raft_python: str) -> dict | None:
     """Run benchmarks/raft_peer.py in the RAFT virtualenv (same machine, same case)."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -102,6 +113,7 @@ def main() -> None:
     }
     with tempfile.TemporaryDirectory() as cache:
         result["wave_case_1_1"] = bench_wave_case(design, cases, cache)
+        result["verification_12_cases"] = bench_verification(design, cases, cache)
     if args.raft_python:
         raft = bench_raft(args.raft_python)
         result["raft_case_1_1"] = {
@@ -118,6 +130,8 @@ def main() -> None:
         f"({b['per_frequency_s']:.3f} s per frequency)"
     )
     print(f"wave-only case 1.1, BEM cached: {w['setup_and_run_s']:.2f} s (run_model {w['run_model_s']:.2f} s)")
+    v = result["verification_12_cases"]
+    print(f"all {v['n_cases']} verification cases, BEM cached: {v['setup_and_run_s']:.2f} s")
     if "raft_ratio" in result:
         print(
             f"RAFT case 1.1: {result['raft_case_1_1']['case_s']:.2f} s -> RAFT / fowt_mdao = {result['raft_ratio']:.1f}"

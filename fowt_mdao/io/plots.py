@@ -59,6 +59,9 @@ def plot_time_series(path: Path, case_id: str, time: np.ndarray, series: dict[st
         amp = np.abs(np.fft.rfft(values - values.mean())) * 2.0 / values.size
         ax_f.loglog(freq[1:], amp[1:], lw=0.5)
         ax_f.set_xlim(1e-3, 0.5)
+        top = amp[1:].max()
+        if top > 0:
+            ax_f.set_ylim(top * 1e-5, top * 3.0)  # five decades: the band edges are numerical zeros
         for ax in (ax_t, ax_f):
             ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("time [s]")

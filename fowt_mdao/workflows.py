@@ -94,8 +94,9 @@ def run_cases(
     prob = build_problem(
         design, cases, list(ok), model=model, cache_dir=cache_dir, progress=timer, cases_path=str(cases_path)
     )
-    timer.restart()
     t0 = time.perf_counter()
+    prob.final_setup()  # vectors and transfers; not part of the design step's time
+    timer.restart()
     _run(prob)
     total = time.perf_counter() - t0
     out_dir = Path(out)

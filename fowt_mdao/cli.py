@@ -15,8 +15,10 @@ def _table(summary: dict) -> str:
     def num(v, fmt):
         return format(v, fmt) if v is not None else "-"
 
-    head = (f"{'case':>5} {'Hs':>5} {'Tp':>6} {'U':>5} | {'surge mean/std [m]':>18} | {'pitch mean/std [deg]':>20} | "
-            f"{'T_fair mean/std [kN]':>20} | {'My mean/std [MNm]':>18} | {'acc std':>7} | {'t [s]':>5}")
+    head = (
+        f"{'case':>5} {'Hs':>5} {'Tp':>6} {'U':>5} | {'surge mean/std [m]':>18} | {'pitch mean/std [deg]':>20} | "
+        f"{'T_fair mean/std [kN]':>20} | {'My mean/std [MNm]':>18} | {'acc std':>7} | {'t [s]':>5}"
+    )
     rows = [head]
     for cid, c in summary["cases"].items():
         e, m, s = c["environment"], c["mean"], c["std"]
@@ -73,6 +75,37 @@ def _cmd_n2(args) -> int:
     return 0
 
 
+def _cmd_evaluate(args) -> int:
+    from fowt_mdao.evaluate import evaluate
+
+    print(f"fowt-mdao evaluate {args.design} (load cases {args.dlc}, model {args.model})")
+    r = evaluate(
+        args.design,
+        args.dlc,
+        args.out,
+        model=args.model,
+        save_timeseries=args.save_timeseries,
+        cache_dir=args.cache_dir,
+    )
+    for loc, f in r["fatigue"].items():
+        spec = ", ".join(f"{k} {v:.3g}" for k, v in f["spectral"].items())
+        print(
+            f"  {loc:10s} lifetime damage {f['damage_lifetime']:.4g} (rainflow; spectral: {spec}); "
+            f"DEL {f['del']['value']:.4g} {f['del']['units']} (m = {f['del']['m']:g})"
+        )
+    u, sv = r["ultimate"], r["serviceability"]
+    print(
+        f"  ultimate: max offset {u['max_offset_m']['value']:.2f} m, max fairlead tension "
+        f"{u['max_fairlead_tension_kN']['value']:.0f} kN, max My {u['max_tower_base_my_MNm']['value']:.1f} MN m"
+    )
+    print(
+        f"  serviceability: max nacelle acc. {sv['max_nacelle_acc_ms2']['value']:.3f} m/s2 "
+        f"(case {sv['max_nacelle_acc_ms2']['case']}), max pitch {sv['max_pitch_deg']['value']:.2f} deg"
+    )
+    print(f"total {r['timing_s']['total']:.2f} s; results in {args.out}/evaluation.json")
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -121,6 +154,13 @@ def build_parser() -> argparse.ArgumentParser:
     n.add_argument("--model", default="C1", choices=["C1"])
     n.add_argument("--out", default="n2.html")
     n.set_defaults(func=_cmd_n2)
+    e = sub.add_parser("evaluate", help="fatigue, ultimate and serviceability over design load cases")
+    e.add_argument("design")
+    e.add_argument("--dlc", default="cases/design_load_cases.yaml")
+    e.add_argument("--model", default="C1", choices=["C1"])
+    e.add_argument("--out", default="results/evaluation")
+    e.add_argument("--save-timeseries", action="store_true", help="write each case's time series as CSV")
+    e.set_defaults(func=_cmd_evaluate)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)

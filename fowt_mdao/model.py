@@ -4,11 +4,13 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.config import InputError, load_rotor
+from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
 from fowt_mdao.groups.c1 import C1Group, HydroGroup, case_group_name
 from fowt_mdao.io.aero_table_file import provenance, read_aero_table
 from fowt_mdao.physics.aero import AeroTable
+from fowt_mdao.physics.fatigue import SNCurve, directionality_factor
 
 MODELS = ("C1",)
 
@@ -42,7 +44,7 @@ def design_values(d: Design) -> dict[str, tuple[object, str]]:
     }
 
 
-def supported_cases(cases: CasesFile) -> tuple[dict, dict]:
+def supported_cases(cases: CasesFile | DesignLoadCases) -> tuple[dict, dict]:
     """Split cases into those the model computes and those it cannot (none at present)."""
     ok = {cid: c for cid, c in cases.cases.items() if c.has_waves or c.has_wind}
     skipped = {cid: c for cid, c in cases.cases.items() if cid not in ok}
@@ -100,14 +102,37 @@ def build_hydro_problem(design: Design, cache_dir=None) -> om.Problem:
     return prob
 
 
+def fatigue_options(design: Design, dlc: DesignLoadCases) -> dict:
+    """FatigueDamage / LifetimeFatigue options of a design-load-case file (curves, R_mu, allowances)."""
+    f, a = dlc.fatigue, dlc.analysis
+    curves = {
+        loc: SNCurve(name, f.sn_curves[name].m, f.sn_curves[name].a)
+        for loc, name in (("tower_base", f.tower_base_curve), ("fairlead", f.fairlead_curve))
+    }
+    case = dict(
+        n_tower=len(design.turbine.tower.stations_z_m),
+        dt=a.time_step_s,
+        curves=curves,
+        r_mu=directionality_factor(dlc.wave_rose.directions_deg, dlc.wave_rose.probabilities),
+        scf=f.tower_base_scf,
+        corrosion_allowance=f.chain_corrosion_mm_per_year * 1e-3 * f.design_life_years,
+        half_cycles=f.half_cycles,
+        del_reference_cycles=f.del_reference_cycles_per_hour * a.duration_s / 3600.0,
+        g=design.environment.gravity_m_s2,
+    )
+    probabilities = {cid: c.probability for cid, c in dlc.cases.items() if c.kind == "fatigue"}
+    return dict(case=case, probabilities=probabilities, design_life_hours=f.design_life_years * f.hours_per_year)
+
+
 def build_problem(
     design: Design,
-    cases: CasesFile,
+    cases: CasesFile | DesignLoadCases,
     case_ids: list[str] | None = None,
     model: str = "C1",
     cache_dir=None,
     progress=None,
     cases_path: str = "<cases>",
+    fatigue: dict | None = None,
 ) -> om.Problem:
     """A set-up problem for ``model`` with the design's values and each case's environment."""
     if model not in MODELS:
@@ -124,6 +149,7 @@ def build_problem(
         aero_table=table,
         cache_dir=cache_dir,
         progress=progress,
+        fatigue=fatigue,
     )
     prob = om.Problem(group, reports=False)
     prob.setup()

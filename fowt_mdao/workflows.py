@@ -66,6 +66,13 @@ def _physics_cause(exc: BaseException | None) -> PhysicsError | None:
     return None
 
 
+def run_problem(prob: om.Problem, timer: "Timer") -> None:
+    """final_setup, then run with the timer measuring from the start of the run."""
+    prob.final_setup()  # vectors and transfers; not part of the design step's time
+    timer.restart()
+    _run(prob)
+
+
 def _run(prob: om.Problem) -> None:
     """Run the model; re-raise the named physics error behind a failure, else EquilibriumError."""
     try:
@@ -95,9 +102,7 @@ def run_cases(
         design, cases, list(ok), model=model, cache_dir=cache_dir, progress=timer, cases_path=str(cases_path)
     )
     t0 = time.perf_counter()
-    prob.final_setup()  # vectors and transfers; not part of the design step's time
-    timer.restart()
-    _run(prob)
+    run_problem(prob, timer)
     total = time.perf_counter() - t0
     out_dir = Path(out)
     summary = {

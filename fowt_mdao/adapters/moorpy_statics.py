@@ -66,7 +66,7 @@ class MoorPyMooring:
             with contextlib.redirect_stdout(io.StringIO()):
                 self._body.setPosition(r6)
                 for line in self._system.lineList:
-                    line.staticSolve()
+                    line.staticSolve(tol=1e-8)  # MoorPy default 1e-4 leaves noise that stalls Broyden
                 f6 = self._body.getForces(lines_only=True)
                 k6 = self._body.getStiffnessA(lines_only=True)
         except Exception as exc:  # MoorPy raises CatenaryError, ValueError or worse

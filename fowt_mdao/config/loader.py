@@ -8,6 +8,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.errors import InputError
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
@@ -310,3 +311,35 @@ def load_rotor(path: str | Path) -> Rotor:
     rotor = _parse(path, Rotor)
     _check_rotor(path, rotor)
     return rotor
+
+
+def _check_dlc(path: Path, dlc: DesignLoadCases) -> None:
+    _check_cases(path, dlc)
+    f, rose = dlc.fatigue, dlc.wave_rose
+    for key in ("tower_base_curve", "fairlead_curve"):
+        name = getattr(f, key)
+        if name not in f.sn_curves:
+            raise InputError(path, f"fatigue.{key}", name, f"unknown S-N curve; defined: {', '.join(f.sn_curves)}")
+    if len(rose.directions_deg) != len(rose.probabilities):
+        raise InputError(path, "wave_rose.probabilities", rose.probabilities, "needs one value per direction")
+    if any(p < 0 for p in rose.probabilities) or abs(sum(rose.probabilities) - 1.0) > 1e-6:
+        raise InputError(path, "wave_rose.probabilities", rose.probabilities, "must be >= 0 and sum to 1")
+    fatigue = {cid: c for cid, c in dlc.cases.items() if c.kind == "fatigue"}
+    if not fatigue:
+        raise InputError(path, "cases", list(dlc.cases), "needs at least one fatigue case")
+    for cid, c in dlc.cases.items():
+        if c.kind == "fatigue" and c.probability is None:
+            raise InputError(path, f"cases.{cid}.probability", None, "a fatigue case needs its probability")
+        if c.kind == "ultimate" and c.probability is not None:
+            raise InputError(path, f"cases.{cid}.probability", c.probability, "ultimate cases take no probability")
+    total = sum(c.probability for c in fatigue.values())
+    if abs(total - 1.0) > 1e-6:
+        raise InputError(path, "cases.*.probability", round(total, 9), "fatigue probabilities must sum to 1")
+
+
+def load_dlc(path: str | Path) -> DesignLoadCases:
+    """Read and validate a design-load-case file (see :func:`load_design` for errors)."""
+    path = Path(path)
+    dlc = _parse(path, DesignLoadCases)
+    _check_dlc(path, dlc)
+    return dlc

@@ -4,6 +4,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.bem import bem_variables
+from fowt_mdao.components.fatigue import LOCATIONS, SPECTRAL, LifetimeFatigue
 from fowt_mdao.components.hydrostatics import SparHydrostatics
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.natural_frequencies import NaturalFrequencies
@@ -114,9 +115,16 @@ class C1Group(om.Group):
         self.options.declare("aero_table", default=None, allow_none=True, desc="AeroTable (wind cases)")
         self.options.declare("cache_dir", default=None, allow_none=True, desc="BEM cache folder")
         self.options.declare("progress", default=None, allow_none=True, desc="callback(label) per finished step")
+        self.options.declare(
+            "fatigue",
+            default=None,
+            allow_none=True,
+            desc="dict(case=FatigueDamage options, probabilities={id: p}, design_life_hours=h)",
+        )
 
     def setup(self):
         d, a, rotor = self.options["design"], self.options["analysis"], self.options["rotor"]
+        fatigue = self.options["fatigue"]
         progress = self.options["progress"]
         self.add_subsystem(
             "design", DesignGroup(design=d, cache_dir=self.options["cache_dir"], progress=progress), promotes=["*"]
@@ -161,10 +169,31 @@ class C1Group(om.Group):
                 **flags,
             )
             name = case_group_name(cid)
+            fat = fatigue["case"] if fatigue and cid in fatigue["probabilities"] else None
             cases.add_subsystem(
-                name, CaseGroup(mooring=mooring_options(d), aero=aero, dynamics=dyn, time_series=ts, tower=tower)
+                name,
+                CaseGroup(
+                    mooring=mooring_options(d), aero=aero, dynamics=dyn, time_series=ts, tower=tower, fatigue=fat
+                ),
             )
-            self.promotes("cases", inputs=[(f"{name}.{v}", v) for v in shared])
+            self.promotes("cases", inputs=[(f"{name}.{v}", v) for v in shared + (["tower_mass"] if fat else [])])
+        if fatigue:
+            probs = fatigue["probabilities"]
+            self.add_subsystem(
+                "lifetime",
+                LifetimeFatigue(
+                    probabilities={case_group_name(c): p for c, p in probs.items()},
+                    design_life_hours=fatigue["design_life_hours"],
+                ),
+                promotes_outputs=["*"],
+            )
+            for cid in probs:
+                name = case_group_name(cid)
+                for loc in LOCATIONS:
+                    for suffix in ("",) + tuple(f"_{m}" for m in SPECTRAL):
+                        self.connect(
+                            f"cases.{name}.damage_1h_{loc}{suffix}", f"lifetime.damage_1h_{loc}{suffix}__{name}"
+                        )
 
 
 def case_group_name(case_id: str) -> str:

@@ -3,6 +3,7 @@
 import openmdao.api as om
 
 from fowt_mdao.components.dynamics import FrequencyDomainDynamics
+from fowt_mdao.components.fatigue import FatigueDamage
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.components.time_series import TimeSeries
 from fowt_mdao.components.tower_loads import TowerBaseLoads
@@ -18,6 +19,7 @@ class CaseGroup(om.Group):
         self.options.declare("dynamics", types=dict, desc="FrequencyDomainDynamics options")
         self.options.declare("time_series", types=dict, desc="TimeSeries options")
         self.options.declare("tower", types=dict, desc="TowerBaseLoads options")
+        self.options.declare("fatigue", default=None, allow_none=True, desc="FatigueDamage options (evaluate)")
 
     def setup(self):
         o = self.options
@@ -27,3 +29,5 @@ class CaseGroup(om.Group):
         n_time = o["time_series"]["grid"].n_time
         self.add_subsystem("mooring_tension", MooringTensionQuasiStatic(n_time=n_time, **o["mooring"]), promotes=["*"])
         self.add_subsystem("tower_loads", TowerBaseLoads(n_time=n_time, **o["tower"]), promotes=["*"])
+        if o["fatigue"] is not None:
+            self.add_subsystem("fatigue", FatigueDamage(n_time=n_time, **o["fatigue"]), promotes=["*"])

@@ -70,3 +70,21 @@ def plot_time_series(path: Path, case_id: str, time: np.ndarray, series: dict[st
     fig.suptitle(f"Case {case_id}: 1 h records")
     fig.tight_layout()
     return _save(fig, path)
+
+
+def plot_fatigue_case(
+    path: Path, title: str, time: np.ndarray, stress: np.ndarray, ranges: np.ndarray, cumulative: np.ndarray
+) -> Path:
+    """Stress time series and stress range vs cumulative cycle count, like the paper's Figs 13-18."""
+    fig, (ax_t, ax_c) = plt.subplots(1, 2, figsize=(11, 3.2), gridspec_kw={"width_ratios": [1.6, 1.0]})
+    ax_t.plot(time, stress, lw=0.4)
+    ax_t.set_xlabel("time [s]")
+    ax_t.set_ylabel("stress [MPa]")
+    ax_c.semilogx(cumulative, ranges, lw=1.0)
+    ax_c.set_xlabel("cumulative cycles [-]")
+    ax_c.set_ylabel("stress range [MPa]")
+    for ax in (ax_t, ax_c):
+        ax.grid(alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return _save(fig, path)

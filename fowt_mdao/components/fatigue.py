@@ -1,0 +1,110 @@
+"""FatigueDamage (per case) and LifetimeFatigue (per design): Eqs (17)-(24) with rainflow and spectral methods."""
+
+import numpy as np
+import openmdao.api as om
+from scipy.signal import periodogram
+
+from fowt_mdao.adapters.rainflow import rainflow_cycles
+from fowt_mdao.adapters.spectral_fatigue import spectral_damage
+from fowt_mdao.physics.fatigue import SNCurve, damage_equivalent_load, miner_damage
+from fowt_mdao.physics.stresses import TubeSection, chain_stress, corroded_chain_diameter, tower_base_stress
+
+LOCATIONS = ("tower_base", "fairlead")
+SPECTRAL = ("dirlik", "tovo_benasciutti", "narrow_band")
+
+
+class FatigueDamage(om.ExplicitComponent):
+    """Hotspot stress series, rainflow damage x R_mu and DELs, and spectral damage, for one 1 h condition."""
+
+    def initialize(self):
+        self.options.declare("n_time", types=int, desc="samples per record")
+        self.options.declare("n_tower", types=int, desc="number of tower stations")
+        self.options.declare("dt", types=float, desc="time step [s]")
+        self.options.declare("curves", types=dict, desc="location -> SNCurve")
+        self.options.declare("r_mu", types=float, desc="wave-directionality factor R_mu (Eq. 1)")
+        self.options.declare("scf", types=float, desc="tower-base hotspot stress concentration factor")
+        self.options.declare("corrosion_allowance", types=float, desc="chain diameter lost over the life [m]")
+        self.options.declare("half_cycles", types=str, desc="rainflow residual handling: half | full | discard")
+        self.options.declare("del_reference_cycles", types=float, desc="DEL reference cycles per record")
+        self.options.declare("g", types=float, desc="gravity [m/s^2]")
+
+    def setup(self):
+        nt = self.options["n_time"]
+        self.add_input("tower_base_my_ts", np.zeros(nt), units="N*m", desc="tower-base fore-aft moment")
+        self.add_input("fairlead_tension_ts", np.zeros(nt), units="N", desc="upwind fairlead tension")
+        self.add_input("mean_pitch", 0.0, units="rad", desc="mean platform pitch")
+        nw = self.options["n_tower"]
+        self.add_input("tower_outer_diameter", np.ones(nw), units="m", desc="tower outer diameters (base first)")
+        self.add_input("tower_wall_thickness", np.full(nw, 0.01), units="m", desc="tower wall thicknesses")
+        self.add_input("tower_mass", 0.0, units="kg", desc="tower mass (weight above the tower base)")
+        self.add_input("rna_mass", 0.0, units="kg", desc="RNA mass")
+        self.add_input("chain_diameter", 0.07, units="m", desc="nominal chain diameter")
+        self.add_output("tower_base_stress_ts", np.zeros(nt), units="MPa", desc="tower-base hotspot stress (Eqs 21-24)")
+        self.add_output("fairlead_stress_ts", np.zeros(nt), units="MPa", desc="chain nominal stress, corroded (Eq. 20)")
+        for loc in LOCATIONS:
+            self.add_output(f"damage_1h_{loc}", 0.0, desc=f"{loc} rainflow damage of the record x R_mu (Eq. 17)")
+            for method in SPECTRAL:
+                self.add_output(f"damage_1h_{loc}_{method}", 0.0, desc=f"{loc} {method} spectral damage x R_mu")
+        self.add_output("del_tower_base_my", 0.0, units="N*m", desc="damage-equivalent tower-base moment range")
+        self.add_output("del_fairlead_tension", 0.0, units="N", desc="damage-equivalent fairlead tension range")
+
+    def compute(self, inputs, outputs):
+        o = self.options
+        section = TubeSection(inputs["tower_outer_diameter"][0], inputs["tower_wall_thickness"][0])
+        mass_above = inputs["tower_mass"].item() + inputs["rna_mass"].item()
+        stress = {
+            "tower_base": tower_base_stress(
+                inputs["tower_base_my_ts"], section, mass_above, inputs["mean_pitch"].item(), o["g"], o["scf"]
+            )
+            / 1e6,
+            "fairlead": chain_stress(
+                inputs["fairlead_tension_ts"],
+                corroded_chain_diameter(inputs["chain_diameter"].item(), o["corrosion_allowance"], 1.0),
+            )
+            / 1e6,
+        }
+        duration = o["n_time"] * o["dt"]
+        for loc in LOCATIONS:
+            curve: SNCurve = o["curves"][loc]
+            ranges, counts = rainflow_cycles(stress[loc], o["half_cycles"])
+            outputs[f"damage_1h_{loc}"] = miner_damage(ranges, counts, curve) * o["r_mu"]
+            freq, psd = periodogram(stress[loc], fs=1.0 / o["dt"], detrend="constant")
+            spectral = spectral_damage(freq, psd, curve, duration)
+            for method in SPECTRAL:
+                outputs[f"damage_1h_{loc}_{method}"] = spectral[method] * o["r_mu"]
+        outputs["tower_base_stress_ts"] = stress["tower_base"]
+        outputs["fairlead_stress_ts"] = stress["fairlead"]
+        for name, series, curve in (
+            ("del_tower_base_my", inputs["tower_base_my_ts"], o["curves"]["tower_base"]),
+            ("del_fairlead_tension", inputs["fairlead_tension_ts"], o["curves"]["fairlead"]),
+        ):
+            ranges, counts = rainflow_cycles(np.asarray(series), o["half_cycles"])
+            outputs[name] = damage_equivalent_load(ranges, counts, curve.m, o["del_reference_cycles"])
+
+
+class LifetimeFatigue(om.ExplicitComponent):
+    """Eq. (18): lifetime damage = design life [h] x sum over fatigue cases of p x D_1h."""
+
+    def initialize(self):
+        self.options.declare("probabilities", types=dict, desc="fatigue case id -> probability")
+        self.options.declare("design_life_hours", types=float, desc="design life [h]")
+
+    def setup(self):
+        for tag in self.options["probabilities"]:
+            for loc in LOCATIONS:
+                for suffix in ("",) + tuple(f"_{m}" for m in SPECTRAL):
+                    self.add_input(f"damage_1h_{loc}{suffix}__{tag}", 0.0, desc=f"1 h damage of case {tag}")
+        for loc in LOCATIONS:
+            self.add_output(f"lifetime_damage_{loc}", 0.0, desc=f"{loc} lifetime rainflow damage (Eq. 18)")
+            for method in SPECTRAL:
+                self.add_output(f"lifetime_damage_{loc}_{method}", 0.0, desc=f"{loc} lifetime {method} damage")
+
+    def compute(self, inputs, outputs):
+        hours = self.options["design_life_hours"]
+        for loc in LOCATIONS:
+            for suffix in ("",) + tuple(f"_{m}" for m in SPECTRAL):
+                total = sum(
+                    p * inputs[f"damage_1h_{loc}{suffix}__{tag}"].item()
+                    for tag, p in self.options["probabilities"].items()
+                )
+                outputs[f"lifetime_damage_{loc}{suffix}"] = hours * total

@@ -84,6 +84,29 @@ def bench_verification(design, cases, cache_dir: str) -> dict:
     return {"n_cases": len(cases.cases), "setup_and_run_s": statistics.median(times)}
 
 
+def bench_evaluation(design, cache_dir: str) -> dict:
+    """One design evaluation (13 conditions with fatigue): model run, and the full command with files/plots."""
+    from fowt_mdao.config import load_dlc
+    from fowt_mdao.evaluate import evaluate
+    from fowt_mdao.model import fatigue_options
+
+    dlc_path = ROOT / "cases" / "design_load_cases.yaml"
+    dlc = load_dlc(dlc_path)
+    fat = fatigue_options(design, dlc)
+    runs = []
+    for _ in range(2):
+        t0 = time.perf_counter()
+        build_problem(design, dlc, cache_dir=cache_dir, fatigue=fat).run_model()
+        runs.append(time.perf_counter() - t0)
+    with tempfile.TemporaryDirectory() as out:
+        t0 = time.perf_counter()
+        evaluate(
+            str(ROOT / "inputs" / "oc3_reference.yaml"), str(dlc_path), out, cache_dir=cache_dir, echo=lambda _: None
+        )
+        full = time.perf_counter() - t0
+    return {"n_cases": len(dlc.cases), "model_run_s": min(runs), "command_s": full, "paper_c1_s": 1232.23}
+
+
 def bench_raft(raft_python: str) -> dict | None:
     """Run benchmarks/raft_peer.py in the RAFT virtualenv (same machine, same case)."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -114,6 +137,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as cache:
         result["wave_case_1_1"] = bench_wave_case(design, cases, cache)
         result["verification_12_cases"] = bench_verification(design, cases, cache)
+        result["evaluation_13_cases"] = bench_evaluation(design, cache)
     if args.raft_python:
         raft = bench_raft(args.raft_python)
         result["raft_case_1_1"] = {
@@ -132,6 +156,11 @@ def main() -> None:
     print(f"wave-only case 1.1, BEM cached: {w['setup_and_run_s']:.2f} s (run_model {w['run_model_s']:.2f} s)")
     v = result["verification_12_cases"]
     print(f"all {v['n_cases']} verification cases, BEM cached: {v['setup_and_run_s']:.2f} s")
+    e = result["evaluation_13_cases"]
+    print(
+        f"design evaluation, {e['n_cases']} conditions: model {e['model_run_s']:.2f} s, command with files and plots "
+        f"{e['command_s']:.2f} s (paper C1: 1232 s -> {1232.23 / e['model_run_s']:.0f}x)"
+    )
     if "raft_ratio" in result:
         print(
             f"RAFT case 1.1: {result['raft_case_1_1']['case_s']:.2f} s -> RAFT / fowt_mdao = {result['raft_ratio']:.1f}"

@@ -106,6 +106,28 @@ def _cmd_evaluate(args) -> int:
     return 0
 
 
+def _cmd_bem_dataset(args) -> int:
+    from tqdm import tqdm
+
+    from fowt_mdao.adapters.mpi import world
+    from fowt_mdao.config import load_bem_dataset_config
+    from fowt_mdao.surrogates.bem_dataset import generate
+
+    cfg = load_bem_dataset_config(args.config)
+    rank, size = world()
+    bar = tqdm(desc=f"bem-dataset rank {rank}/{size} (shards)", disable=rank != 0 and not args.verbose)
+
+    def progress(done: int, total: int) -> None:
+        bar.total = total
+        bar.update(1)
+
+    Path(args.out).mkdir(parents=True, exist_ok=True)
+    written = generate(cfg, Path(args.out), rank=rank, size=size, progress=progress)
+    bar.close()
+    print(f"rank {rank}: {len(written)} shards written to {args.out}/shards")
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -161,6 +183,11 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--out", default="results/evaluation")
     e.add_argument("--save-timeseries", action="store_true", help="write each case's time series as CSV")
     e.set_defaults(func=_cmd_evaluate)
+    b = sub.add_parser("bem-dataset", help="Capytaine dataset for the BEM surrogate (resumable, MPI-parallel)")
+    b.add_argument("config")
+    b.add_argument("--out", required=True)
+    b.add_argument("--verbose", action="store_true", help="progress bars on every MPI rank")
+    b.set_defaults(func=_cmd_bem_dataset)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)

@@ -8,6 +8,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ValidationError
 
+from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.errors import InputError
 from fowt_mdao.config.rotor_schema import Rotor
@@ -343,3 +344,19 @@ def load_dlc(path: str | Path) -> DesignLoadCases:
     dlc = _parse(path, DesignLoadCases)
     _check_dlc(path, dlc)
     return dlc
+
+
+def load_bem_dataset_config(path: str | Path) -> BemDatasetConfig:
+    """Read and validate a BEM-dataset configuration."""
+    path = Path(path)
+    cfg = _parse(path, BemDatasetConfig)
+    for key in ("draft_m", "radius_m"):
+        lat = getattr(cfg, key)
+        if not 0 < lat.min <= lat.max:
+            raise InputError(path, f"{key}.min", lat.min, "must be > 0 and <= max")
+    if cfg.draft_m.max >= cfg.water_depth_m:
+        raise InputError(path, "draft_m.max", cfg.draft_m.max, "must be less than water_depth_m")
+    for k, (a, b, step) in enumerate(cfg.omega_segments_rad_s):
+        if not (0 < a <= b and step > 0):
+            raise InputError(path, f"omega_segments_rad_s[{k}]", [a, b, step], "needs 0 < start <= stop and step > 0")
+    return cfg

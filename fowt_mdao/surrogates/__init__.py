@@ -1,0 +1,1 @@
+"""Surrogates: datasets (sharded, resumable), networks, training, metrics and predictors."""

@@ -1,0 +1,169 @@
+"""BEM-surrogate dataset: Capytaine on spar designs sampled from the Table 5 lattice.
+
+Designs are drawn without replacement from the full factorial lattice (draft x radius^n_radii) by
+a seeded generator, so the sample list is fixed by the configuration. Sample i belongs to shard
+i // shard_size; a shard is written atomically once all its designs are solved, so an interrupted
+run (even kill -9) loses at most the shards in progress and never duplicates a sample. Under MPI
+(``mpiexec -n N``) rank r solves shards r, r + N, ...
+"""
+
+import os
+import tempfile
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from fowt_mdao.adapters.capytaine_bem import mesh_spec, panel_size_for, solve_bem
+from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig, Lattice
+from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
+from fowt_mdao.physics.hydrostatics import hydrostatics
+from fowt_mdao.physics.spar_geometry import make_profile
+
+#: Names of the 13 inputs and 14 targets (Table 6), in column order.
+INPUTS = ("draft",) + tuple(f"radius_{k + 1}" for k in range(9)) + ("mass", "cb_z", "omega")
+TARGETS = (
+    tuple(f"A{2 * i + 1}{2 * j + 1}" for i, j in RADIATION_PAIRS)
+    + tuple(f"B{2 * i + 1}{2 * j + 1}" for i, j in RADIATION_PAIRS)
+    + ("X1_re", "X1_im", "X3_re", "X3_im", "X5_re", "X5_im")
+)
+
+
+def levels(lat: Lattice) -> np.ndarray:
+    """Lattice levels min..max in steps (inclusive)."""
+    n = int(round((lat.max - lat.min) / lat.step)) + 1
+    return lat.min + lat.step * np.arange(n)
+
+
+def frequency_grid(cfg: BemDatasetConfig) -> np.ndarray:
+    """The non-uniform frequency vector: each [start, stop, step] segment, stop inclusive."""
+    parts = [np.arange(a, b + 0.5 * s, s) for a, b, s in cfg.omega_segments_rad_s]
+    return np.unique(np.round(np.concatenate(parts), 6))
+
+
+def sample_designs(cfg: BemDatasetConfig) -> tuple[np.ndarray, np.ndarray]:
+    """Drafts (n,) and radii (n, n_radii) of the sampled designs, without replacement from the lattice."""
+    drafts, radii = levels(cfg.draft_m), levels(cfg.radius_m)
+    n_total = drafts.size * radii.size**cfg.n_radii
+    if cfg.n_designs > n_total:
+        raise ValueError(f"n_designs {cfg.n_designs} exceeds the lattice size {n_total}")
+    flat = np.random.default_rng(cfg.seed).choice(n_total, size=cfg.n_designs, replace=False)
+    digits = np.empty((cfg.n_designs, cfg.n_radii), dtype=np.int64)
+    rest = flat.copy()
+    for k in range(cfg.n_radii):
+        digits[:, k] = rest % radii.size
+        rest //= radii.size
+    return drafts[rest], radii[digits]
+
+
+def design_features(cfg: BemDatasetConfig, draft: float, radii: np.ndarray) -> tuple[float, float]:
+    """Dependent inputs: platform mass [kg] (freely floating, see MassRule) and CB height [m]."""
+    profile = make_profile(radii, draft)
+    hs = hydrostatics(profile, cfg.rho_water_kg_m3, cfg.gravity_m_s2)
+    mass = (
+        cfg.rho_water_kg_m3 * hs.volume - cfg.mass.turbine_mass_kg - cfg.mass.mooring_vertical_load_N / cfg.gravity_m_s2
+    )
+    return float(mass), float(hs.cb_z)
+
+
+def solve_design(
+    cfg: BemDatasetConfig, draft: float, radii: np.ndarray, omega: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, float]:
+    """Targets (n_omega, 14), infinite-frequency A11, A15, A33, A55 (4,) of one design, and the solve time [s]."""
+    profile = make_profile(radii, draft)
+    panel = panel_size_for(float(omega.max()), cfg.water_depth_m, cfg.gravity_m_s2, cfg.max_panel_size_m)
+    t0 = time.perf_counter()
+    h = solve_bem(profile, omega, cfg.water_depth_m, cfg.rho_water_kg_m3, cfg.gravity_m_s2, panel, cfg.n_azimuth)
+    seconds = time.perf_counter() - t0
+    cols = [h.added_mass[:, i, j] for i, j in RADIATION_PAIRS] + [h.damping[:, i, j] for i, j in RADIATION_PAIRS]
+    for k in range(3):
+        cols += [h.excitation[:, k].real, h.excitation[:, k].imag]
+    a_inf = np.array([h.added_mass_inf[i, j] for i, j in RADIATION_PAIRS])
+    return np.column_stack(cols), a_inf, seconds
+
+
+def n_panels(cfg: BemDatasetConfig, draft: float, radii: np.ndarray, omega: np.ndarray) -> int:
+    """Panel count of a design's mesh."""
+    panel = panel_size_for(float(omega.max()), cfg.water_depth_m, cfg.gravity_m_s2, cfg.max_panel_size_m)
+    return mesh_spec(make_profile(radii, draft), panel, cfg.n_azimuth).n_panels
+
+
+def _write_shard(path: Path, **arrays) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    with os.fdopen(fd, "wb") as fh:
+        np.savez(fh, **arrays)
+    os.replace(tmp, path)
+
+
+def shard_path(out: Path, k: int) -> Path:
+    """File of shard k."""
+    return Path(out) / "shards" / f"shard_{k:05d}.npz"
+
+
+def generate(
+    cfg: BemDatasetConfig, out: Path, rank: int = 0, size: int = 1, progress: Callable[[int, int], None] | None = None
+) -> list[int]:
+    """Solve the missing shards assigned to this rank; returns the shard numbers written now."""
+    omega = frequency_grid(cfg)
+    drafts, radii = sample_designs(cfg)
+    n_shards = -(-cfg.n_designs // cfg.shard_size)
+    mine = [k for k in range(rank, n_shards, size) if not shard_path(out, k).exists()]
+    written = []
+    for done, k in enumerate(mine):
+        ids = np.arange(k * cfg.shard_size, min((k + 1) * cfg.shard_size, cfg.n_designs))
+        feats, targets, a_inf, seconds = [], [], [], []
+        for i in ids:
+            mass, cb = design_features(cfg, drafts[i], radii[i])
+            y, ainf, t = solve_design(cfg, drafts[i], radii[i], omega)
+            feats.append([mass, cb])
+            targets.append(y)
+            a_inf.append(ainf)
+            seconds.append(t)
+        _write_shard(
+            shard_path(out, k),
+            sample_id=ids,
+            draft=drafts[ids],
+            radii=radii[ids],
+            mass=np.array(feats)[:, 0],
+            cb_z=np.array(feats)[:, 1],
+            omega=omega,
+            targets=np.stack(targets),
+            added_mass_inf=np.array(a_inf),
+            solve_time_s=np.array(seconds),
+        )
+        written.append(k)
+        if progress is not None:
+            progress(done + 1, len(mine))
+    return written
+
+
+def load_dataset(out: Path) -> dict[str, np.ndarray]:
+    """All shards concatenated (sorted by sample id): per-design arrays plus the common omega."""
+    files = sorted((Path(out) / "shards").glob("shard_*.npz"))
+    if not files:
+        raise FileNotFoundError(f"no shards in {out}/shards")
+    parts = [dict(np.load(f)) for f in files]
+    data = {k: np.concatenate([p[k] for p in parts]) for k in parts[0] if k != "omega"}
+    order = np.argsort(data["sample_id"])
+    data = {k: v[order] for k, v in data.items()}
+    data["omega"] = parts[0]["omega"]
+    if np.unique(data["sample_id"]).size != data["sample_id"].size:
+        raise ValueError(f"{out}: duplicated samples across shards")
+    return data
+
+
+def feature_table(data: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Flatten designs x frequencies into (X (n, 13), Y (n, 14), design index (n,))."""
+    n_d, n_w = data["draft"].size, data["omega"].size
+    x = np.column_stack(
+        [
+            np.repeat(data["draft"], n_w),
+            np.repeat(data["radii"], n_w, axis=0),
+            np.repeat(data["mass"], n_w),
+            np.repeat(data["cb_z"], n_w),
+            np.tile(data["omega"], n_d),
+        ]
+    )
+    return x, data["targets"].reshape(n_d * n_w, -1), np.repeat(np.arange(n_d), n_w)

@@ -1,0 +1,84 @@
+"""BEM dataset: lattice sampling without replacement, dependent features, kill -9 resume, no duplicates."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+from openmdao.utils.assert_utils import assert_near_equal
+
+from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
+from fowt_mdao.surrogates.bem_dataset import (
+    design_features,
+    feature_table,
+    frequency_grid,
+    levels,
+    load_dataset,
+    sample_designs,
+)
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def tiny(n_designs=6, shard_size=2) -> dict:
+    cfg = yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text())
+    cfg.update(n_designs=n_designs, shard_size=shard_size, omega_segments_rad_s=[[0.4, 0.8, 0.4]],
+               max_panel_size_m=12.0, n_azimuth=8)
+    return cfg
+
+
+def test_shipped_config_grid_has_113_frequencies():
+    cfg = BemDatasetConfig.model_validate(yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text()))
+    w = frequency_grid(cfg)
+    assert w.size == 113 and w[0] == 0.05 and w[-1] == 2.5 and np.all(np.diff(w) > 0)
+
+
+def test_sampling_is_without_replacement_on_the_lattice():
+    cfg = BemDatasetConfig.model_validate(tiny(n_designs=2000))
+    drafts, radii = sample_designs(cfg)
+    assert np.isin(drafts, levels(cfg.draft_m)).all() and np.isin(radii, levels(cfg.radius_m)).all()
+    rows = np.column_stack([drafts, radii])
+    assert np.unique(rows, axis=0).shape[0] == 2000
+    again = sample_designs(cfg)
+    assert np.array_equal(again[0], drafts)  # the seed fixes the sample list
+
+
+def test_mass_rule_reproduces_the_reference_platform_mass():
+    cfg = BemDatasetConfig.model_validate(tiny())
+    # a 9-station spar close to OC3: 4.7 m below, 3.25 m at the waterline
+    mass, cb = design_features(cfg, 120.0, np.array([4.7] * 8 + [3.25]))
+    assert_near_equal(mass, 7.47e6, 0.01)
+    assert -65 < cb < -55
+
+
+def _run(cfg_path: Path, out: Path) -> subprocess.Popen:
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    return subprocess.Popen([sys.executable, "-m", "fowt_mdao.cli", "bem-dataset", str(cfg_path), "--out", str(out)],
+                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def test_kill_minus_9_then_resume_loses_and_duplicates_nothing(tmp_path):
+    cfg_path = tmp_path / "cfg.yaml"
+    cfg_path.write_text(yaml.safe_dump(tiny()))
+    ref, out = tmp_path / "ref", tmp_path / "run"
+    assert _run(cfg_path, ref).wait(timeout=300) == 0
+    proc = _run(cfg_path, out)
+    deadline = time.time() + 240
+    while not list((out / "shards").glob("shard_*.npz")) and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.05)
+    if proc.poll() is None:
+        os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    partial = sorted(p.name for p in (out / "shards").glob("shard_*.npz"))
+    assert 1 <= len(partial) <= 3
+    assert _run(cfg_path, out).wait(timeout=300) == 0
+    a, b = load_dataset(ref), load_dataset(out)
+    assert np.array_equal(a["sample_id"], np.arange(6)) and np.array_equal(b["sample_id"], a["sample_id"])
+    assert_near_equal(b["targets"], a["targets"], 1e-10)
+    assert not list((out / "shards").glob(".*tmp"))  # no half-written file left behind
+    x, y, groups = feature_table(b)
+    assert x.shape == (6 * 2, 13) and y.shape == (12, 14) and np.array_equal(np.unique(groups), np.arange(6))

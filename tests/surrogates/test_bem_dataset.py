@@ -26,8 +26,13 @@ ROOT = Path(__file__).resolve().parents[2]
 
 def tiny(n_designs=6, shard_size=2) -> dict:
     cfg = yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text())
-    cfg.update(n_designs=n_designs, shard_size=shard_size, omega_segments_rad_s=[[0.4, 0.8, 0.4]],
-               max_panel_size_m=12.0, n_azimuth=8)
+    cfg.update(
+        n_designs=n_designs,
+        shard_size=shard_size,
+        omega_segments_rad_s=[[0.4, 0.8, 0.4]],
+        max_panel_size_m=12.0,
+        n_azimuth=8,
+    )
     return cfg
 
 
@@ -57,8 +62,12 @@ def test_mass_rule_reproduces_the_reference_platform_mass():
 
 def _run(cfg_path: Path, out: Path) -> subprocess.Popen:
     env = dict(os.environ, OMP_NUM_THREADS="1")
-    return subprocess.Popen([sys.executable, "-m", "fowt_mdao.cli", "bem-dataset", str(cfg_path), "--out", str(out)],
-                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    return subprocess.Popen(
+        [sys.executable, "-m", "fowt_mdao.cli", "bem-dataset", str(cfg_path), "--out", str(out)],
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
 
 
 def test_kill_minus_9_then_resume_loses_and_duplicates_nothing(tmp_path):

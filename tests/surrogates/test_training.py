@@ -1,0 +1,70 @@
+"""Training utilities: split by design, selection rule, numpy predictor equal to the torch network."""
+
+import numpy as np
+import pytest
+from openmdao.utils.assert_utils import assert_near_equal
+
+from fowt_mdao.surrogates.metrics import metrics
+from fowt_mdao.surrogates.mlp import Mlp, Scaler
+
+torch = pytest.importorskip("torch")
+from fowt_mdao.surrogates.training import Hyper, Trial, search, select, split_by_group  # noqa: E402
+
+
+def test_split_shares_no_group():
+    groups = np.repeat(np.arange(50), 7)
+    tr, va, te = split_by_group(groups, seed=3)
+    sets = [set(groups[i]) for i in (tr, va, te)]
+    assert sets[0].isdisjoint(sets[1]) and sets[0].isdisjoint(sets[2]) and sets[1].isdisjoint(sets[2])
+    assert len(tr) + len(va) + len(te) == groups.size and len(sets[0]) == 40
+
+
+def _trial(params, mse):
+    return Trial(Hyper(1, params, "relu", 1e-3), mse, 1, params, Mlp([], [], "relu"))
+
+
+def test_selection_takes_the_smallest_within_five_percent():
+    trials = [_trial(1000, 1.00), _trial(100, 1.04), _trial(10, 1.2), _trial(500, 1.01)]
+    assert select(trials).n_parameters == 100
+    assert select(trials, tolerance=0.0).n_parameters == 1000
+
+
+def test_search_learns_a_smooth_function_and_numpy_matches_torch():
+    rng = np.random.default_rng(0)
+    groups = np.repeat(np.arange(60), 20)
+    x = np.column_stack([np.repeat(rng.uniform(0, 1, 60), 20), np.tile(np.linspace(0, 1, 20), 60)])
+    y = np.column_stack([np.sin(3 * x[:, 0]) * x[:, 1], x[:, 0] ** 2 + 0.5 * x[:, 1]])
+    grid = [
+        Hyper(1, 16, "sigmoid", 0.01, max_epochs=150, batch_size=128, patience=20),
+        Hyper(2, 32, "relu", 0.005, max_epochs=150, batch_size=128, patience=20),
+    ]
+    res = search(x, y, groups, grid, seed=1)
+    tr, va, te = res.split
+    pred = res.y_scaler.inverse(res.chosen.model(res.x_scaler.transform(x[te])))
+    assert metrics(y[te, 0], pred[:, 0])["R2"] > 0.98 and metrics(y[te, 1], pred[:, 1])["R2"] > 0.98
+    # the numpy forward pass reproduces a torch network with the same weights
+    m = res.chosen.model
+    net = torch.nn.Sequential(
+        *sum(
+            (
+                [
+                    torch.nn.Linear(w.shape[1], w.shape[0]),
+                    torch.nn.Sigmoid() if m.activation == "sigmoid" else torch.nn.ReLU(),
+                ]
+                for w in m.weights
+            ),
+            [],
+        )[:-1]
+    ).double()
+    lin = [layer for layer in net if isinstance(layer, torch.nn.Linear)]
+    for layer, w, b in zip(lin, m.weights, m.biases, strict=True):
+        layer.weight.data, layer.bias.data = torch.tensor(w), torch.tensor(b)
+    z = res.x_scaler.transform(x[:5])
+    assert_near_equal(net(torch.tensor(z)).detach().numpy(), m(z), 1e-12)
+
+
+def test_metrics_by_hand():
+    m = metrics(np.array([1.0, 2.0, 3.0]), np.array([1.0, 2.0, 4.0]))
+    assert_near_equal([m["MSE"], m["MAE"], m["R2"]], [1 / 3, 1 / 3, 1 - 1 / 2], 1e-12)
+    assert_near_equal(m["NRMSE_range"], np.sqrt(1 / 3) / 2, 1e-12)
+    assert_near_equal(Scaler.fit(np.array([[1.0], [3.0]])).transform(np.array([[3.0]])), [[1.0]], 1e-12)

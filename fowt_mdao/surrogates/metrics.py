@@ -36,9 +36,7 @@ def metrics_by_column(y_true: np.ndarray, y_pred: np.ndarray, names: tuple[str, 
 
 
 def metrics_by_mode(y_true: np.ndarray, y_pred: np.ndarray, names: tuple[str, ...]) -> dict[str, dict]:
-    """Table 8: metrics of each mode over its columns pooled (each column standardised by its own std
-    is not used: the paper reports dimensional values pooled per mode).
-    """
+    """Table 8: metrics of each mode over its columns pooled in their own (dimensional) units."""
     out = {}
     for mode, cols in MODES.items():
         idx = [names.index(c) for c in cols if c in names]

@@ -128,6 +128,21 @@ def _cmd_bem_dataset(args) -> int:
     return 0
 
 
+def _cmd_bem_train(args) -> int:
+    from fowt_mdao.config import load_bem_dataset_config
+    from fowt_mdao.surrogates.bem_train import load_training_config, train_bem_surrogate, write_report
+
+    meta = train_bem_surrogate(
+        Path(args.data),
+        load_bem_dataset_config(args.dataset_config),
+        load_training_config(Path(args.config)),
+        Path(args.out),
+    )
+    if args.report:
+        write_report(meta, Path(args.report))
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -168,7 +183,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.set_defaults(func=_cmd_run)
     h = sub.add_parser("hydro", help="hydrostatics, natural frequencies and BEM coefficients")
     h.add_argument("design")
-    h.add_argument("--solver", default=None, choices=["capytaine"])
+    h.add_argument("--solver", default=None, choices=["capytaine", "surrogate"])
     h.add_argument("--out", required=True)
     h.set_defaults(func=_cmd_hydro)
     n = sub.add_parser("n2", help="OpenMDAO n2 diagram of the model")
@@ -188,6 +203,13 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--out", required=True)
     b.add_argument("--verbose", action="store_true", help="progress bars on every MPI rank")
     b.set_defaults(func=_cmd_bem_dataset)
+    t = sub.add_parser("bem-train", help="train the BEM surrogate (PyTorch) and write the model file")
+    t.add_argument("--data", default="datasets/bem")
+    t.add_argument("--dataset-config", default="datasets/bem_dataset.yaml")
+    t.add_argument("--config", default="datasets/bem_training.yaml")
+    t.add_argument("--out", default="fowt_mdao/data/bem_surrogate.npz")
+    t.add_argument("--report", default="docs/bem_surrogate_metrics.json")
+    t.set_defaults(func=_cmd_bem_train)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)

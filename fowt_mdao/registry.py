@@ -1,8 +1,9 @@
 """Config strings to component classes (``hydro: capytaine`` now; surrogates register here later)."""
 
 from fowt_mdao.components.bem import CapytaineBEM
+from fowt_mdao.components.bem_surrogate import BEMSurrogate
 
-HYDRO_SOLVERS = {"capytaine": CapytaineBEM}
+HYDRO_SOLVERS = {"capytaine": CapytaineBEM, "surrogate": BEMSurrogate}
 
 
 def hydro_component(name: str) -> type:

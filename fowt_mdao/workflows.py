@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.config import load_cases, load_design
+from fowt_mdao.config import InputError, load_cases, load_design
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import write_csv, write_json
 from fowt_mdao.io.plots import plot_psd, plot_raos, plot_time_series
@@ -185,6 +185,13 @@ def hydro_report(design_path: str, solver: str | None = None, cache_dir=None) ->
     """Hydrostatics, still-water natural frequencies and BEM coefficients (the ``hydro`` JSON)."""
     design = load_design(design_path)
     if solver and solver != design.hydro.solver:
+        if solver == "surrogate" and not Path(design.hydro.surrogate_model).is_file():
+            raise InputError(
+                design_path,
+                "hydro.surrogate_model",
+                design.hydro.surrogate_model,
+                "no trained surrogate model; run `fowt-mdao bem-train`",
+            )
         design = design.model_copy(update={"hydro": design.hydro.model_copy(update={"solver": solver})})
     prob = build_hydro_problem(design, cache_dir=cache_dir)
     _run(prob)

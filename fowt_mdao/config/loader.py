@@ -268,7 +268,21 @@ def _resolve_turbine_files(path: Path, design: Design) -> Design:
             f"no aero table at {table}; run `fowt-mdao aero-precompute` or give a .npz path",
         )
     update = {"rotor_file": str(rotor), "aero_table": str(table)}
-    return design.model_copy(update={"turbine": t.model_copy(update=update)})
+    h = design.hydro
+    if h.surrogate_model.endswith(".npz"):
+        model = (path.parent / h.surrogate_model).resolve()
+    else:
+        model = Path(__file__).resolve().parents[1] / "data" / f"{h.surrogate_model}.npz"
+    if h.solver == "surrogate" and not model.is_file():
+        raise InputError(
+            path,
+            "hydro.surrogate_model",
+            h.surrogate_model,
+            f"no trained surrogate at {model}; run `fowt-mdao bem-train` or give a .npz path",
+        )
+    return design.model_copy(
+        update={"turbine": t.model_copy(update=update), "hydro": h.model_copy(update={"surrogate_model": str(model)})}
+    )
 
 
 def load_cases(path: str | Path) -> CasesFile:

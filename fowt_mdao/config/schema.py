@@ -104,7 +104,9 @@ class Mooring(_Model):
 class Hydro(_Model):
     """Potential-flow settings: solver, BEM frequencies and mesh."""
 
-    solver: Literal["capytaine"] = "capytaine"
+    solver: Literal["capytaine", "surrogate"] = "capytaine"
+    surrogate_model: str = Field("bem_surrogate", description="shipped model name (fowt_mdao/data) or a .npz path")
+    fallback: Literal["none", "capytaine"] = "none"
     omega_rad_s: list[float] = Field(min_length=2)
     max_panel_size_m: float = Field(2.5, gt=0)
     n_azimuth: int = Field(64, ge=8, le=512)

@@ -55,9 +55,13 @@ class DesignGroup(om.Group):
             SparHydrostatics(n_hull=n_hull, n_tower=n_tower, rho=env.rho_water_kg_m3, g=env.gravity_m_s2),
             promotes=["*"],
         )
+        surrogate = (
+            dict(model_path=d.hydro.surrogate_model, fallback=d.hydro.fallback) if d.hydro.solver == "surrogate" else {}
+        )
         self.add_subsystem(
             "bem",
             hydro_component(d.hydro.solver)(
+                **surrogate,
                 n_hull=n_hull,
                 omega=np.asarray(d.hydro.omega_rad_s, float),
                 water_depth=env.water_depth_m,

@@ -94,6 +94,7 @@ def _write_shard(path: Path, **arrays) -> None:
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     with os.fdopen(fd, "wb") as fh:
         np.savez(fh, **arrays)
+    os.chmod(tmp, 0o644)
     os.replace(tmp, path)
 
 

@@ -1,0 +1,111 @@
+"""The BEM surrogate predictor: load a trained model file and predict A(omega), B(omega), X(omega).
+
+Prediction is plain numpy (no PyTorch). Inputs outside the training domain raise
+:class:`SurrogateDomainError`; a caller may then fall back to Capytaine.
+"""
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficients
+from fowt_mdao.physics.hydrostatics import hydrostatics
+from fowt_mdao.physics.spar_geometry import make_profile
+from fowt_mdao.surrogates.mlp import Mlp, Scaler
+
+FORMAT_VERSION = 1
+
+
+class SurrogateDomainError(ValueError):
+    """A query outside the surrogate's training domain."""
+
+
+@dataclass(frozen=True)
+class BemSurrogate:
+    """A trained network, its scalers and its metadata (domain, mass rule, dataset, metrics)."""
+
+    model: Mlp
+    x_scaler: Scaler
+    y_scaler: Scaler
+    metadata: dict
+
+    @classmethod
+    def load(cls, path: str | Path) -> "BemSurrogate":
+        """Read a model file written by :func:`save`."""
+        with np.load(Path(path)) as f:
+            meta = json.loads(str(f["metadata"]))
+            if meta.get("format_version") != FORMAT_VERSION:
+                raise ValueError(f"{path}: surrogate format {meta.get('format_version')}, expected {FORMAT_VERSION}")
+            n = meta["n_layers"]
+            model = Mlp([f[f"w{k}"] for k in range(n)], [f[f"b{k}"] for k in range(n)], meta["activation"])
+            return cls(model, Scaler(f["x_mean"], f["x_std"]), Scaler(f["y_mean"], f["y_std"]), meta)
+
+    def save(self, path: str | Path) -> None:
+        """Write weights, scalers and metadata to one .npz file."""
+        arrays = {f"w{k}": w for k, w in enumerate(self.model.weights)}
+        arrays |= {f"b{k}": b for k, b in enumerate(self.model.biases)}
+        meta = self.metadata | {
+            "format_version": FORMAT_VERSION,
+            "n_layers": len(self.model.weights),
+            "activation": self.model.activation,
+        }
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        with Path(path).open("wb") as fh:
+            np.savez_compressed(
+                fh,
+                x_mean=self.x_scaler.mean,
+                x_std=self.x_scaler.std,
+                y_mean=self.y_scaler.mean,
+                y_std=self.y_scaler.std,
+                metadata=json.dumps(meta),
+                **arrays,
+            )
+
+    def check_domain(self, draft: float, radii: np.ndarray, omega: np.ndarray) -> None:
+        """Raise :class:`SurrogateDomainError` outside the training domain (no extrapolation)."""
+        d = self.metadata["domain"]
+        problems = []
+        if radii.size != d["n_radii"]:
+            problems.append(f"{radii.size} radii (the surrogate needs {d['n_radii']} equally spaced along the draft)")
+        if not d["draft_m"][0] <= draft <= d["draft_m"][1]:
+            problems.append(f"draft {draft:g} m outside [{d['draft_m'][0]:g}, {d['draft_m'][1]:g}]")
+        if radii.size and not (d["radius_m"][0] <= radii.min() and radii.max() <= d["radius_m"][1]):
+            problems.append(
+                f"radii {radii.min():g}-{radii.max():g} m outside [{d['radius_m'][0]:g}, {d['radius_m'][1]:g}]"
+            )
+        if not (d["omega_rad_s"][0] - 1e-9 <= omega.min() and omega.max() <= d["omega_rad_s"][1] + 1e-9):
+            problems.append(
+                f"frequencies {omega.min():g}-{omega.max():g} rad/s outside "
+                f"[{d['omega_rad_s'][0]:g}, {d['omega_rad_s'][1]:g}]"
+            )
+        if problems:
+            raise SurrogateDomainError("BEM surrogate: " + "; ".join(problems))
+
+    def features(self, draft: float, radii: np.ndarray, omega: np.ndarray) -> np.ndarray:
+        """The 13 inputs per frequency: draft, radii, dependent mass and CB (dataset's rule), omega."""
+        rule, env = self.metadata["mass_rule"], self.metadata["environment"]
+        hs = hydrostatics(make_profile(radii, draft), env["rho"], env["g"])
+        mass = env["rho"] * hs.volume - rule["turbine_mass_kg"] - rule["mooring_vertical_load_N"] / env["g"]
+        n = omega.size
+        return np.column_stack(
+            [np.full(n, draft), np.tile(radii, (n, 1)), np.full(n, mass), np.full(n, hs.cb_z), omega]
+        )
+
+    def predict(self, draft: float, radii: np.ndarray, omega: np.ndarray) -> HydroCoefficients:
+        """A, B, X on ``omega`` (same conventions as Capytaine's adapter); A_inf is A at the domain's top frequency."""
+        radii, omega = np.asarray(radii, float), np.asarray(omega, float)
+        self.check_domain(draft, radii, omega)
+        top = np.array([self.metadata["domain"]["omega_rad_s"][1]])
+        x = self.features(draft, radii, np.concatenate([omega, top]))
+        y = self.y_scaler.inverse(self.model(self.x_scaler.transform(x)))
+        n = omega.size + 1
+        a, b = np.zeros((n, 3, 3)), np.zeros((n, 3, 3))
+        for k, (i, j) in enumerate(RADIATION_PAIRS):
+            a[:, i, j] = a[:, j, i] = y[:, k]
+            b[:, i, j] = b[:, j, i] = y[:, 4 + k]
+        exc = y[:, 8::2] + 1j * y[:, 9::2]
+        return HydroCoefficients(
+            omega=omega, added_mass=a[:-1], damping=b[:-1], excitation=exc[:-1], added_mass_inf=a[-1]
+        )

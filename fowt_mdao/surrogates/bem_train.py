@@ -1,0 +1,116 @@
+"""``fowt-mdao bem-train``: hyperparameter search on the BEM dataset and the shipped model file."""
+
+import importlib.metadata
+import itertools
+import json
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
+from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, load_dataset
+from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
+from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
+from fowt_mdao.surrogates.training import Hyper, search
+
+
+def grid_from(cfg: dict) -> list[Hyper]:
+    """Every combination of depth, width, activation and learning rate of a training configuration."""
+    combos = itertools.product(cfg["depth"], cfg["width"], cfg["activation"], cfg["learning_rate"])
+    return [
+        Hyper(d, w, a, lr, max_epochs=cfg["max_epochs"], batch_size=cfg["batch_size"], patience=cfg["patience"])
+        for d, w, a, lr in combos
+    ]
+
+
+def train_bem_surrogate(
+    data_dir: Path, dataset_cfg: BemDatasetConfig, train_cfg: dict, out: Path, echo: Callable[[str], None] = print
+) -> dict:
+    """Search, select, evaluate on the held-out test designs and write the model file; returns the report."""
+    t0 = time.perf_counter()
+    data = load_dataset(data_dir)
+    x, y, groups = feature_table(data)
+    grid = grid_from(train_cfg)
+    echo(
+        f"bem-train: {data['draft'].size} designs x {data['omega'].size} frequencies = {x.shape[0]} samples; "
+        f"{len(grid)} configurations"
+    )
+
+    def progress(k: int, n: int, trial) -> None:
+        h = trial.hyper
+        echo(
+            f"  [{k}/{n}] depth {h.depth} width {h.width} {h.activation} lr {h.learning_rate}: "
+            f"val MSE {trial.val_mse:.3e} (epoch {trial.best_epoch}, {trial.n_parameters} parameters)"
+        )
+
+    res = search(x, y, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"], progress=progress)
+    tr, va, te = res.split
+    pred = res.y_scaler.inverse(res.chosen.model(res.x_scaler.transform(x[te])))
+    by_col, by_mode = metrics_by_column(y[te], pred, TARGETS), metrics_by_mode(y[te], pred, TARGETS)
+    meta = {
+        "inputs": list(INPUTS),
+        "targets": list(TARGETS),
+        "domain": {
+            "draft_m": [dataset_cfg.draft_m.min, dataset_cfg.draft_m.max],
+            "radius_m": [dataset_cfg.radius_m.min, dataset_cfg.radius_m.max],
+            "n_radii": dataset_cfg.n_radii,
+            "omega_rad_s": [float(data["omega"].min()), float(data["omega"].max())],
+        },
+        "mass_rule": dataset_cfg.mass.model_dump(),
+        "environment": {
+            "rho": dataset_cfg.rho_water_kg_m3,
+            "g": dataset_cfg.gravity_m_s2,
+            "water_depth_m": dataset_cfg.water_depth_m,
+        },
+        "mesh": {"max_panel_size_m": dataset_cfg.max_panel_size_m, "n_azimuth": dataset_cfg.n_azimuth},
+        "dataset": {
+            "name": dataset_cfg.name,
+            "n_designs": int(data["draft"].size),
+            "n_frequencies": int(data["omega"].size),
+            "n_train_designs": int(np.unique(groups[tr]).size),
+            "n_validation_designs": int(np.unique(groups[va]).size),
+            "n_test_designs": int(np.unique(groups[te]).size),
+            "mean_solve_time_s_per_design": float(np.mean(data["solve_time_s"])),
+        },
+        "chosen": res.table()[res.trials.index(res.chosen)],
+        "search": res.table(),
+        "test_metrics": {"by_column": by_col, "by_mode": by_mode},
+        "fowt_mdao": importlib.metadata.version("fowt_mdao"),
+        "torch": importlib.metadata.version("torch"),
+        "training_time_s": time.perf_counter() - t0,
+    }
+    BemSurrogate(res.chosen.model, res.x_scaler, res.y_scaler, meta).save(out)
+    worst = min(v["R2"] for v in by_col.values())
+    echo(f"chosen: {meta['chosen']}; test R2 min over targets {worst:.5f}; written {out}")
+    return meta
+
+
+def load_training_config(path: Path) -> dict:
+    """The training configuration (YAML): grid, epochs, batch size, patience, seed, tolerance."""
+    import yaml
+
+    cfg = yaml.safe_load(Path(path).read_text())
+    required = (
+        "depth",
+        "width",
+        "activation",
+        "learning_rate",
+        "max_epochs",
+        "batch_size",
+        "patience",
+        "seed",
+        "tolerance",
+    )
+    missing = [k for k in required if k not in cfg]
+    if missing:
+        raise ValueError(f"{path}: missing keys {missing}")
+    return cfg
+
+
+def write_report(meta: dict, path: Path) -> None:
+    """The test metrics and search table as JSON (docs)."""
+    Path(path).write_text(
+        json.dumps({k: meta[k] for k in ("dataset", "chosen", "test_metrics", "search")}, indent=2) + "\n"
+    )

@@ -1,0 +1,114 @@
+"""MoorDyn adapter: static pretension vs MoorPy, quasi-static limit, wave-frequency dynamics, blow-up."""
+
+import numpy as np
+import pytest
+from openmdao.utils.assert_utils import assert_near_equal
+
+pytest.importorskip("moordyn")
+
+from fowt_mdao.adapters.moordyn_sim import (  # noqa: E402
+    MoorDynError,
+    fairlead_positions,
+    simulate_fairlead_loads,
+)
+from fowt_mdao.adapters.mooring_table import MooringTable, fairlead_coordinates  # noqa: E402
+from fowt_mdao.adapters.moorpy_statics import MoorPyMooring  # noqa: E402
+from fowt_mdao.groups.c1 import mooring_options  # noqa: E402
+from fowt_mdao.physics.errors import MooringError  # noqa: E402
+from fowt_mdao.physics.mooring import MooringLayout  # noqa: E402
+
+ENV = (320.0, 1025.0, 9.80665)
+
+
+@pytest.fixture(scope="module")
+def lay(design):
+    m = design.mooring
+    return MooringLayout(
+        headings_deg=tuple(m.line_headings_deg),
+        fairlead_radius=m.fairlead_radius_m,
+        fairlead_z=m.fairlead_z_m,
+        anchor_radius=m.anchor_radius_m,
+        anchor_z=m.anchor_z_m,
+        unstretched_length=m.unstretched_length_m,
+        nominal_diameter=m.chain.nominal_diameter_m,
+        chain=mooring_options(design)["chain"],
+    )
+
+
+@pytest.fixture(scope="module")
+def chain(design):
+    return design.mooring.chain.model_dump()
+
+
+def quasi_static(lay, surge, heave, pitch):
+    return MooringTable.for_motions(lay, *ENV, surge, heave, pitch)(surge, heave, pitch)
+
+
+def test_fairlead_kinematics_match_the_table_mapping(lay):
+    rng = np.random.default_rng(0)
+    surge, heave, pitch = rng.normal(0, 5, 50), rng.normal(0, 1, 50), rng.normal(0, 0.05, 50)
+    for line in range(3):
+        pos = fairlead_positions(lay, surge, heave, pitch, line)
+        psi = lay.headings[line]
+        anchor = lay.anchor_radius * np.array([np.cos(psi), np.sin(psi)])
+        span, z = fairlead_coordinates(lay, surge, heave, pitch, line)
+        assert_near_equal(np.hypot(*(anchor[:, None] - pos[:, :2].T)), span, 1e-12)
+        assert_near_equal(pos[:, 2], z, 1e-12)
+
+
+def test_static_tension_settles_at_moorpy_pretension(lay, chain):
+    # 60 s at rest after MoorDyn's initial equilibrium; every line within 1 % of MoorPy (860.3 kN).
+    # Measured: -0.15 % on each line (20 segments), drift over the minute 1.4 N.
+    expected = MoorPyMooring(lay, *ENV).state(np.zeros(3)).fairlead_tension
+    t = np.arange(0.0, 60.0 + 1e-9, 0.1)
+    zero = np.zeros_like(t)
+    for line in range(3):
+        loads = simulate_fairlead_loads(lay, *ENV, t, zero, zero, zero, chain, line=line)
+        assert_near_equal(loads.tension[t > 50.0], np.full((t > 50.0).sum(), expected[line]), 0.01)
+        assert np.ptp(loads.tension) < 1e-4 * expected[line]
+        assert_near_equal(loads.tension, np.hypot(loads.fx, loads.fz), 1e-12)
+        assert np.all(loads.fx > 0) and np.all(loads.fz > 0)  # pulled towards the anchor and down
+
+
+def test_slow_surge_is_quasi_static(lay, chain):
+    # Surge 5 m at 600 s period, starting at rest at +5 m: MoorDyn tracks MoorPy within 2 %
+    # (measured 0.2 % in tension, fx and fz; the tension swings 765..980 kN).
+    t = np.arange(0.0, 600.0 + 1e-9, 0.5)
+    surge, zero = 5.0 * np.cos(2 * np.pi * t / 600.0), np.zeros_like(t)
+    loads = simulate_fairlead_loads(lay, *ENV, t, surge, zero, zero, chain)
+    ref = quasi_static(lay, surge, zero, zero)
+    assert loads.line == lay.upwind_line
+    for name in ("tension", "fx", "fz"):
+        assert_near_equal(getattr(loads, name), getattr(ref, name), 0.02)
+    assert np.ptp(ref.tension) > 150e3  # the check is not trivially satisfied
+
+
+def test_wave_frequency_motion_amplifies_tension(lay, chain):
+    # 10 s surge 1 m + heave 0.5 m (ramped in over 20 s): the drag-loaded chain cannot follow
+    # quasi-statically. Measured std ratio dynamic / quasi-static = 5.2 (94 kN vs 18 kN).
+    t = np.arange(0.0, 120.0 + 1e-9, 0.05)
+    ramp = np.clip(t / 20.0, 0.0, 1.0) ** 2
+    wave = np.sin(2 * np.pi * t / 10.0) * ramp
+    surge, heave, pitch = 1.0 * wave, 0.5 * wave, np.zeros_like(t)
+    loads = simulate_fairlead_loads(lay, *ENV, t, surge, heave, pitch, chain)
+    ref = quasi_static(lay, surge, heave, pitch)
+    steady = t > 60.0
+    ratio = loads.tension[steady].std() / ref.tension[steady].std()
+    assert ratio > 1.2, ratio
+    assert_near_equal(loads.tension[steady].mean(), ref.tension[steady].mean(), 0.02)
+
+
+def test_absurd_motion_raises_named_error(lay, chain):
+    t = np.arange(0.0, 5.0 + 1e-9, 0.05)
+    surge, zero = np.where(t > 1.0, 200.0, 0.0), np.zeros_like(t)
+    with pytest.raises(MoorDynError, match="blew up|integration failed") as info:
+        simulate_fairlead_loads(lay, *ENV, t, surge, zero, zero, chain)
+    assert isinstance(info.value, MooringError)
+
+
+def test_malformed_records_are_input_errors(lay, chain):
+    t = np.arange(5.0)
+    with pytest.raises(ValueError, match="strictly increasing"):
+        simulate_fairlead_loads(lay, *ENV, t[::-1], t, t, t, chain)
+    with pytest.raises(ValueError, match="missing"):
+        simulate_fairlead_loads(lay, *ENV, t, t, t, t, {"normal_drag_coefficient": 1.0})

@@ -1,0 +1,110 @@
+"""BEMSurrogate: the CapytaineBEM contract (names, shapes, units), domain errors and the fallback."""
+
+import warnings
+from pathlib import Path
+
+import numpy as np
+import openmdao.api as om
+import pytest
+import yaml
+
+from fowt_mdao.components.bem import CapytaineBEM
+from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
+
+pytest.importorskip("torch")
+from fowt_mdao.components.bem_surrogate import BEMSurrogate  # noqa: E402
+from fowt_mdao.surrogates.bem_dataset import frequency_grid, generate  # noqa: E402
+from fowt_mdao.surrogates.bem_train import train_bem_surrogate  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def tiny_model(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("surrogate")
+    raw = yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text())
+    raw.update(n_designs=10, shard_size=5, omega_segments_rad_s=[[0.4, 0.8, 0.4]], max_panel_size_m=12.0, n_azimuth=8)
+    cfg = BemDatasetConfig.model_validate(raw)
+    generate(cfg, tmp / "data")
+    train_cfg = dict(
+        depth=[1],
+        width=[8],
+        activation=["relu"],
+        learning_rate=[0.01],
+        max_epochs=5,
+        batch_size=4,
+        patience=5,
+        seed=0,
+        tolerance=0.05,
+    )
+    train_bem_surrogate(tmp / "data", cfg, train_cfg, tmp / "model.npz", echo=lambda _: None)
+    return tmp / "model.npz", cfg
+
+
+def _problem(comp):
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("bem", comp, promotes=["*"])
+    prob.setup()
+    prob.final_setup()
+    return prob
+
+
+def _options(cfg, omega):
+    return dict(
+        n_hull=9,
+        omega=omega,
+        water_depth=cfg.water_depth_m,
+        rho=cfg.rho_water_kg_m3,
+        g=cfg.gravity_m_s2,
+        max_panel_size=cfg.max_panel_size_m,
+        n_azimuth=cfg.n_azimuth,
+    )
+
+
+def test_outputs_match_the_capytaine_contract(tiny_model):
+    path, cfg = tiny_model
+    omega = frequency_grid(cfg)
+    ref = _problem(CapytaineBEM(**_options(cfg, omega)))
+    sur = _problem(BEMSurrogate(model_path=str(path), **_options(cfg, omega)))
+
+    def meta(p, kind):
+        listed = getattr(p.model.bem, f"list_{kind}")(shape=True, units=True, out_stream=None)
+        return {n: (m["shape"], m["units"]) for n, m in listed}
+
+    for kind in ("outputs", "inputs"):
+        assert meta(ref, kind) == meta(sur, kind)
+
+
+def _set(prob, draft, radius):
+    prob.set_val("hull_stations_z", np.linspace(-draft, 0.0, 9))
+    prob.set_val("hull_radii", np.full(9, radius))
+
+
+def test_out_of_domain_is_an_error_or_falls_back_to_capytaine(tiny_model, tmp_path):
+    path, cfg = tiny_model
+    omega = frequency_grid(cfg)
+    sur = _problem(BEMSurrogate(model_path=str(path), **_options(cfg, omega)))
+    _set(sur, 60.0, 5.0)  # draft below the 75 m of the training lattice
+    with pytest.raises(om.AnalysisError, match="draft 60 m outside"):
+        sur.run_model()
+    fb = _problem(
+        BEMSurrogate(model_path=str(path), fallback="capytaine", cache_dir=str(tmp_path), **_options(cfg, omega))
+    )
+    ref = _problem(CapytaineBEM(cache_dir=str(tmp_path), **_options(cfg, omega)))
+    for p in (fb, ref):
+        _set(p, 60.0, 5.0)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        fb.run_model()
+    assert any("falling back to Capytaine" in str(w.message) for w in caught)
+    ref.run_model()
+    assert np.allclose(fb.get_val("A11"), ref.get_val("A11"))
+
+
+def test_unequal_stations_are_refused(tiny_model):
+    path, cfg = tiny_model
+    sur = _problem(BEMSurrogate(model_path=str(path), **_options(cfg, frequency_grid(cfg))))
+    sur.set_val("hull_stations_z", np.array([-100, -90, -60, -50, -40, -30, -20, -10, 0.0]))
+    sur.set_val("hull_radii", np.full(9, 5.0))
+    with pytest.raises(om.AnalysisError, match="equally spaced"):
+        sur.run_model()

@@ -143,6 +143,15 @@ def _cmd_bem_train(args) -> int:
     return 0
 
 
+def _cmd_bem_report(args) -> int:
+    from fowt_mdao.reports import bem_report
+
+    res = bem_report(Path(args.model), Path(args.data), Path(args.out), Path(args.figures))
+    worst = min(v["R2"] for v in res["by_column"].values())
+    print(f"written {args.out} and figures in {args.figures}; minimum test R2 over coefficients {worst:.5f}")
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -210,6 +219,12 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--out", default="fowt_mdao/data/bem_surrogate.npz")
     t.add_argument("--report", default="docs/bem_surrogate_metrics.json")
     t.set_defaults(func=_cmd_bem_train)
+    r = sub.add_parser("bem-report", help="verification report of the BEM surrogate (docs + figures)")
+    r.add_argument("--model", default="fowt_mdao/data/bem_surrogate.npz")
+    r.add_argument("--data", default="datasets/bem")
+    r.add_argument("--out", default="docs/bem_surrogate.md")
+    r.add_argument("--figures", default="docs/figures")
+    r.set_defaults(func=_cmd_bem_report)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)

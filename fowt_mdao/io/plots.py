@@ -11,7 +11,8 @@ import numpy as np  # noqa: E402
 from fowt_mdao.io.files import atomic_write  # noqa: E402
 
 
-def _save(fig, path: Path) -> Path:
+def save_figure(fig, path: Path) -> Path:
+    """Write a figure as PNG atomically and close it."""
     atomic_write(path, lambda p: fig.savefig(p, dpi=110, format="png"))
     plt.close(fig)
     return path
@@ -30,7 +31,7 @@ def plot_raos(path: Path, omega: np.ndarray, raos: dict[str, dict[str, np.ndarra
     axes[-1].set_xlabel("wave frequency [rad/s]")
     fig.suptitle("Response amplitude operators (heading 0)")
     fig.tight_layout()
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_psd(path: Path, case_id: str, omega: np.ndarray, psds: dict[str, np.ndarray], units: dict[str, str]) -> Path:
@@ -43,7 +44,7 @@ def plot_psd(path: Path, case_id: str, omega: np.ndarray, psds: dict[str, np.nda
     axes[-1].set_xlabel("frequency [rad/s]")
     fig.suptitle(f"Case {case_id}: power spectral densities")
     fig.tight_layout()
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_time_series(path: Path, case_id: str, time: np.ndarray, series: dict[str, np.ndarray]) -> Path:
@@ -69,7 +70,7 @@ def plot_time_series(path: Path, case_id: str, time: np.ndarray, series: dict[st
     axes[0, 1].set_title("Fourier amplitude")
     fig.suptitle(f"Case {case_id}: 1 h records")
     fig.tight_layout()
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def plot_fatigue_case(
@@ -87,4 +88,4 @@ def plot_fatigue_case(
         ax.grid(alpha=0.3)
     fig.suptitle(title)
     fig.tight_layout()
-    return _save(fig, path)
+    return save_figure(fig, path)

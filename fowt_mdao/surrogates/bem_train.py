@@ -72,6 +72,7 @@ def train_bem_surrogate(
             "n_train_designs": int(np.unique(groups[tr]).size),
             "n_validation_designs": int(np.unique(groups[va]).size),
             "n_test_designs": int(np.unique(groups[te]).size),
+            "test_sample_ids": [int(v) for v in np.unique(data["sample_id"][groups[te]])],
             "mean_solve_time_s_per_design": float(np.mean(data["solve_time_s"])),
         },
         "chosen": res.table()[res.trials.index(res.chosen)],

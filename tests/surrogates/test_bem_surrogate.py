@@ -108,3 +108,15 @@ def test_unequal_stations_are_refused(tiny_model):
     sur.set_val("hull_radii", np.full(9, 5.0))
     with pytest.raises(om.AnalysisError, match="equally spaced"):
         sur.run_model()
+
+
+def test_report_writes_tables_and_figures(tiny_model, tmp_path):
+    from fowt_mdao.reports import bem_report
+
+    path, _ = tiny_model
+    res = bem_report(path, path.parent / "data", tmp_path / "report.md", tmp_path / "fig")
+    text = (tmp_path / "report.md").read_text()
+    assert "| R2 |" in text and set(res["by_mode"]) == {"surge", "heave", "pitch", "surge-pitch"}
+    for name in ("bem_true_vs_predicted", "bem_residuals_B33", "bem_residuals_X3_im", "bem_nrmse_vs_draft",
+                 "bem_nrmse_vs_waterline_radius"):
+        assert (tmp_path / "fig" / f"{name}.png").stat().st_size > 5_000

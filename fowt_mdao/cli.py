@@ -152,6 +152,15 @@ def _cmd_bem_report(args) -> int:
     return 0
 
 
+def _cmd_mooring_tension(args) -> int:
+    from fowt_mdao.mooring_tension import mooring_tension
+
+    cols = mooring_tension(args.motion, args.design, args.method, args.out)
+    t = cols["tension_kN"]
+    print(f"{args.method}: upwind fairlead tension mean {t.mean():.1f} kN, std {t.std():.2f} kN; written {args.out}")
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -225,6 +234,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", default="docs/bem_surrogate.md")
     r.add_argument("--figures", default="docs/figures")
     r.set_defaults(func=_cmd_bem_report)
+    m = sub.add_parser("mooring-tension", help="upwind fairlead loads for a motion record (CSV)")
+    m.add_argument("motion", help="CSV with time_s, surge_m, heave_m, pitch_deg")
+    m.add_argument("--design", default="inputs/oc3_reference.yaml")
+    m.add_argument("--method", default="quasi-static", choices=["quasi-static", "moordyn", "surrogate"])
+    m.add_argument("--out", required=True)
+    m.set_defaults(func=_cmd_mooring_tension)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)

@@ -7,10 +7,11 @@ from fowt_mdao.config import InputError, load_rotor
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
-from fowt_mdao.groups.c1 import C1Group, HydroGroup, case_group_name
+from fowt_mdao.groups.c1 import C1Group, HydroGroup, case_group_name, mooring_options
 from fowt_mdao.io.aero_table_file import provenance, read_aero_table
 from fowt_mdao.physics.aero import AeroTable
 from fowt_mdao.physics.fatigue import SNCurve, directionality_factor
+from fowt_mdao.physics.mooring import MooringLayout
 
 MODELS = ("C1",)
 
@@ -42,6 +43,22 @@ def design_values(d: Design) -> dict[str, tuple[object, str]]:
         "additional_damping_heave": (damp.heave_N_s_m, "N*s/m"),
         "additional_damping_pitch": (damp.pitch_N_m_s_rad, "N*m*s/rad"),
     }
+
+
+def mooring_layout(design: Design) -> MooringLayout:
+    """The physics mooring layout of a design."""
+    m = design.mooring
+    opts = mooring_options(design)
+    return MooringLayout(
+        headings_deg=opts["headings_deg"],
+        fairlead_radius=m.fairlead_radius_m,
+        fairlead_z=m.fairlead_z_m,
+        anchor_radius=m.anchor_radius_m,
+        anchor_z=m.anchor_z_m,
+        unstretched_length=m.unstretched_length_m,
+        nominal_diameter=m.chain.nominal_diameter_m,
+        chain=opts["chain"],
+    )
 
 
 def supported_cases(cases: CasesFile | DesignLoadCases) -> tuple[dict, dict]:

@@ -1,0 +1,72 @@
+"""``fowt-mdao mooring-tension``: upwind-line fairlead loads for any platform motion record."""
+
+from pathlib import Path
+
+import numpy as np
+
+from fowt_mdao.adapters.mooring_table import MooringTable
+from fowt_mdao.config import InputError, load_design
+from fowt_mdao.io.files import write_csv
+from fowt_mdao.model import mooring_layout
+
+COLUMNS = ("time_s", "surge_m", "heave_m", "pitch_deg")
+METHODS = ("quasi-static", "moordyn", "surrogate")
+
+
+def read_motion(path: Path) -> dict[str, np.ndarray]:
+    """Motion CSV with columns time_s, surge_m, heave_m, pitch_deg (platform reference point)."""
+    try:
+        table = np.genfromtxt(path, delimiter=",", names=True)
+    except (OSError, ValueError) as exc:
+        raise InputError(path, "", str(path), f"cannot read the motion CSV ({exc})") from None
+    names = table.dtype.names or ()
+    missing = [c for c in COLUMNS if c not in names]
+    if missing:
+        raise InputError(path, "header", list(names), f"needs the columns {', '.join(COLUMNS)}")
+    data = {c: np.atleast_1d(table[c]).astype(float) for c in COLUMNS}
+    if data["time_s"].size < 3 or not np.all(np.isfinite(np.column_stack(list(data.values())))):
+        raise InputError(path, "rows", data["time_s"].size, "needs at least 3 rows of finite numbers")
+    dt = np.diff(data["time_s"])
+    if np.any(dt <= 0) or np.ptp(dt) > 1e-6 * dt.mean():
+        raise InputError(path, "time_s", f"steps {dt.min():g}..{dt.max():g} s", "must increase in a constant step")
+    return data
+
+
+def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -> dict[str, np.ndarray]:
+    """Fairlead loads of the upwind line (N) for the motion record; writes time_s, fx_kN, fz_kN, tension_kN."""
+    design = load_design(design_path)
+    motion = read_motion(Path(motion_path))
+    layout = mooring_layout(design)
+    env = design.environment
+    pitch = np.deg2rad(motion["pitch_deg"])
+    args = (layout, env.water_depth_m, env.rho_water_kg_m3, env.gravity_m_s2)
+    if method == "quasi-static":
+        loads = MooringTable.for_motions(*args, motion["surge_m"], motion["heave_m"], pitch)(
+            motion["surge_m"], motion["heave_m"], pitch
+        )
+    elif method == "moordyn":
+        from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads
+
+        loads = simulate_fairlead_loads(
+            *args,
+            motion["time_s"],
+            motion["surge_m"],
+            motion["heave_m"],
+            pitch,
+            chain=design.mooring.chain.model_dump(),
+        )
+    else:
+        raise InputError(
+            "--method",
+            "method",
+            method,
+            "the mooring-load surrogate is not trained yet (issue 6); use quasi-static or moordyn",
+        )
+    columns = {
+        "time_s": motion["time_s"],
+        "fx_kN": loads.fx / 1e3,
+        "fz_kN": loads.fz / 1e3,
+        "tension_kN": loads.tension / 1e3,
+    }
+    write_csv(Path(out), columns)
+    return columns

@@ -161,6 +161,33 @@ def _cmd_mooring_tension(args) -> int:
     return 0
 
 
+def _cmd_mooring_dataset(args) -> int:
+    from tqdm import tqdm
+
+    from fowt_mdao.adapters.mpi import world
+    from fowt_mdao.config import load_mooring_dataset_config
+    from fowt_mdao.surrogates.mooring_dataset import generate
+
+    cfg = load_mooring_dataset_config(args.config)
+    rank, size = world()
+    bar = tqdm(desc=f"mooring-dataset rank {rank}/{size} (shards)", disable=rank != 0)
+
+    def progress(done: int, total: int, counts: dict) -> None:
+        bar.total = total
+        bar.set_postfix(counts)
+        bar.update(1)
+
+    counts = generate(
+        cfg, Path(args.config), Path(args.out), rank=rank, size=size, cache_dir=args.cache_dir, progress=progress
+    )
+    bar.close()
+    print(
+        f"rank {rank}: samples kept {counts['kept']}, dropped infeasible {counts['infeasible']}, "
+        f"dropped failed {counts['failed']}; shards in {args.out}/shards"
+    )
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -240,6 +267,10 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--method", default="quasi-static", choices=["quasi-static", "moordyn", "surrogate"])
     m.add_argument("--out", required=True)
     m.set_defaults(func=_cmd_mooring_tension)
+    md = sub.add_parser("mooring-dataset", help="MoorDyn dataset for the mooring surrogate (resumable, MPI)")
+    md.add_argument("config")
+    md.add_argument("--out", required=True)
+    md.set_defaults(func=_cmd_mooring_dataset)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)

@@ -11,6 +11,7 @@ from pydantic import BaseModel, ValidationError
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.errors import InputError
+from fowt_mdao.config.mooring_dataset_schema import MooringDatasetConfig
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
 
@@ -373,4 +374,15 @@ def load_bem_dataset_config(path: str | Path) -> BemDatasetConfig:
     for k, (a, b, step) in enumerate(cfg.omega_segments_rad_s):
         if not (0 < a <= b and step > 0):
             raise InputError(path, f"omega_segments_rad_s[{k}]", [a, b, step], "needs 0 < start <= stop and step > 0")
+    return cfg
+
+
+def load_mooring_dataset_config(path: str | Path) -> MooringDatasetConfig:
+    """Read and validate a mooring-dataset configuration."""
+    path = Path(path)
+    cfg = _parse(path, MooringDatasetConfig)
+    if not (path.parent / cfg.design).is_file():
+        raise InputError(path, "design", cfg.design, "file not found (relative to this configuration)")
+    if cfg.discard_s >= cfg.record_s:
+        raise InputError(path, "discard_s", cfg.discard_s, "must be shorter than record_s")
     return cfg

@@ -86,8 +86,22 @@ class HydroGroup(om.Group):
     def setup(self):
         d = self.options["design"]
         self.add_subsystem("design", DesignGroup(design=d, cache_dir=self.options["cache_dir"]), promotes=["*"])
-        self.add_subsystem("statics", StaticsGroup(mooring=mooring_options(d)), promotes=["*"])
+        self.add_subsystem(
+            "statics", StaticsGroup(mooring=mooring_options(d), bounds=statics_bounds(d)), promotes=["*"]
+        )
         self.add_subsystem("eigen", NaturalFrequencies(n_bem=len(d.hydro.omega_rad_s)), promotes=["*"])
+
+
+def statics_bounds(d) -> dict:
+    """Bounds on the mean offsets: surge within the upwind line's straight-line (taut) limit."""
+    m = d.mooring
+    h = m.fairlead_z_m - m.anchor_z_m
+    taut = float(np.sqrt(max(m.unstretched_length_m**2 - h**2, 0.0)) - (m.anchor_radius_m - m.fairlead_radius_m))
+    return {
+        "surge": (-taut, taut),
+        "heave": (-0.25 * d.platform.hull.draft_m, 0.25 * d.platform.hull.draft_m),
+        "pitch": (-0.3, 0.3),
+    }
 
 
 def mooring_options(d) -> dict:
@@ -177,7 +191,13 @@ class C1Group(om.Group):
             cases.add_subsystem(
                 name,
                 CaseGroup(
-                    mooring=mooring_options(d), aero=aero, dynamics=dyn, time_series=ts, tower=tower, fatigue=fat
+                    mooring=mooring_options(d),
+                    aero=aero,
+                    dynamics=dyn,
+                    time_series=ts,
+                    tower=tower,
+                    fatigue=fat,
+                    bounds=statics_bounds(d),
                 ),
             )
             self.promotes("cases", inputs=[(f"{name}.{v}", v) for v in shared + (["tower_mass"] if fat else [])])

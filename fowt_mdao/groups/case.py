@@ -20,10 +20,13 @@ class CaseGroup(om.Group):
         self.options.declare("time_series", types=dict, desc="TimeSeries options")
         self.options.declare("tower", types=dict, desc="TowerBaseLoads options")
         self.options.declare("fatigue", default=None, allow_none=True, desc="FatigueDamage options (evaluate)")
+        self.options.declare("bounds", types=dict, default={}, desc="bounds of the mean offsets (StaticsGroup)")
 
     def setup(self):
         o = self.options
-        self.add_subsystem("statics", StaticsGroup(mooring=o["mooring"], aero=o["aero"]), promotes=["*"])
+        self.add_subsystem(
+            "statics", StaticsGroup(mooring=o["mooring"], aero=o["aero"], bounds=o["bounds"]), promotes=["*"]
+        )
         self.add_subsystem("dynamics", FrequencyDomainDynamics(**o["dynamics"]), promotes=["*"])
         self.add_subsystem("time_series", TimeSeries(**o["time_series"]), promotes=["*"])
         n_time = o["time_series"]["grid"].n_time

@@ -13,19 +13,29 @@ class StaticsGroup(om.Group):
     def initialize(self):
         self.options.declare("mooring", types=dict, desc="MooringStatics options")
         self.options.declare("aero", default=None, allow_none=True, desc="AeroLookup options (wind cases)")
+        self.options.declare("bounds", types=dict, default={}, desc="dof -> (lower, upper) for the Broyden line search")
 
     def setup(self):
         balance = om.BalanceComp()
-        for dof, units, force in (("surge", "m", "N"), ("heave", "m", "N"), ("pitch", "rad", "N*m")):
+        # Residual scales: with atol 1e-3 the balance stops within 100 N in surge (~3 mm), 100 N in
+        # heave and 1e4 N m in pitch (~1e-5 rad). Bounds keep Broyden's steps inside the catenary range.
+        for dof, units, force, ref in (
+            ("surge", "m", "N", 1e5),
+            ("heave", "m", "N", 1e5),
+            ("pitch", "rad", "N*m", 1e7),
+        ):
+            lower, upper = self.options["bounds"].get(dof, (None, None))
             balance.add_balance(
                 f"mean_{dof}",
                 val=0.0,
                 units=units,
                 lhs_name=f"residual_{dof}",
                 rhs_val=0.0,
-                res_ref=1e5,
+                res_ref=ref,
                 eq_units=force,
                 desc=f"mean {dof} at static equilibrium",
+                lower=lower,
+                upper=upper,
             )
         self.add_subsystem("balance", balance, promotes=["*"])
         self.add_subsystem("mooring", MooringStatics(**self.options["mooring"]), promotes=["*"])

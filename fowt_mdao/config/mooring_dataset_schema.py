@@ -1,0 +1,40 @@
+"""Schema of the mooring-surrogate dataset configuration (paper Sec. 4.2.1, Table 12)."""
+
+from pydantic import BaseModel, ConfigDict, Field
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Levels(_Model):
+    """``count`` evenly spaced levels from min to max (inclusive)."""
+
+    min: float
+    max: float
+    count: int = Field(ge=1)
+
+
+class MooringDatasetConfig(_Model):
+    """DOE of mooring and platform design variables and environments; targets from MoorDyn."""
+
+    name: str
+    seed: int = Field(ge=0)
+    n_samples: int = Field(gt=0)
+    shard_size: int = Field(10, gt=0)
+    design: str = Field(description="base design file (hull, turbine, chain properties)")
+    chain_diameter_m: Levels
+    fairlead_radius_m: Levels
+    fairlead_z_m: Levels
+    anchor_radius_m: Levels
+    anchor_z_m: Levels
+    line_length_m: Levels
+    platform_cg_z_m: Levels
+    wind_speed_m_s: Levels
+    turbulence_intensity: Levels
+    hs_m: Levels
+    tp_s: Levels
+    record_s: float = Field(600.0, gt=0, description="length of the MoorDyn record taken from the 1 h C1 motion")
+    ramp_s: float = Field(30.0, ge=0, description="the motion fluctuation is ramped in from the mean position")
+    discard_s: float = Field(60.0, ge=0, description="start-up discarded from the stored record")
+    sample_dt_s: float = Field(0.1, gt=0, description="stored sampling step")

@@ -1,0 +1,178 @@
+"""Mooring-surrogate dataset: C1 fairlead motion of a design and environment, MoorDyn fairlead loads.
+
+A random subset of the full factorial DOE over Table 12 is drawn without replacement. For each
+sample the base design gets the sample's mooring geometry and platform CG; the C1 model (cached
+BEM, shipped aero table) gives the 1 h platform motion in the sample's environment; the first
+``record_s`` seconds, ramped in from the mean position, drive MoorDyn at the upwind fairlead.
+Stored per sample: the features of Table 13 (d, l, z = fairlead-anchor height, R = fairlead-anchor
+radius, x_F(t), z_F(t) of the fairlead) and the targets of Table 14 (F_x(t), F_z(t)). Samples that
+are ill-defined (line too short or too long) or whose physics fails are dropped and counted.
+Shards are written atomically and skipped on a re-run, as the BEM dataset's.
+"""
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from fowt_mdao.config import InputError, load_design
+from fowt_mdao.config.mooring_dataset_schema import Levels, MooringDatasetConfig
+from fowt_mdao.config.schema import CasesFile
+from fowt_mdao.physics.errors import PhysicsError
+
+VARIABLES = (
+    "chain_diameter_m",
+    "fairlead_radius_m",
+    "fairlead_z_m",
+    "anchor_radius_m",
+    "anchor_z_m",
+    "line_length_m",
+    "platform_cg_z_m",
+    "wind_speed_m_s",
+    "turbulence_intensity",
+    "hs_m",
+    "tp_s",
+)
+
+
+def levels(lv: Levels) -> np.ndarray:
+    """The DOE levels of one variable."""
+    return np.linspace(lv.min, lv.max, lv.count)
+
+
+def sample_doe(cfg: MooringDatasetConfig) -> np.ndarray:
+    """(n_samples, 11) variable values drawn without replacement from the full factorial."""
+    grids = [levels(getattr(cfg, v)) for v in VARIABLES]
+    sizes = [g.size for g in grids]
+    total = int(np.prod(sizes))
+    flat = np.random.default_rng(cfg.seed).choice(total, size=min(cfg.n_samples, total), replace=False)
+    idx = np.array(np.unravel_index(flat, sizes)).T
+    return np.column_stack([g[idx[:, k]] for k, g in enumerate(grids)])
+
+
+def _variant(base, values: dict):
+    """The base design with the sample's mooring geometry, water depth and platform CG."""
+    m = base.mooring.model_copy(
+        update={
+            "chain": base.mooring.chain.model_copy(update={"nominal_diameter_m": values["chain_diameter_m"]}),
+            "fairlead_radius_m": values["fairlead_radius_m"],
+            "fairlead_z_m": values["fairlead_z_m"],
+            "anchor_radius_m": values["anchor_radius_m"],
+            "anchor_z_m": values["anchor_z_m"],
+            "unstretched_length_m": values["line_length_m"],
+        }
+    )
+    env = base.environment.model_copy(update={"water_depth_m": -values["anchor_z_m"]})
+    plat = base.platform.model_copy(update={"cg_z_m": values["platform_cg_z_m"]})
+    return base.model_copy(update={"mooring": m, "environment": env, "platform": plat})
+
+
+def feasible(values: dict) -> bool:
+    """A catenary needs straight distance < line length < horizontal + vertical span."""
+    h = values["anchor_radius_m"] - values["fairlead_radius_m"]
+    v = values["fairlead_z_m"] - values["anchor_z_m"]
+    return float(np.hypot(h, v)) < values["line_length_m"] < h + v
+
+
+def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=None) -> dict[str, np.ndarray]:
+    """Features and targets of one sample (raises PhysicsError when the physics fails)."""
+    from fowt_mdao.adapters.moordyn_sim import fairlead_positions, simulate_fairlead_loads
+    from fowt_mdao.model import build_problem, mooring_layout
+
+    design = _variant(base, values)
+    case = {
+        "hs_m": values["hs_m"],
+        "tp_s": values["tp_s"],
+        "wind_speed_m_s": values["wind_speed_m_s"],
+        "turbulence_intensity": values["turbulence_intensity"],
+    }
+    cases = CasesFile.model_validate({"name": "sample", "cases": {"s": case}})
+    prob = build_problem(design, cases, cache_dir=cache_dir)
+    try:
+        prob.run_model()
+    except Exception as exc:  # OpenMDAO AnalysisError wraps the named physics error
+        raise PhysicsError(str(exc)) from exc
+    get = lambda n: np.asarray(prob.get_val(f"cases.case_s.{n}"))  # noqa: E731
+    time = get("time")
+    keep = time <= cfg.record_s
+    t = time[keep]
+    ramp = np.clip(t / cfg.ramp_s, 0.0, 1.0) if cfg.ramp_s > 0 else np.ones_like(t)
+    motion = [
+        get(f"mean_{d}")[0] + ramp * (get(f"{d}_ts")[keep] - get(f"mean_{d}")[0]) for d in ("surge", "heave", "pitch")
+    ]
+    layout = mooring_layout(design)
+    env = design.environment
+    loads = simulate_fairlead_loads(
+        layout,
+        env.water_depth_m,
+        env.rho_water_kg_m3,
+        env.gravity_m_s2,
+        t,
+        *motion,
+        chain=design.mooring.chain.model_dump(),
+    )
+    pos = fairlead_positions(layout, *motion)
+    psi = layout.headings[layout.upwind_line]
+    # x_F: horizontal fairlead displacement away from its anchor in the line's vertical plane (> 0 stretches)
+    x_f = layout.fairlead_radius - (pos[:, 0] * np.cos(psi) + pos[:, 1] * np.sin(psi))
+    stride = max(1, int(round(cfg.sample_dt_s / (t[1] - t[0]))))
+    sel = np.flatnonzero(t >= cfg.discard_s)[::stride]
+    return {
+        "x_f": -x_f[sel] + layout.fairlead_radius,
+        "z_f": pos[sel, 2],
+        "fx": loads.fx[sel],
+        "fz": loads.fz[sel],
+        "time": t[sel] - t[sel][0],
+    }
+
+
+def _shard(out: Path, k: int) -> Path:
+    return Path(out) / "shards" / f"shard_{k:05d}.npz"
+
+
+def generate(
+    cfg: MooringDatasetConfig, config_path: Path, out: Path, rank: int = 0, size: int = 1, cache_dir=None, progress=None
+) -> dict[str, int]:
+    """Simulate the missing shards of this rank; returns counts of kept and dropped samples."""
+    base = load_design((config_path.parent / cfg.design).resolve())
+    doe = sample_doe(cfg)
+    n_shards = -(-doe.shape[0] // cfg.shard_size)
+    counts = {"kept": 0, "infeasible": 0, "failed": 0}
+    mine = [k for k in range(rank, n_shards, size) if not _shard(out, k).exists()]
+    for done, k in enumerate(mine):
+        rows = range(k * cfg.shard_size, min((k + 1) * cfg.shard_size, doe.shape[0]))
+        kept, status = [], []
+        for i in rows:
+            values = dict(zip(VARIABLES, doe[i], strict=True))
+            if not feasible(values):
+                status.append("infeasible")
+                continue
+            try:
+                kept.append((i, simulate_sample(cfg, base, values, cache_dir)))
+                status.append("kept")
+            except (PhysicsError, InputError):
+                status.append("failed")
+        for s in status:
+            counts[s] += 1
+        arrays = {
+            "sample_id": np.array([i for i, _ in kept], dtype=np.int64),
+            "variables": doe[[i for i, _ in kept]] if kept else np.zeros((0, len(VARIABLES))),
+            "status_rows": np.array(list(rows)),
+            "status": np.array(status),
+        }
+        for key in ("x_f", "z_f", "fx", "fz"):
+            arrays[key] = (
+                np.stack([s[key] for _, s in kept]).astype(np.float32) if kept else np.zeros((0, 0), np.float32)
+            )
+        path = _shard(out, k)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+        with os.fdopen(fd, "wb") as fh:
+            np.savez_compressed(fh, **arrays)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+        if progress is not None:
+            progress(done + 1, len(mine), counts)
+    return counts
+

@@ -1,0 +1,76 @@
+# The reference design with its hull redefined by nine radii equally spaced from the keel to the
+# waterline (as the paper's Fig. 28 / Table 9 redefinition), so the BEM surrogate applies to it.
+# Everything else as inputs/oc3_reference.yaml. The 15 m taper (vs OC3's 8 m) changes V and CB slightly.
+# Sources: paper Tables 1, 2 and 11, Eqs (25)-(26); tower and hull geometry from
+# ../shared/reference/raft_OC3spar.yaml (WISDEM/RAFT designs/OC3spar.yaml, Apache-2.0).
+# Units are in the key names (SI). Coordinates: origin at the still waterline on the spar axis, z up.
+name: OC3-Hywind spar (nine radii), NREL 5 MW, paper reference mooring
+
+environment:
+  water_depth_m: 320.0
+  rho_water_kg_m3: 1025.0
+  gravity_m_s2: 9.80665
+
+platform:
+  hull:
+    # 9.4 m diameter below -12 m, linear taper to 6.5 m at -4 m, 6.5 m to the waterline (and above,
+    # up to the 10 m freeboard where the tower starts). Table 1 prints "6.5-9.7"; OC3 and the issue say 9.4.
+    draft_m: 120.0
+    stations_z_m: [-120.0, -105.0, -90.0, -75.0, -60.0, -45.0, -30.0, -15.0, 0.0]
+    radii_m: [4.7, 4.7, 4.7, 4.7, 4.7, 4.7, 4.7, 4.7, 3.25]
+    freeboard_m: 10.0
+  mass_kg: 7.47e6                    # Table 1, including ballast
+  cg_z_m: -89.92                     # Table 1
+  pitch_inertia_cg_kg_m2: 4.23e9     # Table 1, about the platform CG
+  drag_coefficient: 0.6              # Sec. 3.2 (Borgman linearisation)
+  additional_damping:                # OC3 additional linear damping (Jonkman 2010)
+    surge_N_s_m: 1.0e5
+    heave_N_s_m: 1.3e5
+    pitch_N_m_s_rad: 0.0
+
+turbine:
+  hub_height_m: 90.0                 # Table 2
+  rotor_file: nrel5mw_rotor.yaml     # NREL 5 MW blade, polars, schedule limits (CCBlade)
+  aero_table: aero_nrel5mw           # fowt_mdao/data/aero_nrel5mw.npz from `fowt-mdao aero-precompute`
+  rna:
+    mass_kg: 3.5e5                   # Table 2
+    cg_z_m: 90.0                     # taken at hub height (RAFT OC3: xCG_RNA = 0, hHub = 90)
+    pitch_inertia_cg_kg_m2: 26159984.0   # RAFT OC3 IrRNA
+  tower:                             # RAFT OC3 tower; 8500 kg/m^3 includes paint, bolts, flanges
+    stations_z_m: [10.0, 17.76, 25.52, 33.28, 41.04, 48.8, 56.56, 64.32, 72.08, 79.84, 87.6]
+    outer_diameter_m: [6.5, 6.237, 5.974, 5.711, 5.448, 5.185, 4.922, 4.659, 4.396, 4.133, 3.87]
+    wall_thickness_m: [0.027, 0.0262, 0.0254, 0.0246, 0.0238, 0.023, 0.0222, 0.0214, 0.0206, 0.0198, 0.019]
+    material_density_kg_m3: 8500.0
+
+mooring:                             # Table 1
+  # Anchor headings: line 1 directly upwind (anchor on -x), so the most loaded line lies in the plane
+  # of the 3-DOF motion, as the paper's in-plane upwind-line tension and mooring surrogate assume.
+  # (OC3's own layout, 0/120/240 deg, puts two lines at 60 deg to the wind: 1,189 kN mean upwind
+  # tension in case 3.2 instead of 1,392 kN; the paper's OpenFAST value, Table 17, is 1,660 kN.)
+  line_headings_deg: [180.0, 300.0, 60.0]
+  fairlead_radius_m: 5.2
+  fairlead_z_m: -70.0
+  anchor_radius_m: 845.2
+  anchor_z_m: -320.0
+  unstretched_length_m: 902.2
+  chain:                             # Table 11, studless R3 chain
+    grade: R3
+    nominal_diameter_m: 0.07
+    mass_per_d2_kg_m3: 2.0e4         # m = m2 d^2 (Eq. 25)
+    ea_per_d2_N_m2: 85.6e9           # EA = EA2 d^2 + EA3 d^3 (Eq. 26)
+    ea_per_d3_N_m3: -3.93e7
+    volumetric_diameter_ratio: 1.8   # MoorPy/MoorDyn studless-chain convention (buoyancy, drag)
+    normal_drag_coefficient: 1.333
+    axial_drag_coefficient: 0.639
+    normal_added_mass_coefficient: 1.0
+    axial_added_mass_coefficient: 0.5
+
+hydro:
+  solver: surrogate                  # the shipped network; capytaine if the geometry leaves its domain
+  fallback: capytaine
+  # BEM frequencies [rad/s]: 0.05-0.3 step 0.05, 0.3-1.5 step 0.05, 1.5-2.5 step 0.1 (40 values).
+  omega_rad_s: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75,
+                0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.45, 1.5,
+                1.6, 1.7, 1.8, 1.9, 2.0, 2.1, 2.2, 2.3, 2.4, 2.5]
+  max_panel_size_m: 2.5              # the mesh also honours lambda_min / 4 at the highest frequency
+  n_azimuth: 64                      # sectors around the axis (A_inf converges slowly in this count)

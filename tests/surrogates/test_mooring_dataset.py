@@ -1,0 +1,46 @@
+"""Mooring dataset: DOE without replacement, feasibility filter, C1 motion -> MoorDyn loads, resumable shards."""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from fowt_mdao.config import load_mooring_dataset_config
+from fowt_mdao.surrogates.mooring_dataset import VARIABLES, feasible, generate, sample_doe
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _cfg(tmp_path: Path, **changes) -> Path:
+    raw = yaml.safe_load((ROOT / "datasets" / "mooring_dataset.yaml").read_text())
+    raw.update(design=str(ROOT / "inputs" / "oc3_reference.yaml"), **changes)
+    path = tmp_path / "cfg.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    return path
+
+
+def test_doe_is_a_subset_of_the_full_factorial(tmp_path):
+    cfg = load_mooring_dataset_config(_cfg(tmp_path, n_samples=3000))
+    doe = sample_doe(cfg)
+    assert doe.shape == (3000, len(VARIABLES)) and np.unique(doe, axis=0).shape[0] == 3000
+    assert np.isclose(doe[:, 0].min(), 0.056) and np.isclose(doe[:, 0].max(), 0.084)
+    taut = dict(zip(VARIABLES, doe[0], strict=True)) | {"line_length_m": 100.0}
+    assert not feasible(taut)
+
+
+def test_samples_run_and_shards_resume(tmp_path, cache_dir):
+    pytest.importorskip("moordyn")
+    path = _cfg(tmp_path, n_samples=4, shard_size=2, record_s=120.0, discard_s=30.0, ramp_s=10.0)
+    cfg = load_mooring_dataset_config(path)
+    counts = generate(cfg, path, tmp_path / "out", cache_dir=cache_dir)
+    assert sum(counts.values()) == 4
+    shards = sorted((tmp_path / "out" / "shards").glob("shard_*.npz"))
+    assert len(shards) == 2
+    with np.load(shards[0]) as f:
+        n = f["sample_id"].size
+        assert f["fx"].shape[0] == n and (n == 0 or f["fx"].shape[1] == 900)  # 90 s at 10 Hz
+        if n:
+            assert np.all(f["fx"] > 0) and np.all(np.abs(f["x_f"]) < 100)
+    again = generate(cfg, path, tmp_path / "out", cache_dir=cache_dir)  # resumes: nothing left to do
+    assert sum(again.values()) == 0

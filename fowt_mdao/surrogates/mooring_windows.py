@@ -1,0 +1,31 @@
+"""Windowed features of the mooring-load surrogate (paper Sec. 4.2.2).
+
+At time t the inputs are the four line scalars (d, l, z, R) and the fairlead motion x_F, z_F over
+[t - Delta, t + Delta]; the outputs are F_x(t), F_z(t). The record ends are padded by repeating the
+first and last samples, so every time step of a record gets a prediction.
+"""
+
+import numpy as np
+from numpy.lib.stride_tricks import sliding_window_view
+
+
+def padded_windows(series: np.ndarray, half_width: int) -> np.ndarray:
+    """(n, 2 half_width + 1) windows centred on every sample, edges padded with the end values."""
+    padded = np.pad(np.asarray(series, float), half_width, mode="edge")
+    return sliding_window_view(padded, 2 * half_width + 1)
+
+
+def window_features(
+    scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, half_width: int, rows: np.ndarray | None = None
+) -> np.ndarray:
+    """Feature rows [d, l, z, R, x_F window, z_F window] of one record at the time indices ``rows``."""
+    wx, wz = padded_windows(x_f, half_width), padded_windows(z_f, half_width)
+    rows = np.arange(x_f.size) if rows is None else rows
+    return np.column_stack([np.tile(scalars, (rows.size, 1)), wx[rows], wz[rows]])
+
+
+def line_scalars(
+    d: float, length: float, fairlead_z: float, anchor_z: float, fairlead_r: float, anchor_r: float
+) -> np.ndarray:
+    """Table 13 scalars: diameter, length, fairlead-to-anchor height z and radius R [m]."""
+    return np.array([d, length, fairlead_z - anchor_z, anchor_r - fairlead_r])

@@ -1,0 +1,42 @@
+"""Windowed features: centring, edge padding, and a network that learns a lagged response."""
+
+import numpy as np
+import pytest
+
+from fowt_mdao.surrogates.mooring_windows import line_scalars, padded_windows, window_features
+
+
+def test_windows_are_centred_and_edge_padded():
+    w = padded_windows(np.arange(5.0), 2)
+    assert w.shape == (5, 5)
+    assert np.array_equal(w[2], [0, 1, 2, 3, 4]) and np.array_equal(w[0], [0, 0, 0, 1, 2])
+    f = window_features(np.array([1.0, 2, 3, 4]), np.arange(5.0), -np.arange(5.0), 1, rows=np.array([1, 4]))
+    assert np.array_equal(f[0], [1, 2, 3, 4, 0, 1, 2, 0, -1, -2])
+    assert np.array_equal(f[1][-3:], [-3, -4, -4])
+
+
+def test_line_scalars():
+    assert np.allclose(line_scalars(0.07, 902.2, -70.0, -320.0, 5.2, 845.2), [0.07, 902.2, 250.0, 840.0])
+
+
+def test_a_windowed_network_learns_a_lagged_dynamic_response():
+    pytest.importorskip("torch")
+    from fowt_mdao.surrogates.metrics import metrics
+    from fowt_mdao.surrogates.training import Hyper, search
+
+    rng = np.random.default_rng(0)
+    xs, ys, groups = [], [], []
+    for k in range(40):  # records with a response that depends on the motion 0.5 s earlier and its rate
+        t = np.arange(0, 60, 0.1)
+        x = sum(rng.normal(0, 1) * np.sin(2 * np.pi * f * t + rng.uniform(0, 6)) for f in (0.05, 0.1, 0.2))
+        z = 0.3 * np.roll(x, 7)
+        y = 3.0 * np.roll(x, 5) + 2.0 * np.gradient(x, 0.1) + z
+        rows = np.arange(20, t.size - 20)
+        xs.append(window_features(np.array([k / 40.0, 1.0, 0.0, 0.0]), x, z, 10, rows))
+        ys.append(np.column_stack([y[rows], -y[rows]]))
+        groups.append(np.full(rows.size, k))
+    x, y, g = np.concatenate(xs), np.concatenate(ys), np.concatenate(groups)
+    res = search(x, y, g, [Hyper(1, 32, "relu", 0.005, max_epochs=60, batch_size=256, patience=10)], seed=0)
+    te = res.split[2]
+    pred = res.y_scaler.inverse(res.chosen.model(res.x_scaler.transform(x[te])))
+    assert metrics(y[te, 0], pred[:, 0])["R2"] > 0.98  # the lag and the rate are inside the +-1 s window

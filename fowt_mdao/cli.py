@@ -188,6 +188,19 @@ def _cmd_mooring_dataset(args) -> int:
     return 0
 
 
+def _cmd_mooring_train(args) -> int:
+    import yaml
+
+    from fowt_mdao.config import load_mooring_dataset_config
+    from fowt_mdao.surrogates.mooring_train import train_mooring_surrogate
+
+    dataset = load_mooring_dataset_config(args.dataset_config)
+    train_mooring_surrogate(
+        Path(args.data), yaml.safe_load(Path(args.config).read_text()), dataset.sample_dt_s, Path(args.out)
+    )
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -271,6 +284,12 @@ def build_parser() -> argparse.ArgumentParser:
     md.add_argument("config")
     md.add_argument("--out", required=True)
     md.set_defaults(func=_cmd_mooring_dataset)
+    mt = sub.add_parser("mooring-train", help="train the windowed mooring-load surrogate")
+    mt.add_argument("--data", default="datasets/mooring")
+    mt.add_argument("--dataset-config", default="datasets/mooring_dataset.yaml")
+    mt.add_argument("--config", default="datasets/mooring_training.yaml")
+    mt.add_argument("--out", default="fowt_mdao/data/mooring_surrogate.npz")
+    mt.set_defaults(func=_cmd_mooring_train)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)

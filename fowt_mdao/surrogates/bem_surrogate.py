@@ -4,7 +4,6 @@ Prediction is plain numpy (no PyTorch). Inputs outside the training domain raise
 :class:`SurrogateDomainError`; a caller may then fall back to Capytaine.
 """
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -13,9 +12,7 @@ import numpy as np
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficients
 from fowt_mdao.physics.hydrostatics import hydrostatics
 from fowt_mdao.physics.spar_geometry import make_profile
-from fowt_mdao.surrogates.mlp import Mlp, Scaler
-
-FORMAT_VERSION = 1
+from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 
 
 class SurrogateDomainError(ValueError):
@@ -33,35 +30,12 @@ class BemSurrogate:
 
     @classmethod
     def load(cls, path: str | Path) -> "BemSurrogate":
-        """Read a model file written by :func:`save`."""
-        with np.load(Path(path)) as f:
-            meta = json.loads(str(f["metadata"]))
-            if meta.get("format_version") != FORMAT_VERSION:
-                raise ValueError(f"{path}: surrogate format {meta.get('format_version')}, expected {FORMAT_VERSION}")
-            n = meta["n_layers"]
-            model = Mlp([f[f"w{k}"] for k in range(n)], [f[f"b{k}"] for k in range(n)], meta["activation"])
-            return cls(model, Scaler(f["x_mean"], f["x_std"]), Scaler(f["y_mean"], f["y_std"]), meta)
+        """Read a model file written by :meth:`save`."""
+        return cls(*load_network(path))
 
     def save(self, path: str | Path) -> None:
         """Write weights, scalers and metadata to one .npz file."""
-        arrays = {f"w{k}": w for k, w in enumerate(self.model.weights)}
-        arrays |= {f"b{k}": b for k, b in enumerate(self.model.biases)}
-        meta = self.metadata | {
-            "format_version": FORMAT_VERSION,
-            "n_layers": len(self.model.weights),
-            "activation": self.model.activation,
-        }
-        Path(path).parent.mkdir(parents=True, exist_ok=True)
-        with Path(path).open("wb") as fh:
-            np.savez_compressed(
-                fh,
-                x_mean=self.x_scaler.mean,
-                x_std=self.x_scaler.std,
-                y_mean=self.y_scaler.mean,
-                y_std=self.y_scaler.std,
-                metadata=json.dumps(meta),
-                **arrays,
-            )
+        save_network(path, self.model, self.x_scaler, self.y_scaler, self.metadata)
 
     def check_domain(self, draft: float, radii: np.ndarray, omega: np.ndarray) -> None:
         """Raise :class:`SurrogateDomainError` outside the training domain (no extrapolation)."""

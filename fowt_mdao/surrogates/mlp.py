@@ -1,8 +1,12 @@
 """Fully connected network evaluated with numpy (no PyTorch needed to predict) and standard scalers."""
 
+import json
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
+
+FORMAT_VERSION = 1
 
 
 @dataclass(frozen=True)
@@ -51,3 +55,31 @@ class Mlp:
     def n_parameters(self) -> int:
         """Number of weights and biases."""
         return int(sum(w.size + b.size for w, b in zip(self.weights, self.biases, strict=True)))
+
+
+def save_network(path: str | Path, model: Mlp, x_scaler: Scaler, y_scaler: Scaler, metadata: dict) -> None:
+    """Write weights, scalers and metadata (JSON) to one compressed .npz file."""
+    arrays = {f"w{k}": w for k, w in enumerate(model.weights)} | {f"b{k}": b for k, b in enumerate(model.biases)}
+    meta = metadata | {"format_version": FORMAT_VERSION, "n_layers": len(model.weights), "activation": model.activation}
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    with Path(path).open("wb") as fh:
+        np.savez_compressed(
+            fh,
+            x_mean=x_scaler.mean,
+            x_std=x_scaler.std,
+            y_mean=y_scaler.mean,
+            y_std=y_scaler.std,
+            metadata=json.dumps(meta),
+            **arrays,
+        )
+
+
+def load_network(path: str | Path) -> tuple[Mlp, Scaler, Scaler, dict]:
+    """Read a file written by :func:`save_network`."""
+    with np.load(Path(path)) as f:
+        meta = json.loads(str(f["metadata"]))
+        if meta.get("format_version") != FORMAT_VERSION:
+            raise ValueError(f"{path}: network format {meta.get('format_version')}, expected {FORMAT_VERSION}")
+        n = meta["n_layers"]
+        model = Mlp([f[f"w{k}"] for k in range(n)], [f[f"b{k}"] for k in range(n)], meta["activation"])
+        return model, Scaler(f["x_mean"], f["x_std"]), Scaler(f["y_mean"], f["y_std"]), meta

@@ -175,4 +175,3 @@ def generate(
         if progress is not None:
             progress(done + 1, len(mine), counts)
     return counts
-

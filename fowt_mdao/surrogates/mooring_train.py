@@ -1,0 +1,104 @@
+"""``fowt-mdao mooring-train``: windowed network over the MoorDyn dataset, Delta and architecture search."""
+
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from fowt_mdao.surrogates.bem_train import grid_from
+from fowt_mdao.surrogates.metrics import metrics
+from fowt_mdao.surrogates.mooring_dataset import VARIABLES
+from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features
+from fowt_mdao.surrogates.training import search, select
+
+
+def load_records(data_dir: Path) -> dict[str, np.ndarray]:
+    """Kept samples of all shards: variables (n, 11), motions and loads (n, n_t)."""
+    files = sorted((Path(data_dir) / "shards").glob("shard_*.npz"))
+    parts = [dict(np.load(f)) for f in files]
+    parts = [p for p in parts if p["sample_id"].size]
+    if not parts:
+        raise FileNotFoundError(f"no kept samples in {data_dir}/shards")
+    return {k: np.concatenate([p[k] for p in parts]) for k in ("sample_id", "variables", "x_f", "z_f", "fx", "fz")}
+
+
+def record_scalars(variables: np.ndarray) -> np.ndarray:
+    """Table 13 scalars of every sample."""
+    v = {name: variables[:, k] for k, name in enumerate(VARIABLES)}
+    return np.column_stack(
+        [
+            line_scalars(*row)
+            for row in zip(
+                v["chain_diameter_m"],
+                v["line_length_m"],
+                v["fairlead_z_m"],
+                v["anchor_z_m"],
+                v["fairlead_radius_m"],
+                v["anchor_radius_m"],
+                strict=True,
+            )
+        ]
+    ).T
+
+
+def _rows(recs: dict, scalars: np.ndarray, half: int, stride: int) -> tuple[np.ndarray, ...]:
+    xs, ys, groups = [], [], []
+    for k in range(recs["x_f"].shape[0]):
+        rows = np.arange(0, recs["x_f"].shape[1], stride)
+        xs.append(window_features(scalars[k], recs["x_f"][k], recs["z_f"][k], half, rows))
+        ys.append(np.column_stack([recs["fx"][k, rows], recs["fz"][k, rows]]) / 1e3)
+        groups.append(np.full(rows.size, k))
+    return np.concatenate(xs), np.concatenate(ys), np.concatenate(groups)
+
+
+def train_mooring_surrogate(
+    data_dir: Path, train_cfg: dict, sample_dt: float, out: Path, echo: Callable[[str], None] = print
+) -> dict:
+    """Search Delta x architecture; test metrics of per-sample mean and std (Table 15); write the model."""
+    t0 = time.perf_counter()
+    recs = load_records(data_dir)
+    scalars = record_scalars(recs["variables"])
+    grid = grid_from(train_cfg)
+    best = []
+    for delta in train_cfg["delta_s"]:
+        half = int(round(delta / sample_dt))
+        x, y, groups = _rows(recs, scalars, half, train_cfg["row_stride"])
+        res = search(x, y, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"])
+        echo(f"  Delta {delta:g} s: best val MSE {min(t.val_mse for t in res.trials):.3e}")
+        best.append((delta, half, res))
+    chosen_trial = select([r.chosen for _, _, r in best], train_cfg["tolerance"])
+    delta, half, res = next(b for b in best if b[2].chosen is chosen_trial)
+    test = np.unique(_rows(recs, scalars, half, train_cfg["row_stride"])[2][res.split[2]])
+    sur = MooringSurrogate(
+        res.chosen.model, res.x_scaler, res.y_scaler, {"half_width": half, "delta_s": delta, "sample_dt_s": sample_dt}
+    )
+    stats = {k: [] for k in ("fx_mean", "fx_std", "fz_mean", "fz_std")}
+    truth = {k: [] for k in stats}
+    for k in test:
+        fx, fz = sur.predict(scalars[k], recs["x_f"][k], recs["z_f"][k], sample_dt)
+        for name, pred, ref in (("fx", fx, recs["fx"][k]), ("fz", fz, recs["fz"][k])):
+            stats[f"{name}_mean"].append(pred.mean() / 1e3)
+            stats[f"{name}_std"].append(pred.std() / 1e3)
+            truth[f"{name}_mean"].append(ref.mean() / 1e3)
+            truth[f"{name}_std"].append(ref.std() / 1e3)
+    table15 = {}
+    for key in stats:
+        m = metrics(np.array(truth[key]), np.array(stats[key]))
+        m["MAPE"] = float(np.mean(np.abs(np.array(stats[key]) / np.array(truth[key]) - 1)))
+        table15[key] = m
+    meta = sur.metadata | {
+        "n_samples": int(recs["x_f"].shape[0]),
+        "n_test_samples": int(test.size),
+        "test_sample_ids": [int(recs["sample_id"][k]) for k in test],
+        "chosen": res.table()[res.trials.index(res.chosen)],
+        "test_metrics": table15,
+        "training_time_s": time.perf_counter() - t0,
+    }
+    MooringSurrogate(sur.model, sur.x_scaler, sur.y_scaler, meta).save(out)
+    echo(
+        f"chosen Delta {delta:g} s, {meta['chosen']}; test R2 of per-sample std: Fx "
+        f"{table15['fx_std']['R2']:.3f}, Fz {table15['fz_std']['R2']:.3f}; written {out}"
+    )
+    return meta

@@ -4,13 +4,14 @@ from pathlib import Path
 
 import numpy as np
 
-from fowt_mdao.adapters.mooring_table import MooringTable
+from fowt_mdao.adapters.mooring_table import FairleadLoads, MooringTable
 from fowt_mdao.config import InputError, load_design
 from fowt_mdao.io.files import write_csv
 from fowt_mdao.model import mooring_layout
 
 COLUMNS = ("time_s", "surge_m", "heave_m", "pitch_deg")
 METHODS = ("quasi-static", "moordyn", "surrogate")
+SURROGATE_PATH = Path(__file__).resolve().parent / "data" / "mooring_surrogate.npz"
 
 
 def read_motion(path: Path) -> dict[str, np.ndarray]:
@@ -56,12 +57,7 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
             chain=design.mooring.chain.model_dump(),
         )
     else:
-        raise InputError(
-            "--method",
-            "method",
-            method,
-            "the mooring-load surrogate is not trained yet (issue 6); use quasi-static or moordyn",
-        )
+        loads = _surrogate_loads(design, layout, motion, pitch)
     columns = {
         "time_s": motion["time_s"],
         "fx_kN": loads.fx / 1e3,
@@ -70,3 +66,34 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
     }
     write_csv(Path(out), columns)
     return columns
+
+
+def _surrogate_loads(design, layout, motion: dict, pitch: np.ndarray) -> FairleadLoads:
+    """The windowed network of the mooring surrogate applied to the upwind fairlead's motion."""
+    from fowt_mdao.adapters.moordyn_sim import fairlead_positions
+    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+    from fowt_mdao.surrogates.mooring_windows import line_scalars
+
+    path = SURROGATE_PATH
+    if not path.is_file():
+        raise InputError(
+            "--method",
+            "method",
+            "surrogate",
+            f"no trained mooring surrogate at {path}; run `fowt-mdao mooring-train` (issue 6)",
+        )
+    sur = MooringSurrogate.load(path)
+    pos = fairlead_positions(layout, motion["surge_m"], motion["heave_m"], pitch)
+    psi = layout.headings[layout.upwind_line]
+    x_f = layout.fairlead_radius - (pos[:, 0] * np.cos(psi) + pos[:, 1] * np.sin(psi))
+    m = design.mooring
+    scalars = line_scalars(
+        m.chain.nominal_diameter_m,
+        m.unstretched_length_m,
+        m.fairlead_z_m,
+        m.anchor_z_m,
+        m.fairlead_radius_m,
+        m.anchor_radius_m,
+    )
+    fx, fz = sur.predict(scalars, x_f, pos[:, 2], float(motion["time_s"][1] - motion["time_s"][0]))
+    return FairleadLoads(tension=np.hypot(fx, fz), fx=fx, fz=fz)

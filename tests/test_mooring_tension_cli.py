@@ -56,3 +56,26 @@ def test_bad_motion_csv(tmp_path, capsys, content, hint):
     path.write_text(content)
     assert main(["mooring-tension", str(path), "--design", DESIGN, "--out", str(tmp_path / "t.csv")]) == 2
     assert hint in capsys.readouterr().err and not (tmp_path / "t.csv").exists()
+
+
+def test_surrogate_method_without_a_trained_model_is_a_clear_error(tmp_path, capsys, monkeypatch):
+    import fowt_mdao.mooring_tension as mt
+
+    monkeypatch.setattr(mt, "SURROGATE_PATH", tmp_path / "missing.npz")
+    motion = _motion(tmp_path, duration=20.0)
+    assert (
+        main(
+            [
+                "mooring-tension",
+                str(motion),
+                "--design",
+                DESIGN,
+                "--method",
+                "surrogate",
+                "--out",
+                str(tmp_path / "t.csv"),
+            ]
+        )
+        == 2
+    )
+    assert "mooring-train" in capsys.readouterr().err

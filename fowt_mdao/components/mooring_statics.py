@@ -11,6 +11,20 @@ from fowt_mdao.physics.mooring import ChainProperties, MooringLayout
 MOORING_GEOMETRY = ["chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"]
 
 
+def layout_from_inputs(options, inputs) -> MooringLayout:
+    """Mooring layout from the shared geometry inputs and options of the mooring components."""
+    return MooringLayout(
+        headings_deg=options["headings_deg"],
+        fairlead_radius=inputs["fairlead_radius"].item(),
+        fairlead_z=inputs["fairlead_z"].item(),
+        anchor_radius=inputs["anchor_radius"].item(),
+        anchor_z=-options["water_depth"],
+        unstretched_length=inputs["line_length"].item(),
+        nominal_diameter=inputs["chain_diameter"].item(),
+        chain=options["chain"],
+    )
+
+
 class MooringStatics(om.ExplicitComponent):
     """Mean mooring force on the platform and 3x3 linear stiffness at (surge, heave, pitch)."""
 
@@ -60,17 +74,7 @@ class MooringStatics(om.ExplicitComponent):
 
     def layout(self, inputs) -> MooringLayout:
         """The mooring layout for the current geometry inputs."""
-        o = self.options
-        return MooringLayout(
-            headings_deg=o["headings_deg"],
-            fairlead_radius=inputs["fairlead_radius"].item(),
-            fairlead_z=inputs["fairlead_z"].item(),
-            anchor_radius=inputs["anchor_radius"].item(),
-            anchor_z=-o["water_depth"],
-            unstretched_length=inputs["line_length"].item(),
-            nominal_diameter=inputs["chain_diameter"].item(),
-            chain=o["chain"],
-        )
+        return layout_from_inputs(self.options, inputs)
 
     def compute(self, inputs, outputs):
         layout = self.layout(inputs)

@@ -4,6 +4,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.adapters.mooring_table import MooringTable
+from fowt_mdao.components.mooring_statics import layout_from_inputs
 from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout
 
@@ -55,17 +56,7 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
 
     def layout(self, inputs) -> MooringLayout:
         """The mooring layout for the current geometry inputs."""
-        o = self.options
-        return MooringLayout(
-            headings_deg=o["headings_deg"],
-            fairlead_radius=inputs["fairlead_radius"].item(),
-            fairlead_z=inputs["fairlead_z"].item(),
-            anchor_radius=inputs["anchor_radius"].item(),
-            anchor_z=-o["water_depth"],
-            unstretched_length=inputs["line_length"].item(),
-            nominal_diameter=inputs["chain_diameter"].item(),
-            chain=o["chain"],
-        )
+        return layout_from_inputs(self.options, inputs)
 
     def compute(self, inputs, outputs):
         o = self.options

@@ -1,13 +1,11 @@
 """Schema of a BEM-surrogate dataset configuration (paper Sec. 4.1.1, Table 5)."""
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from fowt_mdao.config.base import StrictModel
 
 
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Lattice(_Model):
+class Lattice(StrictModel):
     """Evenly spaced levels min, min + step, ..., max."""
 
     min: float
@@ -15,14 +13,14 @@ class Lattice(_Model):
     step: float = Field(gt=0)
 
 
-class MassRule(_Model):
+class MassRule(StrictModel):
     """Platform mass = rho V - (turbine mass + mooring vertical load / g): a freely floating spar."""
 
     turbine_mass_kg: float = Field(ge=0)
     mooring_vertical_load_N: float = Field(ge=0)
 
 
-class BemDatasetConfig(_Model):
+class BemDatasetConfig(StrictModel):
     """Designs (draft + n_radii radii equally spaced along the draft) sampled without replacement."""
 
     name: str

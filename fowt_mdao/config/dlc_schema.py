@@ -2,23 +2,20 @@
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 
+from fowt_mdao.config.base import StrictModel
 from fowt_mdao.config.schema import Analysis, Case
 
 
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class SNCurveParameters(_Model):
+class SNCurveParameters(StrictModel):
     """Single-slope S-N curve log N = log a - m log(stress range in MPa)."""
 
     m: float = Field(gt=0)
     a: float = Field(gt=0)
 
 
-class FatigueSettings(_Model):
+class FatigueSettings(StrictModel):
     """Fatigue assessment settings (paper Sec. 3.4)."""
 
     design_life_years: float = Field(25.0, gt=0)
@@ -32,7 +29,7 @@ class FatigueSettings(_Model):
     del_reference_cycles_per_hour: float = Field(3600.0, gt=0)
 
 
-class WaveRose(_Model):
+class WaveRose(StrictModel):
     """Probability of each mean wave direction (for R_mu, Eq. 1)."""
 
     directions_deg: list[float] = Field(min_length=1)
@@ -46,7 +43,7 @@ class DlcCase(Case):
     probability: float | None = Field(None, ge=0, le=1)
 
 
-class DesignLoadCases(_Model):
+class DesignLoadCases(StrictModel):
     """A design-load-case file."""
 
     name: str

@@ -1,13 +1,11 @@
 """Schema of the mooring-surrogate dataset configuration (paper Sec. 4.2.1, Table 12)."""
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from fowt_mdao.config.base import StrictModel
 
 
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Levels(_Model):
+class Levels(StrictModel):
     """``count`` evenly spaced levels from min to max (inclusive)."""
 
     min: float
@@ -15,7 +13,7 @@ class Levels(_Model):
     count: int = Field(ge=1)
 
 
-class MooringDatasetConfig(_Model):
+class MooringDatasetConfig(StrictModel):
     """DOE of mooring and platform design variables and environments; targets from MoorDyn."""
 
     name: str

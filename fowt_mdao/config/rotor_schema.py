@@ -1,13 +1,11 @@
 """Schema of the rotor file (blade, airfoil polars, control limits, operating-point table)."""
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from fowt_mdao.config.base import StrictModel
 
 
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Control(_Model):
+class Control(StrictModel):
     """Operating envelope and the limits of the steady schedule (no dynamic controller)."""
 
     cut_in_m_s: float = Field(gt=0)
@@ -25,21 +23,21 @@ class Control(_Model):
         return self.rated_electrical_power_W / self.generator_efficiency
 
 
-class Blade(_Model):
+class Blade(StrictModel):
     """Blade stations [r (m), chord (m), twist (deg)] and airfoil zones [start fraction, name]."""
 
     stations_r_chord_twist: list[tuple[float, float, float]] = Field(min_length=3)
     airfoil_zones: list[tuple[float, str]] = Field(min_length=1)
 
 
-class Airfoil(_Model):
+class Airfoil(StrictModel):
     """One airfoil: relative thickness and polar rows [alpha (deg), cl, cd, cm]."""
 
     relative_thickness: float = Field(gt=0)
     polar: list[tuple[float, float, float, float]] = Field(min_length=10)
 
 
-class OperatingPoints(_Model):
+class OperatingPoints(StrictModel):
     """The reference operating-point table (wind speed, blade pitch, rotor speed)."""
 
     wind_speed_m_s: list[float] = Field(min_length=2)
@@ -47,7 +45,7 @@ class OperatingPoints(_Model):
     rotor_speed_rpm: list[float] = Field(min_length=2)
 
 
-class Rotor(_Model):
+class Rotor(StrictModel):
     """A rotor file."""
 
     name: str

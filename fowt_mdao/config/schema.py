@@ -2,16 +2,12 @@
 
 from typing import Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
 
-_STRICT = ConfigDict(extra="forbid", frozen=True, strict=False)
-
-
-class _Model(BaseModel):
-    model_config = _STRICT
+from fowt_mdao.config.base import StrictModel
 
 
-class Environment(_Model):
+class Environment(StrictModel):
     """Site and fluid constants."""
 
     water_depth_m: float = Field(gt=0)
@@ -19,7 +15,7 @@ class Environment(_Model):
     gravity_m_s2: float = Field(9.80665, gt=0)
 
 
-class Hull(_Model):
+class Hull(StrictModel):
     """Wetted hull: radii at stations from the keel (-draft) to the still waterline (0)."""
 
     draft_m: float = Field(gt=0)
@@ -28,7 +24,7 @@ class Hull(_Model):
     freeboard_m: float = Field(10.0, ge=0)
 
 
-class AdditionalDamping(_Model):
+class AdditionalDamping(StrictModel):
     """Additional linear damping (OC3: surge 1.0e5 N s/m, heave 1.3e5 N s/m)."""
 
     surge_N_s_m: float = Field(0.0, ge=0)
@@ -36,7 +32,7 @@ class AdditionalDamping(_Model):
     pitch_N_m_s_rad: float = Field(0.0, ge=0)
 
 
-class Platform(_Model):
+class Platform(StrictModel):
     """Platform including ballast."""
 
     hull: Hull
@@ -47,7 +43,7 @@ class Platform(_Model):
     additional_damping: AdditionalDamping = AdditionalDamping()
 
 
-class Rna(_Model):
+class Rna(StrictModel):
     """Rotor-nacelle assembly as a point mass with rotary inertia."""
 
     mass_kg: float = Field(gt=0)
@@ -55,7 +51,7 @@ class Rna(_Model):
     pitch_inertia_cg_kg_m2: float = Field(0.0, ge=0)
 
 
-class Tower(_Model):
+class Tower(StrictModel):
     """Tapered tubular steel tower; diameter and thickness linear between stations."""
 
     stations_z_m: list[float] = Field(min_length=2)
@@ -64,7 +60,7 @@ class Tower(_Model):
     material_density_kg_m3: float = Field(gt=0)
 
 
-class Turbine(_Model):
+class Turbine(StrictModel):
     """Turbine above the platform."""
 
     hub_height_m: float = Field(gt=0)
@@ -74,7 +70,7 @@ class Turbine(_Model):
     aero_table: str = Field("aero_nrel5mw", description="shipped table name (fowt_mdao/data) or a .npz path")
 
 
-class Chain(_Model):
+class Chain(StrictModel):
     """Studless chain (Table 11): m = m2 d^2, EA = EA2 d^2 + EA3 d^3."""
 
     grade: str = "R3"
@@ -89,7 +85,7 @@ class Chain(_Model):
     axial_added_mass_coefficient: float = Field(ge=0)
 
 
-class Mooring(_Model):
+class Mooring(StrictModel):
     """Catenary lines of one chain type; anchor headings measured from +x."""
 
     line_headings_deg: list[float] = Field(min_length=3)
@@ -101,7 +97,7 @@ class Mooring(_Model):
     chain: Chain
 
 
-class Hydro(_Model):
+class Hydro(StrictModel):
     """Potential-flow settings: solver, BEM frequencies and mesh."""
 
     solver: Literal["capytaine", "surrogate"] = "capytaine"
@@ -112,7 +108,7 @@ class Hydro(_Model):
     n_azimuth: int = Field(64, ge=8, le=512)
 
 
-class Design(_Model):
+class Design(StrictModel):
     """A complete FOWT design file."""
 
     name: str
@@ -123,7 +119,7 @@ class Design(_Model):
     hydro: Hydro
 
 
-class Analysis(_Model):
+class Analysis(StrictModel):
     """Settings shared by all cases of a cases file."""
 
     duration_s: float = Field(3600.0, gt=0)
@@ -134,7 +130,7 @@ class Analysis(_Model):
     viscous_rtol: float = Field(1e-4, gt=0, lt=0.1)
 
 
-class Case(_Model):
+class Case(StrictModel):
     """One environmental condition (waves from JONSWAP, wind as mean speed and TI)."""
 
     description: str = ""
@@ -156,7 +152,7 @@ class Case(_Model):
         return self.wind_speed_m_s is not None
 
 
-class CasesFile(_Model):
+class CasesFile(StrictModel):
     """A cases file: analysis settings and named cases."""
 
     name: str

@@ -13,26 +13,15 @@ from fowt_mdao.adapters.moordyn_sim import (  # noqa: E402
 )
 from fowt_mdao.adapters.mooring_table import MooringTable, fairlead_coordinates  # noqa: E402
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring  # noqa: E402
-from fowt_mdao.groups.c1 import mooring_options  # noqa: E402
+from fowt_mdao.model import mooring_layout  # noqa: E402
 from fowt_mdao.physics.errors import MooringError  # noqa: E402
-from fowt_mdao.physics.mooring import MooringLayout  # noqa: E402
 
 ENV = (320.0, 1025.0, 9.80665)
 
 
 @pytest.fixture(scope="module")
 def lay(design):
-    m = design.mooring
-    return MooringLayout(
-        headings_deg=tuple(m.line_headings_deg),
-        fairlead_radius=m.fairlead_radius_m,
-        fairlead_z=m.fairlead_z_m,
-        anchor_radius=m.anchor_radius_m,
-        anchor_z=m.anchor_z_m,
-        unstretched_length=m.unstretched_length_m,
-        nominal_diameter=m.chain.nominal_diameter_m,
-        chain=mooring_options(design)["chain"],
-    )
+    return mooring_layout(design)
 
 
 @pytest.fixture(scope="module")

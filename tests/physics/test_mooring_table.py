@@ -10,9 +10,8 @@ from fowt_mdao.adapters.mooring_table import (
     fairlead_coordinates,
 )
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
-from fowt_mdao.groups.c1 import mooring_options
+from fowt_mdao.model import mooring_layout
 from fowt_mdao.physics.errors import MooringError
-from fowt_mdao.physics.mooring import MooringLayout
 
 ENV = (320.0, 1025.0, 9.80665)
 
@@ -35,17 +34,7 @@ def motion_record(n: int, mean_surge: float, seed: int) -> tuple[np.ndarray, np.
 
 @pytest.fixture(scope="module")
 def oc3(design):
-    m = design.mooring
-    return MooringLayout(
-        headings_deg=tuple(m.line_headings_deg),
-        fairlead_radius=m.fairlead_radius_m,
-        fairlead_z=m.fairlead_z_m,
-        anchor_radius=m.anchor_radius_m,
-        anchor_z=m.anchor_z_m,
-        unstretched_length=m.unstretched_length_m,
-        nominal_diameter=m.chain.nominal_diameter_m,
-        chain=mooring_options(design)["chain"],
-    )
+    return mooring_layout(design)
 
 
 @pytest.fixture(scope="module")

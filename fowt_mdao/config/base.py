@@ -1,0 +1,9 @@
+"""The base of every input schema: unknown keys are errors, validated objects are frozen."""
+
+from pydantic import BaseModel, ConfigDict
+
+
+class StrictModel(BaseModel):
+    """Forbid unknown keys; freeze validated objects."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True)

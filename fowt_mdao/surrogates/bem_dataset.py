@@ -113,6 +113,8 @@ def generate(
     mine = [k for k in range(rank, n_shards, size) if not shard_path(out, k).exists()]
     written = []
     for done, k in enumerate(mine):
+        if shard_path(out, k).exists():  # another process finished it meanwhile
+            continue
         ids = np.arange(k * cfg.shard_size, min((k + 1) * cfg.shard_size, cfg.n_designs))
         feats, targets, a_inf, seconds = [], [], [], []
         for i in ids:

@@ -141,6 +141,8 @@ def generate(
     counts = {"kept": 0, "infeasible": 0, "failed": 0}
     mine = [k for k in range(rank, n_shards, size) if not _shard(out, k).exists()]
     for done, k in enumerate(mine):
+        if _shard(out, k).exists():  # another process finished it meanwhile
+            continue
         rows = range(k * cfg.shard_size, min((k + 1) * cfg.shard_size, doe.shape[0]))
         kept, status = [], []
         for i in rows:

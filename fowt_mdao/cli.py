@@ -201,6 +201,14 @@ def _cmd_mooring_train(args) -> int:
     return 0
 
 
+def _cmd_mooring_report(args) -> int:
+    from fowt_mdao.reports import mooring_report
+
+    m = mooring_report(Path(args.model), Path(args.data), Path(args.out), Path(args.figures))
+    print(f"written {args.out}; test R2 of per-sample std: Fx {m['fx_std']['R2']:.3f}, Fz {m['fz_std']['R2']:.3f}")
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -290,6 +298,12 @@ def build_parser() -> argparse.ArgumentParser:
     mt.add_argument("--config", default="datasets/mooring_training.yaml")
     mt.add_argument("--out", default="fowt_mdao/data/mooring_surrogate.npz")
     mt.set_defaults(func=_cmd_mooring_train)
+    mr = sub.add_parser("mooring-report", help="verification report of the mooring surrogate")
+    mr.add_argument("--model", default="fowt_mdao/data/mooring_surrogate.npz")
+    mr.add_argument("--data", default="datasets/mooring")
+    mr.add_argument("--out", default="docs/mooring_surrogate.md")
+    mr.add_argument("--figures", default="docs/figures")
+    mr.set_defaults(func=_cmd_mooring_report)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)

@@ -107,3 +107,17 @@ def test_unstable_design_exits_3_with_a_named_error(tmp_path, cache_dir, capsys)
     err = capsys.readouterr().err
     assert code == 3 and "UnstableDesignError" in err and "pitch C55" in err
     assert not (out / "summary.json").exists()
+
+
+def test_hydro_with_the_shipped_surrogate_on_a_nine_radius_spar(tmp_path, cache_dir):
+    model = ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz"
+    if not model.is_file():
+        pytest.skip("no shipped BEM surrogate yet")
+    out = tmp_path / "h.json"
+    assert (
+        main(["--cache-dir", str(cache_dir), "hydro", str(ROOT / "inputs" / "oc3_9radii.yaml"), "--out", str(out)]) == 0
+    )
+    data = json.loads(out.read_text())
+    assert data["solver"] == "surrogate" and len(data["bem"]["added_mass"]["11"]) == 40
+    # whatever its accuracy, the surrogate's surge added mass must be of the right order for this hull
+    assert 5e6 < np.mean(data["bem"]["added_mass"]["11"]) < 1.2e7

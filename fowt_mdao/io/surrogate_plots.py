@@ -68,3 +68,25 @@ def plot_nrmse_trend(path: Path, x: np.ndarray, nrmse: dict[str, np.ndarray], xl
     ax.grid(alpha=0.3)
     fig.tight_layout()
     return save_figure(fig, path)
+
+
+def plot_series_and_psd(path: Path, time: np.ndarray, series: dict[str, np.ndarray], dt: float, title: str) -> Path:
+    """Overlaid time series (left) and Welch PSDs (right) of several models (Figs 35-37)."""
+    from scipy.signal import welch
+
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 3.4), gridspec_kw={"width_ratios": [1.6, 1.0]})
+    for name, values in series.items():
+        a1.plot(time, values, lw=0.6, label=name)
+        f, p = welch(values - values.mean(), fs=1.0 / dt, nperseg=min(1024, values.size))
+        a2.semilogy(f, p, lw=0.8, label=name)
+    a1.set_xlabel("time [s]")
+    a1.set_ylabel("load [kN]")
+    a1.legend(fontsize=7)
+    a2.set_xlim(0.0, 0.5)
+    a2.set_xlabel("frequency [Hz]")
+    a2.set_ylabel("PSD [kN²/Hz]")
+    for ax in (a1, a2):
+        ax.grid(alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return save_figure(fig, path)

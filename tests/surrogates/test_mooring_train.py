@@ -56,3 +56,26 @@ def test_train_and_predict(tmp_path):
     sur = MooringSurrogate.load(tmp_path / "m.npz")
     fx, fz = sur.predict(np.array([0.07, 900.0, 250.0, 840.0]), np.zeros(50), np.full(50, -70.0), 0.05)
     assert fx.shape == (50,) and np.allclose(fz, 0.8 * fx, rtol=0.05)
+
+
+def test_report(tmp_path):
+    from fowt_mdao.reports import mooring_report
+
+    _shards(tmp_path / "data")
+    cfg = dict(
+        delta_s=[1.0],
+        depth=[1],
+        width=[16],
+        activation=["relu"],
+        learning_rate=[0.005],
+        max_epochs=10,
+        batch_size=256,
+        patience=5,
+        seed=0,
+        tolerance=0.05,
+        row_stride=4,
+    )
+    train_mooring_surrogate(tmp_path / "data", cfg, 0.1, tmp_path / "m.npz", echo=lambda _: None)
+    metrics = mooring_report(tmp_path / "m.npz", tmp_path / "data", tmp_path / "r.md", tmp_path / "fig", n_examples=1)
+    assert "| MAPE |" in (tmp_path / "r.md").read_text() and set(metrics) == {"fx_mean", "fx_std", "fz_mean", "fz_std"}
+    assert len(list((tmp_path / "fig").glob("mooring_F*_sample*.png"))) == 2

@@ -119,7 +119,7 @@ def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=Non
     stride = max(1, int(round(cfg.sample_dt_s / (t[1] - t[0]))))
     sel = np.flatnonzero(t >= cfg.discard_s)[::stride]
     return {
-        "x_f": -x_f[sel] + layout.fairlead_radius,
+        "x_f": x_f[sel],
         "z_f": pos[sel, 2],
         "fx": loads.fx[sel],
         "fz": loads.fz[sel],

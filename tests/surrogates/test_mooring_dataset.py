@@ -44,3 +44,30 @@ def test_samples_run_and_shards_resume(tmp_path, cache_dir):
             assert np.all(f["fx"] > 0) and np.all(np.abs(f["x_f"]) < 100)
     again = generate(cfg, path, tmp_path / "out", cache_dir=cache_dir)  # resumes: nothing left to do
     assert sum(again.values()) == 0
+
+
+def test_fairlead_motion_sign_follows_the_mean_offset(tmp_path, cache_dir):
+    """Rated wind pushes the platform downwind: the upwind fairlead moves away from its anchor (x_F > 0)."""
+    pytest.importorskip("moordyn")
+    from fowt_mdao.config import load_design
+    from fowt_mdao.surrogates.mooring_dataset import simulate_sample
+
+    cfg = load_mooring_dataset_config(_cfg(tmp_path, record_s=120.0, discard_s=30.0, ramp_s=10.0))
+    base = load_design(ROOT / "inputs" / "oc3_reference.yaml")
+    values = dict(
+        chain_diameter_m=0.07,
+        fairlead_radius_m=5.2,
+        fairlead_z_m=-70.0,
+        anchor_radius_m=845.2,
+        anchor_z_m=-320.0,
+        line_length_m=902.2,
+        platform_cg_z_m=-89.92,
+        wind_speed_m_s=11.4,
+        turbulence_intensity=0.14,
+        hs_m=1.87,
+        tp_s=7.48,
+    )
+    s = simulate_sample(cfg, base, values, cache_dir)
+    # mean surge 22.6 m and pitch 4.9 deg at the 70 m deep fairlead: x_F ~ 22.6 - 70 * 0.086 = 16.6 m
+    assert 12.0 < s["x_f"].mean() < 22.0
+    assert s["fx"].mean() > 1.0e6  # the upwind line is loaded (1,392 kN mean tension in case 3.2)

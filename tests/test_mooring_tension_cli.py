@@ -79,3 +79,16 @@ def test_surrogate_method_without_a_trained_model_is_a_clear_error(tmp_path, cap
         == 2
     )
     assert "mooring-train" in capsys.readouterr().err
+
+
+def test_shipped_mooring_surrogate_tracks_the_quasi_static_mean(tmp_path):
+    import fowt_mdao.mooring_tension as mt
+
+    if not mt.SURROGATE_PATH.is_file():
+        pytest.skip("no shipped mooring surrogate")
+    motion = _motion(tmp_path, duration=200.0)
+    out, qs = tmp_path / "s.csv", tmp_path / "q.csv"
+    assert main(["mooring-tension", str(motion), "--design", DESIGN, "--method", "surrogate", "--out", str(out)]) == 0
+    assert main(["mooring-tension", str(motion), "--design", DESIGN, "--method", "quasi-static", "--out", str(qs)]) == 0
+    a, b = (np.genfromtxt(p, delimiter=",", names=True) for p in (out, qs))
+    assert abs(a["tension_kN"].mean() / b["tension_kN"].mean() - 1) < 0.05

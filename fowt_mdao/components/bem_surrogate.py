@@ -5,7 +5,7 @@ import warnings
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.components.bem import CapytaineBEM, add_bem_outputs, write_bem_outputs
+from fowt_mdao.components.bem import CapytaineBEM, write_bem_outputs
 from fowt_mdao.surrogates.bem_surrogate import BemSurrogate, SurrogateDomainError
 
 
@@ -22,13 +22,7 @@ class BEMSurrogate(CapytaineBEM):
         self.options.declare("fallback", default="none", values=("none", "capytaine"), desc="out-of-domain action")
 
     def setup(self):
-        nh = self.options["n_hull"]
-        self.add_input(
-            "hull_stations_z", np.linspace(-1, 0, nh), units="m", desc="hull station heights, keel to waterline"
-        )
-        self.add_input("hull_radii", np.ones(nh), units="m", desc="hull outer radius at the stations")
-        add_bem_outputs(self, self.options["omega"].size)
-        self.n_panels = 0
+        super().setup()  # the same inputs and outputs as CapytaineBEM
         self._surrogate = BemSurrogate.load(self.options["model_path"])
 
     def compute(self, inputs, outputs):

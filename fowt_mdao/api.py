@@ -1,14 +1,19 @@
 """Curated public imports (like ``openmdao.api``)."""
 
 from fowt_mdao.components.bem import CapytaineBEM
+from fowt_mdao.components.bem_surrogate import BEMSurrogate
 from fowt_mdao.components.dynamics import FrequencyDomainDynamics
 from fowt_mdao.components.equilibrium import StaticEquilibrium
 from fowt_mdao.components.hydrostatics import SparHydrostatics
 from fowt_mdao.components.mooring_statics import MooringStatics
+from fowt_mdao.components.mooring_surrogate import MooringTensionSurrogate
+from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.components.natural_frequencies import NaturalFrequencies
 from fowt_mdao.components.time_series import TimeSeries
 from fowt_mdao.config import InputError, load_cases, load_design
-from fowt_mdao.groups.c1 import C1Group, DesignGroup, HydroGroup, StaticsGroup, WaveCaseGroup
+from fowt_mdao.groups.c1 import C1Group, C2Group, DesignGroup, HydroGroup
+from fowt_mdao.groups.case import CaseGroup
+from fowt_mdao.groups.statics import StaticsGroup
 from fowt_mdao.model import build_hydro_problem, build_problem
 from fowt_mdao.physics.errors import (
     BEMError,
@@ -21,7 +26,10 @@ from fowt_mdao.physics.errors import (
 
 __all__ = [
     "BEMError",
+    "BEMSurrogate",
     "C1Group",
+    "C2Group",
+    "CaseGroup",
     "CapytaineBEM",
     "DesignGroup",
     "EquilibriumError",
@@ -31,6 +39,8 @@ __all__ = [
     "LinearisationError",
     "MooringError",
     "MooringStatics",
+    "MooringTensionQuasiStatic",
+    "MooringTensionSurrogate",
     "NaturalFrequencies",
     "PhysicsError",
     "SparHydrostatics",
@@ -38,7 +48,6 @@ __all__ = [
     "StaticsGroup",
     "TimeSeries",
     "UnstableDesignError",
-    "WaveCaseGroup",
     "build_hydro_problem",
     "build_problem",
     "load_cases",

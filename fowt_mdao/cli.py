@@ -192,11 +192,16 @@ def _cmd_mooring_train(args) -> int:
     import yaml
 
     from fowt_mdao.config import load_mooring_dataset_config
+    from fowt_mdao.surrogates.mooring_dataset import training_domain
     from fowt_mdao.surrogates.mooring_train import train_mooring_surrogate
 
     dataset = load_mooring_dataset_config(args.dataset_config)
     train_mooring_surrogate(
-        Path(args.data), yaml.safe_load(Path(args.config).read_text()), dataset.sample_dt_s, Path(args.out)
+        Path(args.data),
+        yaml.safe_load(Path(args.config).read_text()),
+        dataset.sample_dt_s,
+        Path(args.out),
+        training_domain(dataset),
     )
     return 0
 
@@ -244,7 +249,7 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("run", help="run the cases of a cases file")
     r.add_argument("cases")
     r.add_argument("--design", default="inputs/oc3_reference.yaml")
-    r.add_argument("--model", default="C1", choices=["C1"])
+    r.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the design file's model")
     r.add_argument("--out", default="results/run")
     r.set_defaults(func=_cmd_run)
     h = sub.add_parser("hydro", help="hydrostatics, natural frequencies and BEM coefficients")
@@ -254,13 +259,13 @@ def build_parser() -> argparse.ArgumentParser:
     h.set_defaults(func=_cmd_hydro)
     n = sub.add_parser("n2", help="OpenMDAO n2 diagram of the model")
     n.add_argument("design")
-    n.add_argument("--model", default="C1", choices=["C1"])
+    n.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the design file's model")
     n.add_argument("--out", default="n2.html")
     n.set_defaults(func=_cmd_n2)
     e = sub.add_parser("evaluate", help="fatigue, ultimate and serviceability over design load cases")
     e.add_argument("design")
     e.add_argument("--dlc", default="cases/design_load_cases.yaml")
-    e.add_argument("--model", default="C1", choices=["C1"])
+    e.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the design file's model")
     e.add_argument("--out", default="results/evaluation")
     e.add_argument("--save-timeseries", action="store_true", help="write each case's time series as CSV")
     e.set_defaults(func=_cmd_evaluate)

@@ -14,7 +14,7 @@ from fowt_mdao.io.files import write_csv, write_json
 from fowt_mdao.io.plots import plot_fatigue_case
 from fowt_mdao.model import build_problem, fatigue_options
 from fowt_mdao.physics.fatigue import cumulative_cycle_curve
-from fowt_mdao.workflows import Timer, run_problem
+from fowt_mdao.workflows import Timer, model_choice, run_problem
 
 _COLUMNS = {  # time-series column -> (output, scale)
     "surge_m": ("surge_ts", 1.0),
@@ -33,7 +33,7 @@ def evaluate(
     design_path: str,
     dlc_path: str,
     out: str,
-    model: str = "C1",
+    model: str | None = None,
     save_timeseries: bool = False,
     cache_dir=None,
     echo: Callable[[str], None] = print,
@@ -90,7 +90,7 @@ def evaluate(
             )
     ultimate_ids = [cid for cid, c in dlc.cases.items() if c.kind == "ultimate"] or list(dlc.cases)
     result = {
-        "model": model,
+        **model_choice(design, model),
         "design": str(design_path),
         "dlc": str(dlc_path),
         "settings": {
@@ -131,6 +131,7 @@ def evaluate(
 
 def _extreme(get, case_ids: list[str], name: str, scale: float, absolute: bool = False) -> dict:
     """Largest value (or magnitude) of a time series over cases, with the case it occurs in."""
+
     def peak(series: np.ndarray) -> float:
         return float(np.max(np.abs(series)) if absolute else np.max(series))
 

@@ -7,13 +7,13 @@ from fowt_mdao.config import InputError, load_rotor
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
-from fowt_mdao.groups.c1 import C1Group, HydroGroup, case_group_name, mooring_options
+from fowt_mdao.groups.c1 import C1Group, C2Group, HydroGroup, case_group_name, mooring_options
 from fowt_mdao.io.aero_table_file import provenance, read_aero_table
 from fowt_mdao.physics.aero import AeroTable
 from fowt_mdao.physics.fatigue import SNCurve, directionality_factor
 from fowt_mdao.physics.mooring import MooringLayout
 
-MODELS = ("C1",)
+MODELS = {"C1": C1Group, "C2": C2Group}
 
 
 def design_values(d: Design) -> dict[str, tuple[object, str]]:
@@ -145,20 +145,21 @@ def build_problem(
     design: Design,
     cases: CasesFile | DesignLoadCases,
     case_ids: list[str] | None = None,
-    model: str = "C1",
+    model: str | None = None,
     cache_dir=None,
     progress=None,
     cases_path: str = "<cases>",
     fatigue: dict | None = None,
 ) -> om.Problem:
-    """A set-up problem for ``model`` with the design's values and each case's environment."""
-    if model not in MODELS:
-        raise ValueError(f"model {model!r} is not available yet; allowed: {', '.join(MODELS)}")
+    """A set-up problem for ``model`` (default: the design's ``model``) with the design's values and cases."""
+    name = model or design.model
+    if name not in MODELS:
+        raise ValueError(f"unknown model {name!r}; allowed: {', '.join(MODELS)}")
     ok, _ = supported_cases(cases)
     chosen = {cid: ok[cid] for cid in (case_ids or list(ok))}
     windy = {cid: c for cid, c in chosen.items() if c.has_wind}
     rotor, table = load_aero(design, windy, cases.analysis, cases_path) if windy else (None, None)
-    group = C1Group(
+    group = MODELS[name](
         design=design,
         cases=chosen,
         analysis=cases.analysis,

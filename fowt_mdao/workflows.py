@@ -7,12 +7,13 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.config import InputError, load_cases, load_design
+from fowt_mdao.config import load_cases, load_design
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import write_csv, write_json
 from fowt_mdao.io.plots import plot_psd, plot_raos, plot_time_series
 from fowt_mdao.model import build_hydro_problem, build_problem, supported_cases
 from fowt_mdao.physics.errors import EquilibriumError, PhysicsError
+from fowt_mdao.registry import disciplines
 
 _TS = {  # summary key -> (time-series output, scale to the key's unit)
     "surge_m": ("surge_ts", 1.0),
@@ -84,8 +85,19 @@ def _run(prob: om.Problem) -> None:
         raise EquilibriumError(f"no static equilibrium: {exc}") from exc
 
 
+def model_choice(design, model: str | None) -> dict:
+    """The ``model`` and ``disciplines`` entries of a result file."""
+    choice = disciplines(design, model)
+    return {"model": choice.pop("model"), "disciplines": choice}
+
+
 def run_cases(
-    cases_path: str, design_path: str, out: str, model: str = "C1", cache_dir=None, echo: Callable[[str], None] = print
+    cases_path: str,
+    design_path: str,
+    out: str,
+    model: str | None = None,
+    cache_dir=None,
+    echo: Callable[[str], None] = print,
 ) -> dict:
     """Run the supported cases of a cases file; write summary.json, time series and plots.
 
@@ -106,7 +118,7 @@ def run_cases(
     total = time.perf_counter() - t0
     out_dir = Path(out)
     summary = {
-        "model": model,
+        **model_choice(design, model),
         "design": str(design_path),
         "cases_file": str(cases_path),
         "cases": {},
@@ -184,14 +196,7 @@ def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
 def hydro_report(design_path: str, solver: str | None = None, cache_dir=None) -> dict:
     """Hydrostatics, still-water natural frequencies and BEM coefficients (the ``hydro`` JSON)."""
     design = load_design(design_path)
-    if solver and solver != design.hydro.solver:
-        if solver == "surrogate" and not Path(design.hydro.surrogate_model).is_file():
-            raise InputError(
-                design_path,
-                "hydro.surrogate_model",
-                design.hydro.surrogate_model,
-                "no trained surrogate model; run `fowt-mdao bem-train`",
-            )
+    if solver:
         design = design.model_copy(update={"hydro": design.hydro.model_copy(update={"solver": solver})})
     prob = build_hydro_problem(design, cache_dir=cache_dir)
     _run(prob)
@@ -199,7 +204,7 @@ def hydro_report(design_path: str, solver: str | None = None, cache_dir=None) ->
     bem_comp = prob.model.design.bem
     return {
         "design": str(design_path),
-        "solver": design.hydro.solver,
+        "solver": disciplines(design)["hydro"],
         "hydrostatics": {
             "displaced_volume_m3": v("displaced_volume").item(),
             "cb_z_m": v("cb_z").item(),

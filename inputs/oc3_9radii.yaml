@@ -66,7 +66,8 @@ mooring:                             # Table 1
     axial_added_mass_coefficient: 0.5
 
 hydro:
-  solver: surrogate                  # the shipped network; capytaine if the geometry leaves its domain
+  # solver unset: the model decides (C1 Capytaine, C2 the shipped BEM surrogate; `fowt-mdao hydro
+  # --solver surrogate` picks it too); Capytaine if the geometry leaves the surrogate's domain.
   fallback: capytaine
   # BEM frequencies [rad/s]: 0.05-0.3 step 0.05, 0.3-1.5 step 0.05, 1.5-2.5 step 0.1 (40 values).
   omega_rad_s: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75,

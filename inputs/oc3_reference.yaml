@@ -64,7 +64,9 @@ mooring:                             # Table 1
     axial_added_mass_coefficient: 0.5
 
 hydro:
-  solver: capytaine
+  # solver unset: the model decides (C1 Capytaine, C2 the BEM surrogate). This hull is not a nine-radius
+  # spar, so under C2 the surrogate warns and falls back to Capytaine.
+  fallback: capytaine
   # BEM frequencies [rad/s]: 0.05-0.3 step 0.05, 0.3-1.5 step 0.05, 1.5-2.5 step 0.1 (40 values).
   omega_rad_s: [0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.55, 0.6, 0.65, 0.7, 0.75,
                 0.8, 0.85, 0.9, 0.95, 1.0, 1.05, 1.1, 1.15, 1.2, 1.25, 1.3, 1.35, 1.4, 1.45, 1.5,

@@ -115,7 +115,19 @@ def test_hydro_with_the_shipped_surrogate_on_a_nine_radius_spar(tmp_path, cache_
         pytest.skip("no shipped BEM surrogate yet")
     out = tmp_path / "h.json"
     assert (
-        main(["--cache-dir", str(cache_dir), "hydro", str(ROOT / "inputs" / "oc3_9radii.yaml"), "--out", str(out)]) == 0
+        main(
+            [
+                "--cache-dir",
+                str(cache_dir),
+                "hydro",
+                str(ROOT / "inputs" / "oc3_9radii.yaml"),
+                "--solver",
+                "surrogate",
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
     )
     data = json.loads(out.read_text())
     assert data["solver"] == "surrogate" and len(data["bem"]["added_mass"]["11"]) == 40

@@ -4,7 +4,7 @@ The paper's mooring surrogate learns the fairlead loads of the upwind line that 
 inside OpenFAST (Table 14). Here one line of a :class:`MooringLayout` is simulated on its own: its
 anchor is a fixed point and its fairlead a MoorDyn ``Coupled`` point that follows the platform's
 in-plane motion (surge, heave, pitch) rigidly, with the same kinematics as
-:func:`fowt_mdao.adapters.mooring_table.fairlead_coordinates`. With the motion prescribed, the lines
+:func:`fowt_mdao.physics.mooring.fairlead_positions`. With the motion prescribed, the lines
 do not interact, so simulating only the line asked for is exact.
 
 Model: ``n_segments`` lumped-mass segments of studless chain (volume-equivalent diameter, mass per
@@ -52,7 +52,7 @@ import numpy as np
 from fowt_mdao.adapters import require
 from fowt_mdao.adapters.mooring_table import FairleadLoads
 from fowt_mdao.physics.errors import MooringError
-from fowt_mdao.physics.mooring import MooringLayout
+from fowt_mdao.physics.mooring import MooringLayout, fairlead_positions
 
 CHAIN_HYDRO_KEYS = (
     "normal_drag_coefficient",
@@ -99,19 +99,6 @@ def default_time_step(layout: MooringLayout, n_segments: int, rho: float, normal
     d_vol = layout.chain.volumetric_diameter(d)
     mass = layout.chain.mass_per_length(d) + normal_added_mass * rho * math.pi * d_vol**2 / 4.0
     return min(0.1 * segment_natural_period(layout, n_segments), 0.7 * 2.0 * mass / (CBOT * d_vol))
-
-
-def fairlead_positions(
-    layout: MooringLayout, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray, line: int | None = None
-) -> np.ndarray:
-    """Global fairlead positions (x, y, z) [m] of a line, shape (n, 3); kinematics of ``fairlead_coordinates``."""
-    psi = layout.headings[layout.upwind_line if line is None else line]
-    x0, y0, z0 = layout.fairlead_radius * math.cos(psi), layout.fairlead_radius * math.sin(psi), layout.fairlead_z
-    pitch = np.asarray(pitch, float)
-    cp, sp = np.cos(pitch), np.sin(pitch)
-    x = np.asarray(surge, float) + x0 * cp + z0 * sp
-    z = np.asarray(heave, float) - x0 * sp + z0 * cp
-    return np.stack([x, np.full_like(x, y0), z], axis=-1)
 
 
 def simulate_fairlead_loads(

@@ -269,21 +269,29 @@ def _resolve_turbine_files(path: Path, design: Design) -> Design:
             f"no aero table at {table}; run `fowt-mdao aero-precompute` or give a .npz path",
         )
     update = {"rotor_file": str(rotor), "aero_table": str(table)}
-    h = design.hydro
-    if h.surrogate_model.endswith(".npz"):
-        model = (path.parent / h.surrogate_model).resolve()
-    else:
-        model = Path(__file__).resolve().parents[1] / "data" / f"{h.surrogate_model}.npz"
-    if h.solver == "surrogate" and not model.is_file():
-        raise InputError(
-            path,
-            "hydro.surrogate_model",
-            h.surrogate_model,
-            f"no trained surrogate at {model}; run `fowt-mdao bem-train` or give a .npz path",
-        )
+    h, m = design.hydro, design.mooring_loads
+    bem = _surrogate_file(path, "hydro.surrogate_model", h.surrogate_model, "bem-train")
+    moor = _surrogate_file(path, "mooring_loads.surrogate_model", m.surrogate_model, "mooring-train")
     return design.model_copy(
-        update={"turbine": t.model_copy(update=update), "hydro": h.model_copy(update={"surrogate_model": str(model)})}
+        update={
+            "turbine": t.model_copy(update=update),
+            "hydro": h.model_copy(update={"surrogate_model": str(bem)}),
+            "mooring_loads": m.model_copy(update={"surrogate_model": str(moor)}),
+        }
     )
+
+
+def _surrogate_file(path: Path, key: str, value: str, command: str) -> Path:
+    """A surrogate model file: a shipped name (fowt_mdao/data/NAME.npz) or a path relative to the design."""
+    if value.endswith(".npz"):
+        model = (path.parent / value).resolve()
+    else:
+        model = Path(__file__).resolve().parents[1] / "data" / f"{value}.npz"
+    if not model.is_file():
+        raise InputError(
+            path, key, value, f"no trained surrogate at {model}; run `fowt-mdao {command}` or give a .npz path"
+        )
+    return model
 
 
 def load_cases(path: str | Path) -> CasesFile:

@@ -100,7 +100,9 @@ class Mooring(StrictModel):
 class Hydro(StrictModel):
     """Potential-flow settings: solver, BEM frequencies and mesh."""
 
-    solver: Literal["capytaine", "surrogate"] = "capytaine"
+    solver: Literal["capytaine", "surrogate"] | None = Field(
+        None, description="potential-flow solver; unset: the model's (C1 capytaine, C2 surrogate)"
+    )
     surrogate_model: str = Field("bem_surrogate", description="shipped model name (fowt_mdao/data) or a .npz path")
     fallback: Literal["none", "capytaine"] = "none"
     omega_rad_s: list[float] = Field(min_length=2)
@@ -108,15 +110,27 @@ class Hydro(StrictModel):
     n_azimuth: int = Field(64, ge=8, le=512)
 
 
+class MooringLoads(StrictModel):
+    """Time-domain fairlead loads of the upwind line: quasi-static MoorPy or the mooring surrogate."""
+
+    method: Literal["quasi-static", "surrogate"] | None = Field(
+        None, description="unset: the model's (C1 quasi-static, C2 surrogate)"
+    )
+    surrogate_model: str = Field("mooring_surrogate", description="shipped model name (fowt_mdao/data) or a .npz path")
+    fallback: Literal["none", "quasi-static"] = "none"
+
+
 class Design(StrictModel):
     """A complete FOWT design file."""
 
     name: str
+    model: Literal["C1", "C2"] = Field("C1", description="C1 physics-based, C2 surrogate-augmented (Sec. 4)")
     environment: Environment
     platform: Platform
     turbine: Turbine
     mooring: Mooring
     hydro: Hydro
+    mooring_loads: MooringLoads = MooringLoads()
 
 
 class Analysis(StrictModel):

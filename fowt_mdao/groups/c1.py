@@ -1,4 +1,4 @@
-"""C1Group: design-level hydrostatics and BEM, then one CaseGroup per load case."""
+"""C1Group and C2Group: design-level hydrostatics and BEM, then one CaseGroup per load case."""
 
 import numpy as np
 import openmdao.api as om
@@ -12,7 +12,7 @@ from fowt_mdao.groups.case import CaseGroup
 from fowt_mdao.groups.statics import StaticsGroup
 from fowt_mdao.physics.mooring import ChainProperties
 from fowt_mdao.physics.time_series import fft_grid
-from fowt_mdao.registry import hydro_component
+from fowt_mdao.registry import disciplines, hydro_component
 
 DYNAMICS_DESIGN_INPUTS = [
     "hull_stations_z",
@@ -45,9 +45,10 @@ class DesignGroup(om.Group):
         self.options.declare("design", desc="validated Design")
         self.options.declare("cache_dir", default=None, allow_none=True, desc="BEM cache folder")
         self.options.declare("progress", default=None, allow_none=True, desc="callback(label) when done")
+        self.options.declare("hydro", default="capytaine", values=("capytaine", "surrogate"), desc="BEM solver")
 
     def setup(self):
-        d = self.options["design"]
+        d, solver = self.options["design"], self.options["hydro"]
         env = d.environment
         n_hull, n_tower = len(d.platform.hull.radii_m), len(d.turbine.tower.stations_z_m)
         self.add_subsystem(
@@ -55,12 +56,10 @@ class DesignGroup(om.Group):
             SparHydrostatics(n_hull=n_hull, n_tower=n_tower, rho=env.rho_water_kg_m3, g=env.gravity_m_s2),
             promotes=["*"],
         )
-        surrogate = (
-            dict(model_path=d.hydro.surrogate_model, fallback=d.hydro.fallback) if d.hydro.solver == "surrogate" else {}
-        )
+        surrogate = dict(model_path=d.hydro.surrogate_model, fallback=d.hydro.fallback) if solver == "surrogate" else {}
         self.add_subsystem(
             "bem",
-            hydro_component(d.hydro.solver)(
+            hydro_component(solver)(
                 **surrogate,
                 n_hull=n_hull,
                 omega=np.asarray(d.hydro.omega_rad_s, float),
@@ -85,7 +84,10 @@ class HydroGroup(om.Group):
 
     def setup(self):
         d = self.options["design"]
-        self.add_subsystem("design", DesignGroup(design=d, cache_dir=self.options["cache_dir"]), promotes=["*"])
+        hydro = disciplines(d)["hydro"]
+        self.add_subsystem(
+            "design", DesignGroup(design=d, cache_dir=self.options["cache_dir"], hydro=hydro), promotes=["*"]
+        )
         self.add_subsystem(
             "statics", StaticsGroup(mooring=mooring_options(d), bounds=statics_bounds(d)), promotes=["*"]
         )
@@ -121,9 +123,13 @@ def mooring_options(d) -> dict:
 class C1Group(om.Group):
     """The physics-based model C1 for one design and a set of cases (waves, wind or both).
 
-    Options hold validated config objects; inputs are promoted with design-level names
-    (hull_radii, platform_mass, chain_diameter, ...) so optimisers can drive them.
+    Capytaine BEM and quasi-static MoorPy fairlead loads unless the design file overrides a
+    discipline (``hydro.solver``, ``mooring_loads.method``). Options hold validated config objects;
+    inputs are promoted with design-level names (hull_radii, platform_mass, chain_diameter, ...) so
+    optimisers can drive them.
     """
+
+    MODEL = "C1"
 
     def initialize(self):
         self.options.declare("design", desc="validated Design (fowt_mdao.config.schema.Design)")
@@ -144,8 +150,11 @@ class C1Group(om.Group):
         d, a, rotor = self.options["design"], self.options["analysis"], self.options["rotor"]
         fatigue = self.options["fatigue"]
         progress = self.options["progress"]
+        choice = disciplines(d, self.MODEL)
         self.add_subsystem(
-            "design", DesignGroup(design=d, cache_dir=self.options["cache_dir"], progress=progress), promotes=["*"]
+            "design",
+            DesignGroup(design=d, cache_dir=self.options["cache_dir"], progress=progress, hydro=choice["hydro"]),
+            promotes=["*"],
         )
         grid = fft_grid(a.duration_s, a.time_step_s, a.omega_min_rad_s, a.omega_max_rad_s)
         n_bem = len(d.hydro.omega_rad_s)
@@ -198,6 +207,7 @@ class C1Group(om.Group):
                     tower=tower,
                     fatigue=fat,
                     bounds=statics_bounds(d),
+                    mooring_loads=mooring_loads_options(d, choice["mooring_loads"], grid.dt),
                 ),
             )
             self.promotes("cases", inputs=[(f"{name}.{v}", v) for v in shared + (["tower_mass"] if fat else [])])
@@ -218,6 +228,23 @@ class C1Group(om.Group):
                         self.connect(
                             f"cases.{name}.damage_1h_{loc}{suffix}", f"lifetime.damage_1h_{loc}{suffix}__{name}"
                         )
+
+
+class C2Group(C1Group):
+    """The surrogate-augmented model C2 (Sec. 4.2): BEM surrogate and mooring-load surrogate.
+
+    Statics and mooring stiffness stay MoorPy; the design file may still override a discipline.
+    """
+
+    MODEL = "C2"
+
+
+def mooring_loads_options(d, method: str, dt: float) -> dict:
+    """Options of the time-domain mooring-loads component beyond the mooring geometry."""
+    if method == "quasi-static":
+        return {"method": method}
+    ml = d.mooring_loads
+    return {"method": method, "model_path": ml.surrogate_model, "fallback": ml.fallback, "dt": dt}
 
 
 def case_group_name(case_id: str) -> str:

@@ -4,10 +4,10 @@ import openmdao.api as om
 
 from fowt_mdao.components.dynamics import FrequencyDomainDynamics
 from fowt_mdao.components.fatigue import FatigueDamage
-from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.components.time_series import TimeSeries
 from fowt_mdao.components.tower_loads import TowerBaseLoads
 from fowt_mdao.groups.statics import StaticsGroup
+from fowt_mdao.registry import mooring_loads_component
 
 
 class CaseGroup(om.Group):
@@ -21,6 +21,12 @@ class CaseGroup(om.Group):
         self.options.declare("tower", types=dict, desc="TowerBaseLoads options")
         self.options.declare("fatigue", default=None, allow_none=True, desc="FatigueDamage options (evaluate)")
         self.options.declare("bounds", types=dict, default={}, desc="bounds of the mean offsets (StaticsGroup)")
+        self.options.declare(
+            "mooring_loads",
+            types=dict,
+            default={"method": "quasi-static"},
+            desc="time-domain fairlead loads: method and the surrogate's options (model_path, fallback, dt)",
+        )
 
     def setup(self):
         o = self.options
@@ -30,7 +36,9 @@ class CaseGroup(om.Group):
         self.add_subsystem("dynamics", FrequencyDomainDynamics(**o["dynamics"]), promotes=["*"])
         self.add_subsystem("time_series", TimeSeries(**o["time_series"]), promotes=["*"])
         n_time = o["time_series"]["grid"].n_time
-        self.add_subsystem("mooring_tension", MooringTensionQuasiStatic(n_time=n_time, **o["mooring"]), promotes=["*"])
+        loads = dict(o["mooring_loads"])
+        tension = mooring_loads_component(loads.pop("method"))
+        self.add_subsystem("mooring_tension", tension(n_time=n_time, **o["mooring"], **loads), promotes=["*"])
         self.add_subsystem("tower_loads", TowerBaseLoads(n_time=n_time, **o["tower"]), promotes=["*"])
         if o["fatigue"] is not None:
             self.add_subsystem("fatigue", FatigueDamage(n_time=n_time, **o["fatigue"]), promotes=["*"])

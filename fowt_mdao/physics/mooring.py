@@ -1,5 +1,6 @@
-"""Catenary mooring layout and studless-chain properties (Table 11, Eqs 25-26)."""
+"""Catenary mooring layout, studless-chain properties (Table 11, Eqs 25-26) and fairlead kinematics."""
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -53,3 +54,30 @@ class MooringLayout:
     def upwind_line(self) -> int:
         """Zero-based index of the upwind line (anchor heading closest to 180 deg; first on ties)."""
         return int(np.argmin(np.round(np.cos(self.headings) + 1.0, 9)))
+
+
+def fairlead_positions(
+    layout: MooringLayout, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray, line: int | None = None
+) -> np.ndarray:
+    """Global fairlead positions (x, y, z) [m] of a line (default: upwind), shape (n, 3); rigid in-plane motion."""
+    psi = layout.headings[layout.upwind_line if line is None else line]
+    x0, y0, z0 = layout.fairlead_radius * math.cos(psi), layout.fairlead_radius * math.sin(psi), layout.fairlead_z
+    pitch = np.asarray(pitch, float)
+    cp, sp = np.cos(pitch), np.sin(pitch)
+    x = np.asarray(surge, float) + x0 * cp + z0 * sp
+    z = np.asarray(heave, float) - x0 * sp + z0 * cp
+    return np.stack([x, np.full_like(x, y0), z], axis=-1)
+
+
+def upwind_fairlead_motion(
+    layout: MooringLayout, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Surrogate inputs x_F(t), z_F(t) [m] of the upwind fairlead (Table 13).
+
+    x_F is the horizontal displacement away from the line's anchor in its vertical plane (0 at
+    rest, > 0 stretches the line); z_F is the fairlead's height.
+    """
+    pos = fairlead_positions(layout, surge, heave, pitch)
+    psi = layout.headings[layout.upwind_line]
+    x_f = layout.fairlead_radius - (pos[:, 0] * np.cos(psi) + pos[:, 1] * np.sin(psi))
+    return x_f, pos[:, 2]

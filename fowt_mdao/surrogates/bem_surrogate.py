@@ -12,11 +12,10 @@ import numpy as np
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficients
 from fowt_mdao.physics.hydrostatics import hydrostatics
 from fowt_mdao.physics.spar_geometry import make_profile
+from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 
-
-class SurrogateDomainError(ValueError):
-    """A query outside the surrogate's training domain."""
+__all__ = ["BemSurrogate", "SurrogateDomainError"]
 
 
 @dataclass(frozen=True)

@@ -20,6 +20,8 @@ from fowt_mdao.config import InputError, load_design
 from fowt_mdao.config.mooring_dataset_schema import Levels, MooringDatasetConfig
 from fowt_mdao.config.schema import CasesFile
 from fowt_mdao.physics.errors import PhysicsError
+from fowt_mdao.physics.mooring import upwind_fairlead_motion
+from fowt_mdao.surrogates.mooring_surrogate import scalar_domain
 
 VARIABLES = (
     "chain_diameter_m",
@@ -34,6 +36,12 @@ VARIABLES = (
     "hs_m",
     "tp_s",
 )
+
+
+def training_domain(cfg: MooringDatasetConfig) -> dict[str, list[float]]:
+    """The line-scalar box (d, l, z, R) spanned by the DOE of a dataset configuration."""
+    names = ("chain_diameter_m", "line_length_m", "fairlead_z_m", "anchor_z_m", "fairlead_radius_m", "anchor_radius_m")
+    return scalar_domain({n: (getattr(cfg, n).min, getattr(cfg, n).max) for n in names})
 
 
 def levels(lv: Levels) -> np.ndarray:
@@ -77,7 +85,7 @@ def feasible(values: dict) -> bool:
 
 def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=None) -> dict[str, np.ndarray]:
     """Features and targets of one sample (raises PhysicsError when the physics fails)."""
-    from fowt_mdao.adapters.moordyn_sim import fairlead_positions, simulate_fairlead_loads
+    from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads
     from fowt_mdao.model import build_problem, mooring_layout
 
     design = _variant(base, values)
@@ -112,15 +120,12 @@ def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=Non
         *motion,
         chain=design.mooring.chain.model_dump(),
     )
-    pos = fairlead_positions(layout, *motion)
-    psi = layout.headings[layout.upwind_line]
-    # x_F: horizontal fairlead displacement away from its anchor in the line's vertical plane (> 0 stretches)
-    x_f = layout.fairlead_radius - (pos[:, 0] * np.cos(psi) + pos[:, 1] * np.sin(psi))
+    x_f, z_f = upwind_fairlead_motion(layout, *motion)
     stride = max(1, int(round(cfg.sample_dt_s / (t[1] - t[0]))))
     sel = np.flatnonzero(t >= cfg.discard_s)[::stride]
     return {
         "x_f": x_f[sel],
-        "z_f": pos[sel, 2],
+        "z_f": z_f[sel],
         "fx": loads.fx[sel],
         "fz": loads.fz[sel],
         "time": t[sel] - t[sel][0],

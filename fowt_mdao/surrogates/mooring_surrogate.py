@@ -5,8 +5,25 @@ from pathlib import Path
 
 import numpy as np
 
+from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
-from fowt_mdao.surrogates.mooring_windows import window_features
+from fowt_mdao.surrogates.mooring_windows import SCALAR_NAMES, window_features
+
+
+def scalar_domain(levels: dict[str, tuple[float, float]]) -> dict[str, list[float]]:
+    """Box of the Table 13 scalars spanned by the DOE ranges (min, max) of Table 12's variables.
+
+    ``levels`` maps chain_diameter_m, line_length_m, fairlead_z_m, anchor_z_m, fairlead_radius_m and
+    anchor_radius_m to their (min, max); z = fairlead_z - anchor_z and R = anchor_r - fairlead_r.
+    """
+    d, length = levels["chain_diameter_m"], levels["line_length_m"]
+    fz, az, fr, ar = (levels[k] for k in ("fairlead_z_m", "anchor_z_m", "fairlead_radius_m", "anchor_radius_m"))
+    return {
+        "chain_diameter_m": [d[0], d[1]],
+        "line_length_m": [length[0], length[1]],
+        "height_m": [fz[0] - az[1], fz[1] - az[0]],
+        "span_m": [ar[0] - fr[1], ar[1] - fr[0]],
+    }
 
 
 @dataclass(frozen=True)
@@ -26,6 +43,19 @@ class MooringSurrogate:
     def save(self, path: str | Path) -> None:
         """Write the model file."""
         save_network(path, self.model, self.x_scaler, self.y_scaler, self.metadata)
+
+    def check_domain(self, scalars: np.ndarray) -> None:
+        """Raise :class:`SurrogateDomainError` when a line scalar lies outside the training DOE's box."""
+        box = self.metadata.get("domain")
+        if box is None:
+            raise SurrogateDomainError("mooring surrogate: the model file has no training domain")
+        bad = [
+            f"{name} {value:g} outside [{box[name][0]:g}, {box[name][1]:g}]"
+            for name, value in zip(SCALAR_NAMES, scalars, strict=True)
+            if not box[name][0] - 1e-9 <= value <= box[name][1] + 1e-9
+        ]
+        if bad:
+            raise SurrogateDomainError("mooring surrogate: " + "; ".join(bad))
 
     def predict(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, dt: float) -> tuple[np.ndarray, ...]:
         """F_x(t), F_z(t) [N] for fairlead motion sampled at ``dt`` (resampled to the training step)."""

@@ -54,9 +54,17 @@ def _rows(recs: dict, scalars: np.ndarray, half: int, stride: int) -> tuple[np.n
 
 
 def train_mooring_surrogate(
-    data_dir: Path, train_cfg: dict, sample_dt: float, out: Path, echo: Callable[[str], None] = print
+    data_dir: Path,
+    train_cfg: dict,
+    sample_dt: float,
+    out: Path,
+    domain: dict[str, list[float]],
+    echo: Callable[[str], None] = print,
 ) -> dict:
-    """Search Delta x architecture; test metrics of per-sample mean and std (Table 15); write the model."""
+    """Search Delta x architecture; test metrics of per-sample mean and std (Table 15); write the model.
+
+    ``domain`` is the line-scalar box of the dataset's DOE (:func:`scalar_domain`), stored with the model.
+    """
     t0 = time.perf_counter()
     recs = load_records(data_dir)
     scalars = record_scalars(recs["variables"])
@@ -95,6 +103,7 @@ def train_mooring_surrogate(
         "chosen": res.table()[res.trials.index(res.chosen)],
         "test_metrics": table15,
         "training_time_s": time.perf_counter() - t0,
+        "domain": domain,
     }
     MooringSurrogate(sur.model, sur.x_scaler, sur.y_scaler, meta).save(out)
     echo(

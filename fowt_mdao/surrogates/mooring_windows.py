@@ -8,6 +8,8 @@ first and last samples, so every time step of a record gets a prediction.
 import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
 
+SCALAR_NAMES = ("chain_diameter_m", "line_length_m", "height_m", "span_m")
+
 
 def padded_windows(series: np.ndarray, half_width: int) -> np.ndarray:
     """(n, 2 half_width + 1) windows centred on every sample, edges padded with the end values."""

@@ -6,15 +6,12 @@ from openmdao.utils.assert_utils import assert_near_equal
 
 pytest.importorskip("moordyn")
 
-from fowt_mdao.adapters.moordyn_sim import (  # noqa: E402
-    MoorDynError,
-    fairlead_positions,
-    simulate_fairlead_loads,
-)
+from fowt_mdao.adapters.moordyn_sim import MoorDynError, simulate_fairlead_loads  # noqa: E402
 from fowt_mdao.adapters.mooring_table import MooringTable, fairlead_coordinates  # noqa: E402
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring  # noqa: E402
 from fowt_mdao.model import mooring_layout  # noqa: E402
 from fowt_mdao.physics.errors import MooringError  # noqa: E402
+from fowt_mdao.physics.mooring import fairlead_positions  # noqa: E402
 
 ENV = (320.0, 1025.0, 9.80665)
 

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES
 
 pytest.importorskip("torch")
@@ -34,6 +35,14 @@ def _shards(path, n=30, n_t=400, dt=0.1):
     )
 
 
+DOMAIN = {
+    "chain_diameter_m": [0.06, 0.08],
+    "line_length_m": [880.0, 920.0],
+    "height_m": [240.0, 260.0],
+    "span_m": [830.0, 850.0],
+}
+
+
 def test_train_and_predict(tmp_path):
     _shards(tmp_path / "data")
     cfg = dict(
@@ -49,13 +58,17 @@ def test_train_and_predict(tmp_path):
         tolerance=0.05,
         row_stride=2,
     )
-    meta = train_mooring_surrogate(tmp_path / "data", cfg, 0.1, tmp_path / "m.npz", echo=lambda _: None)
+    meta = train_mooring_surrogate(tmp_path / "data", cfg, 0.1, tmp_path / "m.npz", DOMAIN, echo=lambda _: None)
     assert meta["delta_s"] == 4.0  # a 2 s lag of broadband motion needs the wider window
     assert set(meta["test_metrics"]) == {"fx_mean", "fx_std", "fz_mean", "fz_std"}
     assert meta["test_metrics"]["fx_std"]["R2"] > 0.9
     sur = MooringSurrogate.load(tmp_path / "m.npz")
     fx, fz = sur.predict(np.array([0.07, 900.0, 250.0, 840.0]), np.zeros(50), np.full(50, -70.0), 0.05)
     assert fx.shape == (50,) and np.allclose(fz, 0.8 * fx, rtol=0.05)
+    assert sur.metadata["domain"] == DOMAIN
+    sur.check_domain(np.array([0.07, 900.0, 250.0, 840.0]))
+    with pytest.raises(SurrogateDomainError, match="line_length_m 950 outside"):
+        sur.check_domain(np.array([0.07, 950.0, 250.0, 840.0]))
 
 
 def test_report(tmp_path):
@@ -75,7 +88,7 @@ def test_report(tmp_path):
         tolerance=0.05,
         row_stride=4,
     )
-    train_mooring_surrogate(tmp_path / "data", cfg, 0.1, tmp_path / "m.npz", echo=lambda _: None)
+    train_mooring_surrogate(tmp_path / "data", cfg, 0.1, tmp_path / "m.npz", DOMAIN, echo=lambda _: None)
     metrics = mooring_report(tmp_path / "m.npz", tmp_path / "data", tmp_path / "r.md", tmp_path / "fig", n_examples=1)
     assert "| MAPE |" in (tmp_path / "r.md").read_text() and set(metrics) == {"fx_mean", "fx_std", "fz_mean", "fz_std"}
     assert len(list((tmp_path / "fig").glob("mooring_F*_sample*.png"))) == 2

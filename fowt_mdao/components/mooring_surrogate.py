@@ -1,0 +1,61 @@
+"""MooringTensionSurrogate: the C2 time-domain fairlead loads from the windowed network (Sec. 4.2)."""
+
+import warnings
+
+import numpy as np
+import openmdao.api as om
+
+from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
+from fowt_mdao.physics.mooring import upwind_fairlead_motion
+from fowt_mdao.surrogates.errors import SurrogateDomainError
+from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+from fowt_mdao.surrogates.mooring_windows import line_scalars
+
+
+class MooringTensionSurrogate(MooringTensionQuasiStatic):
+    """Same inputs and outputs as :class:`MooringTensionQuasiStatic`, predicted by the mooring surrogate.
+
+    The upwind fairlead's motion x_F(t), z_F(t) and the line scalars (d, l, z, R) go through the
+    trained network, which returns F_x(t), F_z(t) with the line's dynamics (drag, inertia) that the
+    quasi-static table lacks. Line geometry outside the training DOE is an ``AnalysisError``, or with
+    ``fallback='quasi-static'`` a warning and the quasi-static loads.
+    """
+
+    def initialize(self):
+        super().initialize()
+        self.options.declare("model_path", desc="trained mooring surrogate file (.npz)")
+        self.options.declare("dt", types=float, desc="time step of the motion records [s]")
+        self.options.declare(
+            "fallback", default="none", values=("none", "quasi-static"), desc="action outside the training domain"
+        )
+
+    def setup(self):
+        super().setup()  # the quasi-static component's contract
+        self._surrogate = MooringSurrogate.load(self.options["model_path"])
+
+    def compute(self, inputs, outputs):
+        layout = self.layout(inputs)
+        motions = [inputs[name] for name in ("surge_ts", "heave_ts", "pitch_ts")]
+        if not all(np.all(np.isfinite(m)) for m in motions):
+            raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
+        scalars = line_scalars(
+            layout.nominal_diameter,
+            layout.unstretched_length,
+            layout.fairlead_z,
+            layout.anchor_z,
+            layout.fairlead_radius,
+            layout.anchor_radius,
+        )
+        try:
+            self._surrogate.check_domain(scalars)
+        except SurrogateDomainError as exc:
+            if self.options["fallback"] != "quasi-static":
+                raise om.AnalysisError(f"{self.msginfo}: {exc}") from exc
+            warnings.warn(f"{exc}; falling back to the quasi-static mooring loads", stacklevel=2)
+            super().compute(inputs, outputs)
+            return
+        x_f, z_f = upwind_fairlead_motion(layout, *motions)
+        fx, fz = self._surrogate.predict(scalars, x_f, z_f, self.options["dt"])
+        outputs["fairlead_fx_ts"] = fx
+        outputs["fairlead_fz_ts"] = fz
+        outputs["fairlead_tension_ts"] = np.hypot(fx, fz)

@@ -32,7 +32,7 @@ KEYS = {  # summary.json key -> (time-series output, scale)
 def _std_case_3_2(design, cases, cache_dir) -> dict[str, float]:
     from fowt_mdao.model import build_problem
 
-    prob = build_problem(design, cases, ["3.2"], cache_dir=cache_dir)
+    prob = build_problem(design, cases, ["3.2"], model="C1", cache_dir=cache_dir)
     prob.run_model()
     return {k: float(np.std(prob.get_val(f"cases.case_3_2.{name}")) * scale) for k, (name, scale) in KEYS.items()}
 

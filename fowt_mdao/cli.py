@@ -75,6 +75,47 @@ def _cmd_n2(args) -> int:
     return 0
 
 
+def _cmd_optimize(args) -> int:
+    from fowt_mdao.optimize.run import optimize
+
+    print(f"fowt-mdao optimize {args.config} (model {args.model or 'from the file'})")
+    r = optimize(args.config, args.out, model=args.model, cache_dir=args.cache_dir)
+    for label in ("initial", "final"):
+        p = r[label]
+        dv = ", ".join(f"{k} {v:.4g}" for k, v in p["design_variables"].items())
+        c = p["constraints"]
+        print(
+            f"  {label:7s}: cost ${p['cost_usd']:,.0f}; {dv}; offset {c['max_offset_m']['value']:.2f} "
+            f"(<= {c['max_offset_m']['limit']:.2f}) m; tension std {c['tension_std_kN']['value']:.1f} "
+            f"(<= {c['tension_std_kN']['limit']:.1f}) kN"
+        )
+    print(
+        f"  {r['driver']}: success {r['success']} ({r['message']}); {r['iterations']} iterations, "
+        f"{r['model_evaluations']} evaluations ({r['failed_evaluations']} failed), {r['wall_time_s']:.1f} s"
+    )
+    print(f"written {args.out}/optimization.json")
+    return 0
+
+
+def _cmd_optimize_report(args) -> int:
+    from fowt_mdao.optimize.verify import verify_optima
+
+    results = {}
+    for item in args.result:
+        label, sep, path = item.partition("=")
+        if not sep or not Path(path).is_file():
+            raise InputError("--result", "result", item, "must be LABEL=PATH to an existing optimization.json")
+        results[label] = Path(path)
+    table = verify_optima(args.config, results, Path(args.out), cache_dir=args.cache_dir)
+    for label, row in table.items():
+        print(
+            f"  {label}: cost ${row['cost_usd']:,.0f}, offset {row['max_offset_m']:.2f} m, tension std "
+            f"MoorDyn {row['tension_std_kN']['moordyn']:.1f} kN (limit {row['limits']['tension_std_kN']:.1f})"
+        )
+    print(f"written {args.out}")
+    return 0
+
+
 def _cmd_evaluate(args) -> int:
     from fowt_mdao.evaluate import evaluate
 
@@ -269,6 +310,16 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--out", default="results/evaluation")
     e.add_argument("--save-timeseries", action="store_true", help="write each case's time series as CSV")
     e.set_defaults(func=_cmd_evaluate)
+    o = sub.add_parser("optimize", help="mooring-cost optimisation with IPOPT (paper Sec. 5)")
+    o.add_argument("config")
+    o.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the file's model")
+    o.add_argument("--out", default="results/optimization")
+    o.set_defaults(func=_cmd_optimize)
+    orp = sub.add_parser("optimize-report", help="verify optima with Capytaine + MoorDyn (like Table 17)")
+    orp.add_argument("config")
+    orp.add_argument("--result", action="append", required=True, metavar="LABEL=optimization.json")
+    orp.add_argument("--out", default="docs/mooring_optimization.md")
+    orp.set_defaults(func=_cmd_optimize_report)
     b = sub.add_parser("bem-dataset", help="Capytaine dataset for the BEM surrogate (resumable, MPI-parallel)")
     b.add_argument("config")
     b.add_argument("--out", required=True)

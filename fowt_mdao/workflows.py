@@ -74,6 +74,11 @@ def run_problem(prob: om.Problem, timer: "Timer") -> None:
     _run(prob)
 
 
+def run_model_named(prob: om.Problem) -> None:
+    """Run the model; re-raise the named physics error behind a failure, else EquilibriumError."""
+    _run(prob)
+
+
 def _run(prob: om.Problem) -> None:
     """Run the model; re-raise the named physics error behind a failure, else EquilibriumError."""
     try:

@@ -89,3 +89,14 @@ class MoorPyMooring:
         if tension.min() <= 0.0:
             raise MooringError(f"a line carries no tension at offset {np.round(eta, 4)} (fairlead on the seabed?)")
         return out
+
+    def line_profile(self, eta: np.ndarray, line: int | None = None, n_points: int = 60) -> np.ndarray:
+        """(n, 2) horizontal distance from the anchor and height [m] of a line (default: upwind) at ``eta``."""
+        self.state(eta)
+        k = self.layout.upwind_line if line is None else line
+        with contextlib.redirect_stdout(io.StringIO()):
+            self._system.lineList[k].nNodes = n_points
+            xs, ys, zs, _ = self._system.lineList[k].getLineCoords(0.0)
+        psi = self.layout.headings[k]
+        anchor = self.layout.anchor_radius * np.array([np.cos(psi), np.sin(psi)])
+        return np.column_stack([np.hypot(np.asarray(xs) - anchor[0], np.asarray(ys) - anchor[1]), zs])

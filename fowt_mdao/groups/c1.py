@@ -145,6 +145,9 @@ class C1Group(om.Group):
             allow_none=True,
             desc="dict(case=FatigueDamage options, probabilities={id: p}, design_life_hours=h)",
         )
+        self.options.declare(
+            "bounds", default=None, allow_none=True, desc="statics bounds per DOF (default: statics_bounds(design))"
+        )
 
     def setup(self):
         d, a, rotor = self.options["design"], self.options["analysis"], self.options["rotor"]
@@ -206,7 +209,7 @@ class C1Group(om.Group):
                     time_series=ts,
                     tower=tower,
                     fatigue=fat,
-                    bounds=statics_bounds(d),
+                    bounds=self.options["bounds"] or statics_bounds(d),
                     mooring_loads=mooring_loads_options(d, choice["mooring_loads"], grid.dt),
                 ),
             )

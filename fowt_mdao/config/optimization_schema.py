@@ -1,0 +1,71 @@
+"""Schema of the mooring-cost optimisation file (paper Sec. 5, ``cases/mooring_optimization.yaml``)."""
+
+from typing import Literal
+
+from pydantic import Field
+
+from fowt_mdao.config.base import StrictModel
+
+
+class Bounds(StrictModel):
+    """Lower and upper bound of a design variable."""
+
+    lower: float
+    upper: float
+
+
+class DesignVariables(StrictModel):
+    """The four design variables of Sec. 5 with bounds from Table 12."""
+
+    alpha_moor: Bounds = Field(description="line-shape parameter (0 chord length, 1 span + height)")
+    chain_diameter_m: Bounds
+    anchor_radius_m: Bounds
+    fairlead_depth_ratio: Bounds = Field(description="fairlead depth below the waterline over the draft, -z_F / T")
+
+
+class Cost(StrictModel):
+    """Chain cost rate calibrated so that a reference line costs a reference price."""
+
+    reference_cost_usd: float = Field(gt=0)
+    reference_diameter_m: float = Field(gt=0)
+    reference_length_m: float = Field(gt=0)
+
+
+class Constraints(StrictModel):
+    """Limits at the rated case; unset: the initial design's value (the paper's choice)."""
+
+    max_offset_m: float | None = Field(None, gt=0, description="mean + standard deviation of surge")
+    tension_std_kN: float | None = Field(None, gt=0, description="standard deviation of the upwind-line tension")
+    line_length_m: Bounds | None = Field(
+        None, description="range of the unstretched length (e.g. Table 12's, the mooring surrogate's domain)"
+    )
+
+
+class DriverSettings(StrictModel):
+    """IPOPT settings shared by the pyOptSparse and the cyipopt drivers; finite-difference totals."""
+
+    optimizer: Literal["IPOPT"] = "IPOPT"
+    backend: Literal["auto", "pyoptsparse", "cyipopt"] = "auto"
+    tol: float = Field(1e-4, gt=0)
+    acceptable_tol: float = Field(1e-3, gt=0)
+    max_iter: int = Field(40, ge=1)
+    print_level: int = Field(0, ge=0, le=12)
+    fd_step: float = Field(1e-2, gt=0, lt=1, description="relative finite-difference step")
+    fd_form: Literal["forward", "central", "backward"] = "forward"
+
+
+class OptimizationFile(StrictModel):
+    """A mooring-cost optimisation: design, rated case, variables, constraints, driver."""
+
+    name: str
+    design: str = Field(description="design file, relative to this file")
+    cases: str = Field(description="cases file holding the rated case, relative to this file")
+    case: str = Field(description="id of the rated case in the cases file")
+    model: Literal["C1", "C2"] = "C2"
+    cost: Cost
+    design_variables: DesignVariables
+    constraints: Constraints = Constraints()
+    driver: DriverSettings = DriverSettings()
+    statics_surge_bound_m: float = Field(
+        60.0, gt=0, description="bound on the mean surge in the Broyden statics (the line changes during the run)"
+    )

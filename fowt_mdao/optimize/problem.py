@@ -1,0 +1,147 @@
+"""The mooring-cost problem of Sec. 5 as an ``om.Problem``: variables, objective, constraints, driver, recorder."""
+
+import importlib.util
+from pathlib import Path
+
+import numpy as np
+import openmdao.api as om
+from openmdao.core.driver import Driver
+
+from fowt_mdao.config import InputError
+from fowt_mdao.config.optimization_schema import DriverSettings, OptimizationFile
+from fowt_mdao.config.schema import CasesFile, Design
+from fowt_mdao.groups.c1 import case_group_name, statics_bounds
+from fowt_mdao.groups.optimization import MooringOptimizationGroup
+from fowt_mdao.model import MODELS, _set_design, load_aero
+from fowt_mdao.physics.mooring_design import cost_rate, shape_parameter
+from fowt_mdao.physics.time_series import fft_grid
+
+#: design variable -> (promoted name, units, Table 12 key in the optimisation file)
+DESIGN_VARIABLES = {
+    "alpha_moor": ("alpha_moor", None),
+    "chain_diameter_m": ("chain_diameter", "m"),
+    "anchor_radius_m": ("anchor_radius", "m"),
+    "fairlead_depth_ratio": ("fairlead_depth_ratio", None),
+}
+RECORDED = ["line_cost", "line_mass", "line_length", "fairlead_z", "max_offset", "tension_mean", "tension_std"]
+
+
+def initial_values(design: Design) -> dict[str, float]:
+    """The design variables of a design file (alpha_moor from its line length)."""
+    m = design.mooring
+    span, height = m.anchor_radius_m - m.fairlead_radius_m, m.fairlead_z_m - m.anchor_z_m
+    return {
+        "alpha_moor": shape_parameter(m.unstretched_length_m, span, height),
+        "chain_diameter_m": m.chain.nominal_diameter_m,
+        "anchor_radius_m": m.anchor_radius_m,
+        "fairlead_depth_ratio": -m.fairlead_z_m / design.platform.hull.draft_m,
+    }
+
+
+def check_start(opt: OptimizationFile, design: Design) -> dict[str, float]:
+    """The initial design variables, checked against their bounds (InputError naming the design file)."""
+    start = initial_values(design)
+    for key, value in start.items():
+        b = getattr(opt.design_variables, key)
+        if not b.lower <= value <= b.upper:
+            raise InputError(opt.design, key, value, f"the initial design lies outside [{b.lower}, {b.upper}]")
+    return start
+
+
+def has_pyoptsparse() -> bool:
+    """True when pyOptSparse can be imported."""
+    return importlib.util.find_spec("pyoptsparse") is not None
+
+
+def make_driver(settings: DriverSettings, path: str = "<optimization>") -> tuple[Driver, str]:
+    """PyOptSparse IPOPT when importable (or asked for), else our cyipopt IpoptDriver; same options."""
+    backend = settings.backend
+    if backend == "pyoptsparse" and not has_pyoptsparse():
+        raise InputError(path, "driver.backend", backend, "pyoptsparse is not installed; use auto or cyipopt")
+    opts = {
+        "tol": settings.tol,
+        "acceptable_tol": settings.acceptable_tol,
+        "max_iter": settings.max_iter,
+        "print_level": settings.print_level,
+    }
+    if backend != "cyipopt" and has_pyoptsparse():
+        driver = om.pyOptSparseDriver(optimizer="IPOPT", print_results=False)
+        driver.opt_settings.update(opts | {"hessian_approximation": "limited-memory"})
+        return driver, "pyOptSparseDriver(IPOPT)"
+    from fowt_mdao.optimize.ipopt_driver import IpoptDriver
+
+    return IpoptDriver(**opts), "IpoptDriver(cyipopt IPOPT)"
+
+
+def build_optimization(
+    opt: OptimizationFile, design: Design, cases: CasesFile, model: str, recorder: Path | None = None, cache_dir=None
+) -> tuple[om.Problem, str]:
+    """A set-up problem at the initial design; constraint limits still to be set (:func:`set_limits`)."""
+    start = check_start(opt, design)
+    case = cases.cases[opt.case]
+    chosen = {opt.case: case}
+    rotor, table = load_aero(design, chosen, cases.analysis, opt.cases) if case.has_wind else (None, None)
+    bounds = statics_bounds(design) | {"surge": (-opt.statics_surge_bound_m, opt.statics_surge_bound_m)}
+    inner = MODELS[model](
+        design=design,
+        cases=chosen,
+        analysis=cases.analysis,
+        rotor=rotor,
+        aero_table=table,
+        cache_dir=cache_dir,
+        bounds=bounds,
+    )
+    a, chain = cases.analysis, design.mooring.chain
+    c = opt.cost
+    group = MooringOptimizationGroup(
+        model=inner,
+        case_path=f"cases.{case_group_name(opt.case)}",
+        n_time=fft_grid(a.duration_s, a.time_step_s, a.omega_min_rad_s, a.omega_max_rad_s).n_time,
+        draft=design.platform.hull.draft_m,
+        anchor_z=design.mooring.anchor_z_m,
+        mass_per_d2=chain.mass_per_d2_kg_m3,
+        cost_per_kg=cost_rate(
+            c.reference_cost_usd, c.reference_diameter_m, c.reference_length_m, chain.mass_per_d2_kg_m3
+        ),
+    )
+    prob = om.Problem(group, reports=False)
+    for key, (name, units) in DESIGN_VARIABLES.items():
+        b = getattr(opt.design_variables, key)
+        prob.model.add_design_var(name, lower=b.lower, upper=b.upper, ref0=b.lower, ref=b.upper, units=units)
+    prob.model.add_objective("line_cost", ref=c.reference_cost_usd)
+    prob.model.add_constraint("offset_ratio", upper=1.0)
+    prob.model.add_constraint("tension_std_ratio", upper=1.0)
+    if opt.constraints.line_length_m is not None:
+        b = opt.constraints.line_length_m
+        prob.model.add_constraint("line_length", lower=b.lower, upper=b.upper, units="m", ref=b.upper)
+    d = opt.driver
+    prob.model.approx_totals(method="fd", step=d.fd_step, form=d.fd_form, step_calc="rel_avg")
+    prob.driver, name = make_driver(d, opt.cases)
+    prob.driver.recording_options["includes"] = RECORDED
+    if recorder is not None:
+        prob.driver.add_recorder(om.SqliteRecorder(str(recorder)))
+    prob.setup()
+    _set_design(prob, design, skip=frozenset({"fairlead_z", "line_length"}))
+    base = f"cases.{case_group_name(opt.case)}"
+    if case.has_waves:
+        prob.set_val(f"{base}.hs", case.hs_m, units="m")
+        prob.set_val(f"{base}.tp", case.tp_s, units="s")
+    if case.has_wind:
+        prob.set_val(f"{base}.wind_speed", case.wind_speed_m_s, units="m/s")
+        prob.set_val(f"{base}.turbulence_intensity", case.turbulence_intensity)
+    for key, value in start.items():
+        prob.set_val(DESIGN_VARIABLES[key][0], value, units=DESIGN_VARIABLES[key][1])
+    return prob, name
+
+
+def set_limits(prob: om.Problem, opt: OptimizationFile) -> dict[str, float]:
+    """Constraint limits: the file's values, or the current (initial) design's after a model run."""
+    c = opt.constraints
+    offset = c.max_offset_m if c.max_offset_m is not None else prob.get_val("max_offset", units="m").item()
+    std = c.tension_std_kN if c.tension_std_kN is not None else prob.get_val("tension_std", units="kN").item()
+    limits = {"max_offset_m": float(offset), "tension_std_kN": float(std)}
+    prob.set_val("offset_limit", limits["max_offset_m"], units="m")
+    prob.set_val("tension_std_limit", limits["tension_std_kN"], units="kN")
+    if not np.all(np.isfinite(list(limits.values()))):
+        raise om.AnalysisError(f"non-finite constraint limits {limits}")
+    return limits

@@ -1,0 +1,60 @@
+"""``fowt-mdao optimize``: a short C2 run writes optimization.json and the history plot; bad files exit 2."""
+
+import json
+from pathlib import Path
+
+import pytest
+import yaml
+from openmdao.utils.assert_utils import assert_near_equal
+
+from fowt_mdao.cli import main
+
+pytest.importorskip("cyipopt")
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = ROOT / "cases" / "mooring_optimization.yaml"
+
+
+def _config(tmp_path, **changes) -> Path:
+    doc = yaml.safe_load(CONFIG.read_text())
+    doc["design"] = str(ROOT / "inputs" / "oc3_9radii.yaml")
+    doc["cases"] = str(ROOT / "cases" / "verification.yaml")
+    for key, value in changes.items():
+        section, _, name = key.partition("__")
+        if name:
+            doc[section][name] = value
+        else:
+            doc[section] = value
+    path = tmp_path / "opt.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
+def test_short_c2_run(tmp_path, cache_dir):
+    cfg = _config(tmp_path, driver__max_iter=2)
+    out = tmp_path / "out"
+    assert main(["--cache-dir", str(cache_dir), "optimize", str(cfg), "--model", "C2", "--out", str(out)]) == 0
+    r = json.loads((out / "optimization.json").read_text())
+    assert r["model"] == "C2" and r["disciplines"] == {"hydro": "surrogate", "mooring_loads": "surrogate"}
+    assert_near_equal(r["initial"]["cost_usd"], 139745.0, 1e-9)  # the calibrated reference line
+    assert r["final"]["cost_usd"] < r["initial"]["cost_usd"]
+    init = r["initial"]["constraints"]
+    assert init["max_offset_m"]["value"] == init["max_offset_m"]["limit"]  # limits: the initial design's values
+    for key in ("success", "iterations", "model_evaluations", "wall_time_s", "driver"):
+        assert key in r
+    assert r["iterations"] <= 2 and r["driver"].startswith(("IpoptDriver", "pyOptSparseDriver"))
+    assert (out / "history_C2.png").stat().st_size > 10_000
+
+
+def test_bad_bounds_exit_2(tmp_path, capsys):
+    cfg = _config(tmp_path, design_variables__chain_diameter_m={"lower": 0.09, "upper": 0.08})
+    assert main(["optimize", str(cfg), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert "design_variables.chain_diameter_m" in err and "lower must be below upper" in err
+    assert not (tmp_path / "o" / "optimization.json").exists()
+
+
+def test_initial_design_outside_bounds_exit_2(tmp_path, capsys):
+    cfg = _config(tmp_path, design_variables__anchor_radius_m={"lower": 900.0, "upper": 929.72})
+    assert main(["optimize", str(cfg), "--out", str(tmp_path / "o")]) == 2
+    assert "anchor_radius_m" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()  # nothing written

@@ -48,6 +48,10 @@ class DriverSettings(StrictModel):
     backend: Literal["auto", "pyoptsparse", "cyipopt"] = "auto"
     tol: float = Field(1e-4, gt=0)
     acceptable_tol: float = Field(1e-3, gt=0)
+    acceptable_iter: int = Field(15, ge=0, description="IPOPT: consecutive acceptable iterations to stop")
+    acceptable_obj_change_tol: float = Field(
+        1e20, gt=0, description="IPOPT: relative objective change below which an iterate is acceptable"
+    )
     max_iter: int = Field(40, ge=1)
     print_level: int = Field(0, ge=0, le=12)
     fd_step: float = Field(1e-2, gt=0, lt=1, description="relative finite-difference step")

@@ -94,11 +94,16 @@ class HydroGroup(om.Group):
         self.add_subsystem("eigen", NaturalFrequencies(n_bem=len(d.hydro.omega_rad_s)), promotes=["*"])
 
 
-def statics_bounds(d) -> dict:
-    """Bounds on the mean offsets: surge within the upwind line's straight-line (taut) limit."""
+def statics_bounds(d, max_strain: float = 0.02) -> dict:
+    """Bounds on the mean offsets: surge within the upwind line's taut limit at ``max_strain``.
+
+    At that surge the line, stretched by ``max_strain`` (MoorPyMooring's limit), would be straight
+    from anchor to fairlead; beyond it MoorPy fails, so Broyden's steps are kept inside.
+    """
     m = d.mooring
     h = m.fairlead_z_m - m.anchor_z_m
-    taut = float(np.sqrt(max(m.unstretched_length_m**2 - h**2, 0.0)) - (m.anchor_radius_m - m.fairlead_radius_m))
+    stretched = (1.0 + max_strain) * m.unstretched_length_m
+    taut = float(np.sqrt(max(stretched**2 - h**2, 0.0)) - (m.anchor_radius_m - m.fairlead_radius_m))
     return {
         "surge": (-taut, taut),
         "heave": (-0.25 * d.platform.hull.draft_m, 0.25 * d.platform.hull.draft_m),

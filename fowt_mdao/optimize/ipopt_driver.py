@@ -39,6 +39,8 @@ class IpoptDriver(Driver):
     def _declare_options(self):
         self.options.declare("tol", 1e-6, lower=0.0, desc="IPOPT tol (scaled NLP error)")
         self.options.declare("acceptable_tol", 1e-4, lower=0.0, desc="IPOPT acceptable_tol")
+        self.options.declare("acceptable_iter", 15, lower=0, desc="IPOPT acceptable_iter")
+        self.options.declare("acceptable_obj_change_tol", 1e20, lower=0.0, desc="IPOPT acceptable_obj_change_tol")
         self.options.declare("max_iter", 100, lower=1, desc="IPOPT iteration limit")
         self.options.declare("print_level", 0, lower=0, upper=12, desc="IPOPT output verbosity")
 
@@ -185,6 +187,8 @@ class IpoptDriver(Driver):
         settings = {
             "tol": self.options["tol"],
             "acceptable_tol": self.options["acceptable_tol"],
+            "acceptable_iter": self.options["acceptable_iter"],
+            "acceptable_obj_change_tol": self.options["acceptable_obj_change_tol"],
             "max_iter": self.options["max_iter"],
             "print_level": self.options["print_level"],
             "hessian_approximation": "limited-memory",

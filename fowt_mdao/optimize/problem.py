@@ -61,6 +61,8 @@ def make_driver(settings: DriverSettings, path: str = "<optimization>") -> tuple
     opts = {
         "tol": settings.tol,
         "acceptable_tol": settings.acceptable_tol,
+        "acceptable_iter": settings.acceptable_iter,
+        "acceptable_obj_change_tol": settings.acceptable_obj_change_tol,
         "max_iter": settings.max_iter,
         "print_level": settings.print_level,
     }

@@ -23,9 +23,14 @@ design_variables:                    # bounds from Table 12
 
 constraints:
   # max_offset_m and tension_std_kN unset: the initial design's values at the rated case.
-  # The line length stays within Table 12's range, the mooring surrogate's training domain, for
-  # both models so that C1 and C2 solve the same problem.
+  # The line length stays within Table 12's range, the mooring surrogate's training domain.
   line_length_m: {lower: 721.76, upper: 1082.64}
+
+# alpha_moor and the line length are narrowed to the mooring surrogate's trained domain (line
+# shapes of the central 98 % of its samples: alpha 0.033-0.964 for the shipped model), for C1 and
+# C2 alike. Without it, C2 drove the line taut (alpha 0.010, where 5 of 649 training samples lie)
+# and predicted half the tension std that MoorDyn then gave (60.6 against 122.8 kN).
+restrict_to_surrogate_domain: true
 
 driver:
   optimizer: IPOPT

@@ -70,6 +70,10 @@ class OptimizationFile(StrictModel):
     design_variables: DesignVariables
     constraints: Constraints = Constraints()
     driver: DriverSettings = DriverSettings()
+    restrict_to_surrogate_domain: bool = Field(
+        True,
+        description="narrow alpha_moor and the line length to the mooring surrogate's trained domain (both models)",
+    )
     statics_surge_bound_m: float = Field(
         60.0, gt=0, description="bound on the mean surge in the Broyden statics (the line changes during the run)"
     )

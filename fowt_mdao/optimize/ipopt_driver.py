@@ -95,6 +95,7 @@ class IpoptDriver(Driver):
         if not self._evaluate(x):
             return None
         if self._jac_x is None or not np.array_equal(x, self._jac_x):
+            cached = (self._last_x, self._last_ok, self._obj_val, self._con_val)
             try:
                 jac = self._compute_totals(of=self._of, wrt=self._dv_names, return_format="array")
             except om.AnalysisError as exc:
@@ -102,7 +103,8 @@ class IpoptDriver(Driver):
                 self.failure_messages.append("gradient: " + str(exc).splitlines()[-1][:300])
                 jac = self._one_sided_totals(x)
             finally:
-                self._last_x = None  # FD moved the model; re-run before the next value is read
+                # FD moved the model, but the values at x stay valid: no second recorded run at x
+                self._last_x, self._last_ok, self._obj_val, self._con_val = cached
             if jac is None:
                 return None
             self._jac, self._jac_x = np.atleast_2d(jac), x.copy()

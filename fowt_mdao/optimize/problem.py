@@ -38,13 +38,35 @@ def initial_values(design: Design) -> dict[str, float]:
     }
 
 
+def effective_bounds(opt: OptimizationFile, design: Design) -> tuple[dict, tuple[float, float] | None]:
+    """Design-variable bounds and line-length range, narrowed to the mooring surrogate's domain if asked.
+
+    The mooring surrogate was trained on line shapes alpha_moor within its ``domain`` (the central
+    98 % of its samples) and lengths within the DOE's; outside, its loads are extrapolations that
+    an optimiser would exploit. Narrowing applies to C1 and C2 alike, so both solve one problem.
+    """
+    bounds = {key: (b.lower, b.upper) for key, b in opt.design_variables}
+    c = opt.constraints.line_length_m
+    length = (c.lower, c.upper) if c is not None else None
+    if opt.restrict_to_surrogate_domain:
+        from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+
+        dom = MooringSurrogate.load(design.mooring_loads.surrogate_model).metadata["domain"]
+        lo, hi = bounds["alpha_moor"]
+        bounds["alpha_moor"] = (max(lo, dom["alpha_moor"][0]), min(hi, dom["alpha_moor"][1]))
+        lo, hi = length or dom["line_length_m"]
+        length = (max(lo, dom["line_length_m"][0]), min(hi, dom["line_length_m"][1]))
+    return bounds, length
+
+
 def check_start(opt: OptimizationFile, design: Design) -> dict[str, float]:
     """The initial design variables, checked against their bounds (InputError naming the design file)."""
     start = initial_values(design)
+    bounds, _ = effective_bounds(opt, design)
     for key, value in start.items():
-        b = getattr(opt.design_variables, key)
-        if not b.lower <= value <= b.upper:
-            raise InputError(opt.design, key, value, f"the initial design lies outside [{b.lower}, {b.upper}]")
+        lo, hi = bounds[key]
+        if not lo <= value <= hi:
+            raise InputError(opt.design, key, value, f"the initial design lies outside [{lo:g}, {hi:g}]")
     return start
 
 
@@ -107,15 +129,15 @@ def build_optimization(
         ),
     )
     prob = om.Problem(group, reports=False)
+    bounds, length = effective_bounds(opt, design)
     for key, (name, units) in DESIGN_VARIABLES.items():
-        b = getattr(opt.design_variables, key)
-        prob.model.add_design_var(name, lower=b.lower, upper=b.upper, ref0=b.lower, ref=b.upper, units=units)
+        lo, hi = bounds[key]
+        prob.model.add_design_var(name, lower=lo, upper=hi, ref0=lo, ref=hi, units=units)
     prob.model.add_objective("line_cost", ref=c.reference_cost_usd)
     prob.model.add_constraint("offset_ratio", upper=1.0)
     prob.model.add_constraint("tension_std_ratio", upper=1.0)
-    if opt.constraints.line_length_m is not None:
-        b = opt.constraints.line_length_m
-        prob.model.add_constraint("line_length", lower=b.lower, upper=b.upper, units="m", ref=b.upper)
+    if length is not None:
+        prob.model.add_constraint("line_length", lower=length[0], upper=length[1], units="m", ref=length[1])
     d = opt.driver
     prob.model.approx_totals(method="fd", step=d.fd_step, form=d.fd_form, step_calc="rel_avg")
     prob.driver, name = make_driver(d, opt.cases)

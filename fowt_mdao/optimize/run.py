@@ -11,7 +11,13 @@ from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.config.optimization import load_optimization
 from fowt_mdao.io.files import write_json
 from fowt_mdao.io.optimization_plots import plot_optimization_history
-from fowt_mdao.optimize.problem import DESIGN_VARIABLES, build_optimization, check_start, set_limits
+from fowt_mdao.optimize.problem import (
+    DESIGN_VARIABLES,
+    build_optimization,
+    check_start,
+    effective_bounds,
+    set_limits,
+)
 from fowt_mdao.physics.mooring import MooringLayout
 from fowt_mdao.registry import disciplines
 from fowt_mdao.workflows import run_model_named
@@ -76,6 +82,7 @@ def optimize(
     opt, design, cases = load_optimization(path)
     name = model or opt.model
     check_start(opt, design)  # before anything is written
+    bounds, length = effective_bounds(opt, design)
     out_dir = Path(out)
     recorder = out_dir / f"history_{name}.sql"
     recorder.unlink(missing_ok=True)
@@ -118,6 +125,7 @@ def optimize(
         "total_time_s": time.perf_counter() - t_start,
         "driver": driver_name,
         "driver_settings": opt.driver.model_dump(),
+        "bounds": {"design_variables": bounds, "line_length_m": length},
         "history": str(recorder),
     }
     write_json(out_dir / "optimization.json", result)

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fowt_mdao.physics.mooring_design import shape_parameter
 from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 from fowt_mdao.surrogates.mooring_windows import SCALAR_NAMES, window_features
@@ -24,6 +25,22 @@ def scalar_domain(levels: dict[str, tuple[float, float]]) -> dict[str, list[floa
         "height_m": [fz[0] - az[1], fz[1] - az[0]],
         "span_m": [ar[0] - fr[1], ar[1] - fr[0]],
     }
+
+
+#: percentiles of the training samples' line-shape parameter that bound the surrogate's domain
+SHAPE_COVERAGE = (1.0, 99.0)
+
+
+def shape_coverage(scalars: np.ndarray) -> list[float]:
+    """Range of alpha_moor (:func:`~fowt_mdao.physics.mooring_design.shape_parameter`) covered by samples.
+
+    ``scalars`` are rows (d, l, z, R). The DOE's box contains regions with almost no feasible
+    samples (nearly taut lines: 5 of 649 have alpha < 0.03), so the domain is cut to the central
+    98 % of the samples' line shapes.
+    """
+    alpha = [shape_parameter(row[1], row[3], row[2]) for row in np.atleast_2d(scalars)]
+    lo, hi = np.percentile(alpha, SHAPE_COVERAGE)
+    return [float(lo), float(hi)]
 
 
 @dataclass(frozen=True)
@@ -54,6 +71,11 @@ class MooringSurrogate:
             for name, value in zip(SCALAR_NAMES, scalars, strict=True)
             if not box[name][0] - 1e-9 <= value <= box[name][1] + 1e-9
         ]
+        if "alpha_moor" in box and not bad:
+            alpha = shape_parameter(scalars[1], scalars[3], scalars[2])
+            lo, hi = box["alpha_moor"]
+            if not lo <= alpha <= hi:
+                bad.append(f"line shape alpha_moor {alpha:.4f} outside the trained [{lo:.4f}, {hi:.4f}]")
         if bad:
             raise SurrogateDomainError("mooring surrogate: " + "; ".join(bad))
 

@@ -9,7 +9,7 @@ import numpy as np
 from fowt_mdao.surrogates.bem_train import grid_from
 from fowt_mdao.surrogates.metrics import metrics
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES
-from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate, shape_coverage
 from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features
 from fowt_mdao.surrogates.training import search, select
 
@@ -63,7 +63,8 @@ def train_mooring_surrogate(
 ) -> dict:
     """Search Delta x architecture; test metrics of per-sample mean and std (Table 15); write the model.
 
-    ``domain`` is the line-scalar box of the dataset's DOE (:func:`scalar_domain`), stored with the model.
+    ``domain`` is the line-scalar box of the dataset's DOE (:func:`scalar_domain`), stored with the
+    model together with the line shapes the samples cover (:func:`shape_coverage`).
     """
     t0 = time.perf_counter()
     recs = load_records(data_dir)
@@ -103,7 +104,7 @@ def train_mooring_surrogate(
         "chosen": res.table()[res.trials.index(res.chosen)],
         "test_metrics": table15,
         "training_time_s": time.perf_counter() - t0,
-        "domain": domain,
+        "domain": domain | {"alpha_moor": shape_coverage(scalars)},
     }
     MooringSurrogate(sur.model, sur.x_scaler, sur.y_scaler, meta).save(out)
     echo(

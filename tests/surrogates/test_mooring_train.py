@@ -65,7 +65,12 @@ def test_train_and_predict(tmp_path):
     sur = MooringSurrogate.load(tmp_path / "m.npz")
     fx, fz = sur.predict(np.array([0.07, 900.0, 250.0, 840.0]), np.zeros(50), np.full(50, -70.0), 0.05)
     assert fx.shape == (50,) and np.allclose(fz, 0.8 * fx, rtol=0.05)
-    assert sur.metadata["domain"] == DOMAIN
+    dom = sur.metadata["domain"]
+    assert {k: dom[k] for k in DOMAIN} == DOMAIN
+    lo, hi = dom["alpha_moor"]  # line shapes of the samples: L 880-920 m, R 840 m, z 250 m
+    assert 0.0 < lo < 0.05 and 0.15 < hi < 0.21
+    with pytest.raises(SurrogateDomainError, match="line shape alpha_moor"):
+        sur.check_domain(np.array([0.07, 881.0, 250.0, 845.0]))  # inside the box, tauter than any sample
     sur.check_domain(np.array([0.07, 900.0, 250.0, 840.0]))
     with pytest.raises(SurrogateDomainError, match="line_length_m 950 outside"):
         sur.check_domain(np.array([0.07, 950.0, 250.0, 840.0]))

@@ -1,0 +1,46 @@
+"""Benchmark of the Sec. 5 mooring-cost optimisation on one core: C1 and C2 wall times (issue targets 10 / 2 min).
+
+Run ``.venv/bin/python benchmarks/bench_optimize.py``: it runs ``fowt-mdao optimize`` for both
+models (results in ``results/optimization/{C1,C2}``) and writes ``benchmarks/results_optimize.json``.
+The BEM cache is warm after the first run (the hull does not change during the optimisation). Not a test.
+"""
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_var] = "1"  # one core, set before numpy loads
+
+import json  # noqa: E402
+import platform  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+from fowt_mdao.optimize.run import optimize  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+CONFIG = ROOT / "cases" / "mooring_optimization.yaml"
+TARGET_S = {"C1": 600.0, "C2": 120.0}
+
+
+def main() -> None:
+    rows = {}
+    for model in ("C2", "C1"):
+        r = optimize(str(CONFIG), str(ROOT / "results" / "optimization" / model), model=model, echo=lambda _: None)
+        rows[model] = {
+            "wall_time_s": r["wall_time_s"],
+            "total_time_s": r["total_time_s"],
+            "target_s": TARGET_S[model],
+            "iterations": r["iterations"],
+            "model_evaluations": r["model_evaluations"],
+            "failed_evaluations": r["failed_evaluations"],
+            "success": r["success"],
+            "message": r["message"],
+            "cost_usd": {"initial": r["initial"]["cost_usd"], "final": r["final"]["cost_usd"]},
+            "driver": r["driver"],
+        }
+        print(f"{model}: {r['wall_time_s']:.1f} s ({r['iterations']} iterations, {r['model_evaluations']} evaluations)")
+    out = {"machine": platform.machine(), "python": platform.python_version(), "threads": 1, "runs": rows}
+    (ROOT / "benchmarks" / "results_optimize.json").write_text(json.dumps(out, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()

@@ -238,7 +238,7 @@ def _cmd_mooring_train(args) -> int:
 
     dataset = load_mooring_dataset_config(args.dataset_config)
     train_mooring_surrogate(
-        Path(args.data),
+        [Path(d) for d in args.data or ["datasets/mooring"]],
         yaml.safe_load(Path(args.config).read_text()),
         dataset.sample_dt_s,
         Path(args.out),
@@ -250,7 +250,8 @@ def _cmd_mooring_train(args) -> int:
 def _cmd_mooring_report(args) -> int:
     from fowt_mdao.reports import mooring_report
 
-    m = mooring_report(Path(args.model), Path(args.data), Path(args.out), Path(args.figures))
+    data = [Path(d) for d in args.data or ["datasets/mooring"]]
+    m = mooring_report(Path(args.model), data, Path(args.out), Path(args.figures))
     print(f"written {args.out}; test R2 of per-sample std: Fx {m['fx_std']['R2']:.3f}, Fz {m['fz_std']['R2']:.3f}")
     return 0
 
@@ -349,14 +350,14 @@ def build_parser() -> argparse.ArgumentParser:
     md.add_argument("--out", required=True)
     md.set_defaults(func=_cmd_mooring_dataset)
     mt = sub.add_parser("mooring-train", help="train the windowed mooring-load surrogate")
-    mt.add_argument("--data", default="datasets/mooring")
+    mt.add_argument("--data", action="append", help="dataset folder (repeat to combine; default datasets/mooring)")
     mt.add_argument("--dataset-config", default="datasets/mooring_dataset.yaml")
     mt.add_argument("--config", default="datasets/mooring_training.yaml")
     mt.add_argument("--out", default="fowt_mdao/data/mooring_surrogate.npz")
     mt.set_defaults(func=_cmd_mooring_train)
     mr = sub.add_parser("mooring-report", help="verification report of the mooring surrogate")
     mr.add_argument("--model", default="fowt_mdao/data/mooring_surrogate.npz")
-    mr.add_argument("--data", default="datasets/mooring")
+    mr.add_argument("--data", action="append", help="dataset folder(s) used in training (default datasets/mooring)")
     mr.add_argument("--out", default="docs/mooring_surrogate.md")
     mr.add_argument("--figures", default="docs/figures")
     mr.set_defaults(func=_cmd_mooring_report)

@@ -75,7 +75,9 @@ def bem_report(model_path: Path, data_dir: Path, out_md: Path, figures: Path) ->
     return {"by_mode": by_mode, "by_column": by_col}
 
 
-def mooring_report(model_path: Path, data_dir: Path, out_md: Path, figures: Path, n_examples: int = 3) -> dict:
+def mooring_report(
+    model_path: Path, data_dir: Path | list[Path], out_md: Path, figures: Path, n_examples: int = 3
+) -> dict:
     """Table 15 of the shipped mooring surrogate and time series / PSDs of a few test samples (Figs 35-36)."""
     from fowt_mdao.io.surrogate_plots import plot_series_and_psd
     from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate

@@ -36,3 +36,6 @@ class MooringDatasetConfig(StrictModel):
     ramp_s: float = Field(30.0, ge=0, description="the motion fluctuation is ramped in from the mean position")
     discard_s: float = Field(60.0, ge=0, description="start-up discarded from the stored record")
     sample_dt_s: float = Field(0.1, gt=0, description="stored sampling step")
+    alpha_moor_range: tuple[float, float] = Field(
+        (0.0, 1.0), description="line shapes simulated (0 chord, 1 span + height); others count as infeasible"
+    )

@@ -16,6 +16,7 @@ import openmdao.api as om
 from openmdao.core.driver import Driver, RecordingDebugging
 
 from fowt_mdao.adapters import require
+from fowt_mdao.optimize.fd import as_array, one_sided_totals
 
 
 class IpoptDriver(Driver):
@@ -101,7 +102,8 @@ class IpoptDriver(Driver):
             except om.AnalysisError as exc:
                 self.failed_gradients += 1
                 self.failure_messages.append("gradient: " + str(exc).splitlines()[-1][:300])
-                jac = self._one_sided_totals(x)
+                fallback = one_sided_totals(self, self._of, self._dv_names, x)
+                jac = None if fallback is None else as_array(fallback, self._of, self._dv_names)
             finally:
                 # FD moved the model, but the values at x stay valid: no second recorded run at x
                 self._last_x, self._last_ok, self._obj_val, self._con_val = cached
@@ -109,34 +111,6 @@ class IpoptDriver(Driver):
                 return None
             self._jac, self._jac_x = np.atleast_2d(jac), x.copy()
         return self._jac
-
-    def _one_sided_totals(self, x) -> np.ndarray | None:
-        """Finite differences variable by variable, backward where the forward point fails (near a domain edge).
-
-        Steps follow the model's ``approx_totals`` (relative ``step`` of each variable's value).
-        """
-        meta = self._problem().model._owns_approx_jac_meta
-        step = meta.get("step", 1e-6)
-        if not self._evaluate(x, record=False):
-            return None
-        f0 = np.concatenate([[self._obj_val], self._con_val])
-        unscaled = self.get_design_var_values(driver_scaling=False)
-        jac = np.empty((f0.size, x.size))
-        for name in self._dv_names:
-            scaler = self._designvars[name]["total_scaler"] or 1.0
-            sl = self._dv_slices[name]
-            for k, j in enumerate(range(sl.start, sl.stop)):
-                u = np.atleast_1d(unscaled[name])[k]
-                h = step * (abs(u) if abs(u) > 1e-12 else 1.0) * scaler
-                for sign in (1.0, -1.0):
-                    xp = x.copy()
-                    xp[j] += sign * h
-                    if self._evaluate(xp, record=False):
-                        jac[:, j] = sign * (np.concatenate([[self._obj_val], self._con_val]) - f0) / h
-                        break
-                else:
-                    return None
-        return jac
 
     def _gradient(self, x):
         jac = self._totals(x)

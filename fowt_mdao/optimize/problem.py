@@ -89,7 +89,9 @@ def make_driver(settings: DriverSettings, path: str = "<optimization>") -> tuple
         "print_level": settings.print_level,
     }
     if backend != "cyipopt" and has_pyoptsparse():
-        driver = om.pyOptSparseDriver(optimizer="IPOPT", print_results=False)
+        from fowt_mdao.optimize.pyoptsparse_driver import FallbackPyOptSparseDriver
+
+        driver = FallbackPyOptSparseDriver(optimizer="IPOPT", print_results=False)
         driver.opt_settings.update(opts | {"hessian_approximation": "limited-memory"})
         return driver, "pyOptSparseDriver(IPOPT)"
     from fowt_mdao.optimize.ipopt_driver import IpoptDriver
@@ -98,7 +100,13 @@ def make_driver(settings: DriverSettings, path: str = "<optimization>") -> tuple
 
 
 def build_optimization(
-    opt: OptimizationFile, design: Design, cases: CasesFile, model: str, recorder: Path | None = None, cache_dir=None
+    opt: OptimizationFile,
+    design: Design,
+    cases: CasesFile,
+    model: str,
+    recorder: Path | None = None,
+    cache_dir=None,
+    work_dir: Path | None = None,
 ) -> tuple[om.Problem, str]:
     """A set-up problem at the initial design; constraint limits still to be set (:func:`set_limits`)."""
     start = check_start(opt, design)
@@ -141,6 +149,8 @@ def build_optimization(
     d = opt.driver
     prob.model.approx_totals(method="fd", step=d.fd_step, form=d.fd_form, step_calc="rel_avg")
     prob.driver, name = make_driver(d, opt.cases)
+    if work_dir is not None and "output_dir" in prob.driver.options:
+        prob.driver.options["output_dir"] = str(work_dir)  # pyOptSparse's IPOPT.out
     prob.driver.recording_options["includes"] = RECORDED
     if recorder is not None:
         prob.driver.add_recorder(om.SqliteRecorder(str(recorder)))

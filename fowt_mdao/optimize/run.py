@@ -41,6 +41,21 @@ def snapshot(prob: om.Problem, limits: dict[str, float]) -> dict:
     }
 
 
+def driver_status(driver, out_dir: Path) -> dict:
+    """IPOPT's status, message and iteration count from either driver."""
+    if getattr(driver, "status", None):
+        return driver.status  # IpoptDriver
+    inform = getattr(getattr(driver, "pyopt_solution", None), "optInform", None) or {}
+    value = inform.get("value") if isinstance(inform, dict) else getattr(inform, "value", None)
+    text = inform.get("text") if isinstance(inform, dict) else getattr(inform, "message", "")
+    iterations = None
+    for path in sorted(out_dir.rglob("IPOPT.out")):
+        for line in path.read_text(errors="replace").splitlines():
+            if line.startswith("Number of Iterations"):
+                iterations = int(line.split(":")[-1])
+    return {"status": value, "message": text or "", "iterations": iterations}
+
+
 def history_from(recorder: Path, failed: list[int]) -> dict[str, np.ndarray]:
     """Per recorded evaluation: cost, constraint quantities, design variables, failure flag."""
     cases = om.CaseReader(str(recorder)).get_cases("driver", recurse=False)
@@ -87,7 +102,9 @@ def optimize(
     recorder = out_dir / f"history_{name}.sql"
     recorder.unlink(missing_ok=True)
     out_dir.mkdir(parents=True, exist_ok=True)
-    prob, driver_name = build_optimization(opt, design, cases, name, recorder=recorder, cache_dir=cache_dir)
+    prob, driver_name = build_optimization(
+        opt, design, cases, name, recorder=recorder, cache_dir=cache_dir, work_dir=out_dir
+    )
     echo(f"  {driver_name}; model {name}; initial evaluation of case {opt.case}")
     run_model_named(prob)  # a failing initial design is a named physics error (exit 3)
     limits = set_limits(prob, opt)
@@ -101,7 +118,7 @@ def optimize(
     wall = time.perf_counter() - t0
     final = snapshot(prob, limits)
     driver = prob.driver
-    status = getattr(driver, "status", {}) or {}
+    status = driver_status(driver, out_dir)
     failed = list(getattr(driver, "failed_iterations", []))
     prob.cleanup()
     layout = mooring_layout(design)
@@ -118,9 +135,10 @@ def optimize(
         "final": final,
         "success": bool(driver.result.success),
         "message": status.get("message", ""),
-        "iterations": status.get("iterations", driver.iter_count),
+        "iterations": status.get("iterations"),
         "model_evaluations": driver.iter_count,
         "failed_evaluations": len(failed),
+        "failed_gradients": int(getattr(driver, "failed_gradients", 0)),
         "wall_time_s": wall,
         "total_time_s": time.perf_counter() - t_start,
         "driver": driver_name,

@@ -21,6 +21,7 @@ from fowt_mdao.config.mooring_dataset_schema import Levels, MooringDatasetConfig
 from fowt_mdao.config.schema import CasesFile
 from fowt_mdao.physics.errors import PhysicsError
 from fowt_mdao.physics.mooring import upwind_fairlead_motion
+from fowt_mdao.physics.mooring_design import shape_parameter
 from fowt_mdao.surrogates.mooring_surrogate import scalar_domain
 
 VARIABLES = (
@@ -76,11 +77,17 @@ def _variant(base, values: dict):
     return base.model_copy(update={"mooring": m, "environment": env, "platform": plat})
 
 
-def feasible(values: dict) -> bool:
-    """A catenary needs straight distance < line length < horizontal + vertical span."""
+def feasible(values: dict, alpha_range: tuple[float, float] = (0.0, 1.0)) -> bool:
+    """A catenary needs straight distance < line length < horizontal + vertical span.
+
+    ``alpha_range`` narrows the line shapes further (alpha_moor of
+    :mod:`fowt_mdao.physics.mooring_design`), e.g. for a dataset that adds nearly taut lines.
+    """
     h = values["anchor_radius_m"] - values["fairlead_radius_m"]
     v = values["fairlead_z_m"] - values["anchor_z_m"]
-    return float(np.hypot(h, v)) < values["line_length_m"] < h + v
+    if not float(np.hypot(h, v)) < values["line_length_m"] < h + v:
+        return False
+    return alpha_range[0] <= shape_parameter(values["line_length_m"], h, v) <= alpha_range[1]
 
 
 def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=None) -> dict[str, np.ndarray]:
@@ -152,7 +159,7 @@ def generate(
         kept, status = [], []
         for i in rows:
             values = dict(zip(VARIABLES, doe[i], strict=True))
-            if not feasible(values):
+            if not feasible(values, cfg.alpha_moor_range):
                 status.append("infeasible")
                 continue
             try:

@@ -14,13 +14,21 @@ from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features
 from fowt_mdao.surrogates.training import search, select
 
 
-def load_records(data_dir: Path) -> dict[str, np.ndarray]:
-    """Kept samples of all shards: variables (n, 11), motions and loads (n, n_t)."""
-    files = sorted((Path(data_dir) / "shards").glob("shard_*.npz"))
-    parts = [dict(np.load(f)) for f in files]
-    parts = [p for p in parts if p["sample_id"].size]
+def load_records(data_dirs: Path | list[Path]) -> dict[str, np.ndarray]:
+    """Kept samples of all shards of one or more datasets: variables (n, 11), motions and loads (n, n_t).
+
+    Sample ids of the k-th dataset are offset by k * 1,000,000 so they stay unique.
+    """
+    dirs = [data_dirs] if isinstance(data_dirs, str | Path) else list(data_dirs)
+    parts = []
+    for k, data_dir in enumerate(dirs):
+        for f in sorted((Path(data_dir) / "shards").glob("shard_*.npz")):
+            part = dict(np.load(f))
+            if part["sample_id"].size:
+                part["sample_id"] = part["sample_id"] + k * 1_000_000
+                parts.append(part)
     if not parts:
-        raise FileNotFoundError(f"no kept samples in {data_dir}/shards")
+        raise FileNotFoundError(f"no kept samples in {', '.join(str(d) for d in dirs)}")
     return {k: np.concatenate([p[k] for p in parts]) for k in ("sample_id", "variables", "x_f", "z_f", "fx", "fz")}
 
 
@@ -54,7 +62,7 @@ def _rows(recs: dict, scalars: np.ndarray, half: int, stride: int) -> tuple[np.n
 
 
 def train_mooring_surrogate(
-    data_dir: Path,
+    data_dir: Path | list[Path],
     train_cfg: dict,
     sample_dt: float,
     out: Path,

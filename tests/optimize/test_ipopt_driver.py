@@ -68,9 +68,36 @@ def test_matches_scipy_and_records(tmp_path):
     assert len(cases) >= driver.status["iterations"] and "f" in cases[-1].outputs
 
 
-def test_backs_off_from_failed_evaluations():
+def _pyoptsparse_driver(tmp_path):
+    pytest.importorskip("pyoptsparse")
+    from fowt_mdao.optimize.pyoptsparse_driver import FallbackPyOptSparseDriver
+
+    driver = FallbackPyOptSparseDriver(optimizer="IPOPT", print_results=False)
+    driver.opt_settings.update({"tol": 1e-8, "print_level": 0, "hessian_approximation": "limited-memory"})
+    driver.options["output_dir"] = str(tmp_path)
+    return driver
+
+
+@pytest.mark.parametrize(
+    "backend",
+    [
+        "cyipopt",
+        pytest.param(
+            "pyoptsparse",
+            marks=pytest.mark.xfail(
+                reason="pyOptSparse 2.15.1 hands IPOPT NaN for a failed evaluation (IPOPT's fail flag is not "
+                "respected); here IPOPT stops with status -13 at x = 6.90, inside the failing region",
+                strict=False,
+            ),
+        ),
+    ],
+)
+def test_backs_off_from_failed_evaluations(backend, tmp_path):
     """The unconstrained optimum is x = 20/3; evaluations at x > 6.5 fail, so IPOPT must stay at x <= 6.5."""
-    driver = IpoptDriver(tol=1e-6, max_iter=200, print_level=0)
+    if backend == "cyipopt":
+        driver = IpoptDriver(tol=1e-6, max_iter=200, print_level=0)
+    else:
+        driver = _pyoptsparse_driver(tmp_path)
     prob = om.Problem(reports=False)
     comp = Paraboloid(fail_above=6.5, calls=[])
     prob.model.add_subsystem("p", comp, promotes=["*"])
@@ -83,16 +110,13 @@ def test_backs_off_from_failed_evaluations():
     prob.set_val("x", 0.0)
     prob.set_val("y", 0.0)
     prob.run_driver()
-    assert driver.failed_iterations, "the line search should have hit the failing region"
+    assert any(x > 6.5 for x in comp.options["calls"]), "the line search should have hit the failing region"
     assert prob.get_val("x").item() <= 6.5 + 1e-9
     assert np.isfinite(prob.get_val("f").item())
 
 
-def test_pyoptsparse_path_matches():
-    pytest.importorskip("pyoptsparse")
+def test_pyoptsparse_path_matches(tmp_path):
     x_ref, _ = reference()
-    driver = om.pyOptSparseDriver(optimizer="IPOPT", print_results=False)
-    driver.opt_settings.update({"tol": 1e-8, "print_level": 0, "hessian_approximation": "limited-memory"})
-    prob = problem(driver)
+    prob = problem(_pyoptsparse_driver(tmp_path))
     prob.run_driver()
     assert_near_equal(prob.get_val("x").item(), x_ref, 1e-5)

@@ -92,6 +92,17 @@ def test_n2_diagram(tmp_path, cache_dir):
     assert all(name in text for name in ("case_example", "equilibrium", "BROYDEN", "k_moor_15"))
 
 
+def test_n2_diagram_of_c2(tmp_path, cache_dir):
+    out = tmp_path / "n2_c2.html"
+    nine = str(ROOT / "inputs" / "oc3_9radii.yaml")
+    assert main(["--cache-dir", str(cache_dir), "n2", nine, "--model", "C2", "--out", str(out)]) == 0
+    packed = re.search(r'var compressedModel = "([^"]+)"', out.read_text()).group(1)
+    model = json.loads(zlib.decompress(base64.b64decode(packed)))
+    assert model["tree"]["class"] == "fowt_mdao.groups.c1:C2Group"
+    text = json.dumps(model)
+    assert "BEMSurrogate" in text and "MooringTensionSurrogate" in text and "MooringStatics" in text
+
+
 def test_unstable_design_exits_3_with_a_named_error(tmp_path, cache_dir, capsys):
     data = yaml.safe_load(Path(DESIGN).read_text())
     data["platform"]["cg_z_m"] = -20.0  # ballast raised: total pitch restoring C55 < 0

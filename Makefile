@@ -4,12 +4,12 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test test-slow lint bench clean
+.PHONY: demo test test-slow lint bench bench-mpi clean
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e ".[test,train]"
+	$(PY) -m pip install --quiet -e ".[test,train,mpi]"
 	touch $(STAMP)
 
 demo: $(STAMP)
@@ -24,6 +24,9 @@ test-slow: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_c1.py $(if $(RAFT_PYTHON),--raft-python $(RAFT_PYTHON),)
+
+bench-mpi: $(STAMP)
+	$(PY) benchmarks/bench_mpi.py
 
 clean:
 	rm -rf $(VENV) results .pytest_cache

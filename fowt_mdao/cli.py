@@ -8,6 +8,7 @@ from pathlib import Path
 
 from fowt_mdao.adapters import MissingDependencyError
 from fowt_mdao.config import InputError
+from fowt_mdao.parallel import world
 from fowt_mdao.physics.errors import PhysicsError
 
 
@@ -35,8 +36,11 @@ def _table(summary: dict) -> str:
 def _cmd_run(args) -> int:
     from fowt_mdao.workflows import run_cases
 
-    print(f"fowt-mdao run {args.cases} (design {args.design}, model {args.model})")
+    if world().root:  # under mpiexec the other ranks print their progress only
+        print(f"fowt-mdao run {args.cases} (design {args.design}, model {args.model})")
     summary = run_cases(args.cases, args.design, args.out, model=args.model, cache_dir=args.cache_dir)
+    if summary is None:
+        return 0
     print(_table(summary))
     print(f"total {summary['timing_s']['total']:.2f} s; results in {args.out}/summary.json")
     return 0
@@ -119,7 +123,8 @@ def _cmd_optimize_report(args) -> int:
 def _cmd_evaluate(args) -> int:
     from fowt_mdao.evaluate import evaluate
 
-    print(f"fowt-mdao evaluate {args.design} (load cases {args.dlc}, model {args.model})")
+    if world().root:
+        print(f"fowt-mdao evaluate {args.design} (load cases {args.dlc}, model {args.model})")
     r = evaluate(
         args.design,
         args.dlc,
@@ -128,6 +133,8 @@ def _cmd_evaluate(args) -> int:
         save_timeseries=args.save_timeseries,
         cache_dir=args.cache_dir,
     )
+    if r is None:
+        return 0
     for loc, f in r["fatigue"].items():
         spec = ", ".join(f"{k} {v:.3g}" for k, v in f["spectral"].items())
         print(
@@ -383,14 +390,18 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except InputError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+        return _fail(exc, f"error: {exc}", 2)
     except PhysicsError as exc:
-        print(f"physics failure ({type(exc).__name__}): {exc}", file=sys.stderr)
-        return 3
+        return _fail(exc, f"physics failure ({type(exc).__name__}): {exc}", 3)
     except MissingDependencyError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
+        return _fail(exc, f"error: {exc}", 2)
+
+
+def _fail(exc: Exception, message: str, code: int) -> int:
+    """Print ``message`` on stderr, unless ``exc`` stands for another MPI rank's failure (that rank prints it)."""
+    if getattr(exc, "from_rank", None) is None:
+        print(message, file=sys.stderr)
+    return code
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fowt_mdao import parallel
 from fowt_mdao.adapters.rainflow import rainflow_cycles
 from fowt_mdao.components.fatigue import LOCATIONS, SPECTRAL
 from fowt_mdao.config import load_design, load_dlc
@@ -14,7 +15,7 @@ from fowt_mdao.io.files import write_csv, write_json
 from fowt_mdao.io.plots import plot_fatigue_case
 from fowt_mdao.model import build_problem, fatigue_options
 from fowt_mdao.physics.fatigue import cumulative_cycle_curve
-from fowt_mdao.workflows import Timer, model_choice, run_problem
+from fowt_mdao.workflows import Timer, model_choice, prime_bem, run_problem
 
 _COLUMNS = {  # time-series column -> (output, scale)
     "surge_m": ("surge_ts", 1.0),
@@ -29,6 +30,16 @@ _COLUMNS = {  # time-series column -> (output, scale)
 _DEL = {"tower_base": ("del_tower_base_my", 1e-6, "MN m"), "fairlead": ("del_fairlead_tension", 1e-3, "kN")}
 
 
+_PEAKS = {  # serviceability / ultimate extremes: name -> (time series, scale, magnitude)
+    "max_offset_m": ("surge_ts", 1.0, True),
+    "max_fairlead_tension_kN": ("fairlead_tension_ts", 1e-3, False),
+    "max_tower_base_my_MNm": ("tower_base_my_ts", 1e-6, True),
+    "max_nacelle_acc_ms2": ("nacelle_acc_ts", 1.0, True),
+    "max_pitch_deg": ("pitch_ts", 180.0 / np.pi, True),
+}
+_ULTIMATE = ("max_offset_m", "max_fairlead_tension_kN", "max_tower_base_my_MNm")
+
+
 def evaluate(
     design_path: str,
     dlc_path: str,
@@ -37,37 +48,48 @@ def evaluate(
     save_timeseries: bool = False,
     cache_dir=None,
     echo: Callable[[str], None] = print,
-) -> dict:
-    """Run every design load case and write ``evaluation.json`` (+ plots, optional time series)."""
+) -> dict | None:
+    """Run every design load case and write ``evaluation.json`` (+ plots, optional time series).
+
+    Under ``mpiexec -n N`` the cases are shared over the ranks (:mod:`fowt_mdao.parallel`); each rank
+    writes its cases' plots and time series, rank 0 ``evaluation.json``; only rank 0 returns the result.
+    """
     t_start = time.perf_counter()
     design, dlc = load_design(design_path), load_dlc(dlc_path)
     fat = fatigue_options(design, dlc)
-    timer = Timer(len(dlc.cases), echo)
-    prob = build_problem(
-        design, dlc, model=model, cache_dir=cache_dir, progress=timer, cases_path=str(dlc_path), fatigue=fat
-    )
-    run_problem(prob, timer)
-    out_dir = Path(out)
-    get = lambda cid, name: np.asarray(prob.get_val(f"cases.{case_group_name(cid)}.{name}"))  # noqa: E731
+    w = parallel.world()
+    mine, out_dir = parallel.share(list(dlc.cases), w), Path(out)
+    parallel.root_first(w, lambda: prime_bem(design, model, cache_dir, w.local_comm))
+
+    def run_share() -> dict:
+        echo_rank = parallel.rank_echo(w, echo)
+        return _evaluate_share(
+            design, dlc, str(dlc_path), fat, w, echo_rank, mine, model, cache_dir, out_dir, save_timeseries
+        )
+
+    parts = parallel.gather(w, parallel.collective(w, run_share))
+    if not w.root:
+        return None
+    per = parallel.merge_cases([p["cases"] for p in parts], list(dlc.cases))
+    seconds = {k: v for p in parts for k, v in p["seconds"].items()}
     curves, r_mu = fat["case"]["curves"], fat["case"]["r_mu"]
     fatigue = {}
     for loc in LOCATIONS:
-        name, scale, units = _DEL[loc]
-        m = curves[loc].m
+        m, units = curves[loc].m, _DEL[loc][2]
         per_case = {
             cid: {
-                "damage_1h": get(cid, f"damage_1h_{loc}").item(),
+                "damage_1h": per[cid]["damage_1h"][loc],
                 "r_mu": r_mu,
                 "probability": p,
-                "del": get(cid, name).item() * scale,
-                "spectral_damage_1h": {k: get(cid, f"damage_1h_{loc}_{k}").item() for k in SPECTRAL},
+                "del": per[cid]["del"][loc],
+                "spectral_damage_1h": per[cid]["spectral_damage_1h"][loc],
             }
             for cid, p in fat["probabilities"].items()
         }
         life_del = sum(c["probability"] * c["del"] ** m for c in per_case.values()) ** (1.0 / m)
         fatigue[loc] = {
             "sn_curve": {"name": curves[loc].name, "m": m, "a": curves[loc].a},
-            "damage_lifetime": float(prob.get_val(f"lifetime_damage_{loc}")[0]),
+            "damage_lifetime": sum(p["lifetime"][loc] for p in parts),  # Eq. (18) is a sum over cases
             "del": {
                 "value": life_del,
                 "units": units,
@@ -75,20 +97,11 @@ def evaluate(
                 "reference_cycles_per_hour": dlc.fatigue.del_reference_cycles_per_hour,
                 "definition": "(sum_i p_i DEL_i^m)^(1/m), DEL_i = (sum n S^m / n_ref)^(1/m) per 1 h case",
             },
-            "spectral": {k: float(prob.get_val(f"lifetime_damage_{loc}_{k}")[0]) for k in SPECTRAL},
+            "spectral": {k: sum(p["lifetime"][f"{loc}_{k}"] for p in parts) for k in SPECTRAL},
             "per_case": per_case,
         }
-        for cid in fat["probabilities"]:
-            stress = get(cid, f"{loc}_stress_ts")
-            ranges, counts = rainflow_cycles(stress, dlc.fatigue.half_cycles)
-            plot_fatigue_case(
-                out_dir / f"fatigue_{loc}_{cid}.png",
-                f"{loc.replace('_', ' ')}, case {cid}",
-                get(cid, "time"),
-                stress,
-                *cumulative_cycle_curve(ranges, counts),
-            )
     ultimate_ids = [cid for cid, c in dlc.cases.items() if c.kind == "ultimate"] or list(dlc.cases)
+    extreme = lambda name, ids: _extreme(per, ids, name)  # noqa: E731
     result = {
         **model_choice(design, model),
         "design": str(design_path),
@@ -103,37 +116,89 @@ def evaluate(
         "fatigue": fatigue,
         "ultimate": {
             "cases": ultimate_ids,
-            "max_offset_m": _extreme(get, ultimate_ids, "surge_ts", 1.0, absolute=True),
-            "max_fairlead_tension_kN": _extreme(get, ultimate_ids, "fairlead_tension_ts", 1e-3),
-            "max_tower_base_my_MNm": _extreme(get, ultimate_ids, "tower_base_my_ts", 1e-6, absolute=True),
+            **{k: extreme(k, ultimate_ids) for k in _ULTIMATE},
         },
-        "serviceability": {
-            "max_nacelle_acc_ms2": _extreme(get, list(dlc.cases), "nacelle_acc_ts", 1.0, absolute=True),
-            "max_pitch_deg": _extreme(get, list(dlc.cases), "pitch_ts", 180.0 / np.pi, absolute=True),
-        },
+        "serviceability": {k: extreme(k, list(dlc.cases)) for k in _PEAKS if k not in _ULTIMATE},
         "timing_s": {
             "total": time.perf_counter() - t_start,
-            "design": timer.seconds.get("design", 0.0),
-            "per_case": {cid: timer.seconds.get(cid) for cid in dlc.cases},
+            "design": parts[0]["seconds"].get("design", 0.0),
+            "per_case": {cid: seconds.get(cid) for cid in dlc.cases},
         },
+        **parallel.parallel_info(w, list(dlc.cases)),
     }
-    if save_timeseries:
-        for cid, case in dlc.cases.items():
-            cols = {"time_s": get(cid, "time")}
-            for col, (src, scale) in _COLUMNS.items():
-                if src.endswith("stress_ts") and case.kind != "fatigue":
-                    continue  # stresses are computed for the fatigue cases
-                cols[col] = get(cid, src) * scale
-            write_csv(out_dir / f"timeseries_{cid}.csv", cols)
     write_json(out_dir / "evaluation.json", result)
     return result
 
 
-def _extreme(get, case_ids: list[str], name: str, scale: float, absolute: bool = False) -> dict:
+def _evaluate_share(
+    design,
+    dlc,
+    dlc_path: str,
+    fat: dict,
+    w: parallel.World,
+    echo: Callable[[str], None],
+    mine: list[str],
+    model: str | None,
+    cache_dir,
+    out_dir: Path,
+    save_timeseries: bool,
+) -> dict:
+    """One rank's cases: per-case fatigue values and peaks, its part of Eq. (18); writes their plots and CSVs."""
+    timer = Timer(len(mine), echo)
+    lifetime = {f"{loc}{s}": 0.0 for loc in LOCATIONS for s in ("",) + tuple(f"_{k}" for k in SPECTRAL)}
+    if not mine:
+        return {"cases": {}, "lifetime": lifetime, "seconds": {}}
+    probs = {cid: p for cid, p in fat["probabilities"].items() if cid in mine}
+    prob = build_problem(
+        design,
+        dlc,
+        mine,
+        model=model,
+        cache_dir=cache_dir,
+        progress=timer,
+        cases_path=dlc_path,
+        fatigue=fat | {"probabilities": probs},
+        comm=w.local_comm,
+    )
+    run_problem(prob, timer)
+    get = lambda cid, name: np.asarray(prob.get_val(f"cases.{case_group_name(cid)}.{name}"))  # noqa: E731
+    lifetime = {k: float(prob.get_val(f"lifetime_damage_{k}")[0]) for k in lifetime}
+    cases = {}
+    for cid in mine:
+        peaks = {k: _peak(get(cid, src), absolute) * scale for k, (src, scale, absolute) in _PEAKS.items()}
+        cases[cid] = {"peaks": peaks, "damage_1h": {}, "del": {}, "spectral_damage_1h": {}}
+    for loc in LOCATIONS:
+        name, scale, _ = _DEL[loc]
+        for cid in probs:
+            c = cases[cid]
+            c["damage_1h"][loc] = get(cid, f"damage_1h_{loc}").item()
+            c["del"][loc] = get(cid, name).item() * scale
+            c["spectral_damage_1h"][loc] = {k: get(cid, f"damage_1h_{loc}_{k}").item() for k in SPECTRAL}
+            stress = get(cid, f"{loc}_stress_ts")
+            ranges, counts = rainflow_cycles(stress, dlc.fatigue.half_cycles)
+            plot_fatigue_case(
+                out_dir / f"fatigue_{loc}_{cid}.png",
+                f"{loc.replace('_', ' ')}, case {cid}",
+                get(cid, "time"),
+                stress,
+                *cumulative_cycle_curve(ranges, counts),
+            )
+    if save_timeseries:
+        for cid in mine:
+            cols = {"time_s": get(cid, "time")}
+            for col, (src, scale) in _COLUMNS.items():
+                if src.endswith("stress_ts") and dlc.cases[cid].kind != "fatigue":
+                    continue  # stresses are computed for the fatigue cases
+                cols[col] = get(cid, src) * scale
+            write_csv(out_dir / f"timeseries_{cid}.csv", cols)
+    return {"cases": cases, "lifetime": lifetime, "seconds": timer.seconds}
+
+
+def _peak(series: np.ndarray, absolute: bool) -> float:
+    return float(np.max(np.abs(series)) if absolute else np.max(series))
+
+
+def _extreme(per: dict, case_ids: list[str], name: str) -> dict:
     """Largest value (or magnitude) of a time series over cases, with the case it occurs in."""
-
-    def peak(series: np.ndarray) -> float:
-        return float(np.max(np.abs(series)) if absolute else np.max(series))
-
-    value, case = max((peak(get(c, name)) * scale, c) for c in case_ids)
+    value, case = max((per[c]["peaks"][name], c) for c in case_ids)
     return {"value": value, "case": case}

@@ -7,11 +7,12 @@ from fowt_mdao.config import InputError, load_rotor
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
-from fowt_mdao.groups.c1 import C1Group, C2Group, HydroGroup, case_group_name, mooring_options
+from fowt_mdao.groups.c1 import C1Group, C2Group, DesignGroup, HydroGroup, case_group_name, mooring_options
 from fowt_mdao.io.aero_table_file import provenance, read_aero_table
 from fowt_mdao.physics.aero import AeroTable
 from fowt_mdao.physics.fatigue import SNCurve, directionality_factor
 from fowt_mdao.physics.mooring import MooringLayout
+from fowt_mdao.registry import disciplines
 
 MODELS = {"C1": C1Group, "C2": C2Group}
 
@@ -103,6 +104,7 @@ def load_aero(design: Design, cases: dict, analysis, cases_path: str = "<cases>"
 
 
 _DYNAMICS_ONLY = {"additional_damping_surge", "additional_damping_heave", "additional_damping_pitch"}
+_MOORING_ONLY = {"chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"}
 
 
 def _set_design(prob: om.Problem, design: Design, skip: frozenset = frozenset()) -> None:
@@ -116,6 +118,15 @@ def build_hydro_problem(design: Design, cache_dir=None) -> om.Problem:
     prob = om.Problem(HydroGroup(design=design, cache_dir=cache_dir), reports=False)
     prob.setup()
     _set_design(prob, design, skip=frozenset(_DYNAMICS_ONLY))
+    return prob
+
+
+def build_design_problem(design: Design, model: str | None = None, cache_dir=None, comm=None) -> om.Problem:
+    """Problem of the design step alone (hydrostatics, BEM): running it fills the BEM cache."""
+    hydro = disciplines(design, model)["hydro"]
+    prob = om.Problem(DesignGroup(design=design, cache_dir=cache_dir, hydro=hydro), comm=comm, reports=False)
+    prob.setup()
+    _set_design(prob, design, skip=frozenset(_DYNAMICS_ONLY | _MOORING_ONLY))
     return prob
 
 
@@ -150,8 +161,13 @@ def build_problem(
     progress=None,
     cases_path: str = "<cases>",
     fatigue: dict | None = None,
+    comm=None,
 ) -> om.Problem:
-    """A set-up problem for ``model`` (default: the design's ``model``) with the design's values and cases."""
+    """A set-up problem for ``model`` (default: the design's ``model``) with the design's values and cases.
+
+    ``comm``: the problem's MPI communicator (``MPI.COMM_SELF`` for one rank's share of the cases under
+    ``mpiexec``; default OpenMDAO's, which needs petsc4py on more than one rank).
+    """
     name = model or design.model
     if name not in MODELS:
         raise ValueError(f"unknown model {name!r}; allowed: {', '.join(MODELS)}")
@@ -169,7 +185,7 @@ def build_problem(
         progress=progress,
         fatigue=fatigue,
     )
-    prob = om.Problem(group, reports=False)
+    prob = om.Problem(group, comm=comm, reports=False)
     prob.setup()
     _set_design(prob, design)
     for cid, case in chosen.items():

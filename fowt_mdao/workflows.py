@@ -7,11 +7,12 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
+from fowt_mdao import parallel
 from fowt_mdao.config import load_cases, load_design
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import write_csv, write_json
 from fowt_mdao.io.plots import plot_psd, plot_raos, plot_time_series
-from fowt_mdao.model import build_hydro_problem, build_problem, supported_cases
+from fowt_mdao.model import build_design_problem, build_hydro_problem, build_problem, supported_cases
 from fowt_mdao.physics.errors import EquilibriumError, PhysicsError
 from fowt_mdao.registry import disciplines
 
@@ -103,48 +104,76 @@ def run_cases(
     model: str | None = None,
     cache_dir=None,
     echo: Callable[[str], None] = print,
-) -> dict:
+) -> dict | None:
     """Run the supported cases of a cases file; write summary.json, time series and plots.
 
-    Cases the current model cannot compute (wind) are reported and left out of the summary.
+    Cases the current model cannot compute (wind) are reported and left out of the summary. Under
+    ``mpiexec -n N`` the cases are shared over the ranks (:mod:`fowt_mdao.parallel`): each rank
+    writes its cases' files, rank 0 ``summary.json`` and ``rao.png``; only rank 0 returns the summary.
     """
     design, cases = load_design(design_path), load_cases(cases_path)
     ok, skipped = supported_cases(cases)
-    for cid in skipped:
+    w = parallel.world()
+    for cid in skipped if w.root else ():
         echo(f"  case {cid}: not supported by this model; skipped")
     if not ok:
         raise PhysicsError("none of the cases is supported by this model yet")
-    timer = Timer(len(ok), echo)
-    prob = build_problem(
-        design, cases, list(ok), model=model, cache_dir=cache_dir, progress=timer, cases_path=str(cases_path)
-    )
-    t0 = time.perf_counter()
-    run_problem(prob, timer)
-    total = time.perf_counter() - t0
-    out_dir = Path(out)
+    mine, out_dir = parallel.share(list(ok), w), Path(out)
+    parallel.root_first(w, lambda: prime_bem(design, model, cache_dir, w.local_comm))
+
+    def run_share() -> dict:
+        timer = Timer(len(mine), parallel.rank_echo(w, echo))
+        if not mine:
+            return {"results": {}, "raos": {}, "omega": None, "total": 0.0, "seconds": {}}
+        prob = build_problem(
+            design,
+            cases,
+            mine,
+            model=model,
+            cache_dir=cache_dir,
+            progress=timer,
+            cases_path=str(cases_path),
+            comm=w.local_comm,
+        )
+        t0 = time.perf_counter()
+        run_problem(prob, timer)
+        total = time.perf_counter() - t0
+        results, raos, omega = {}, {}, None
+        for cid in mine:
+            results[cid] = _case_results(prob, cid, ok[cid], out_dir)
+            if ok[cid].has_waves:
+                get = _getter(prob, cid)
+                omega = get("omega")
+                raos[cid] = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in ("surge", "heave", "pitch")}
+        return {"results": results, "raos": raos, "omega": omega, "total": total, "seconds": timer.seconds}
+
+    parts = parallel.gather(w, parallel.collective(w, run_share))
+    if not w.root:
+        return None
+    seconds = {k: v for p in parts for k, v in p["seconds"].items()}
     summary = {
         **model_choice(design, model),
         "design": str(design_path),
         "cases_file": str(cases_path),
-        "cases": {},
+        "cases": parallel.merge_cases([p["results"] for p in parts], list(ok)),
         "skipped_cases": {cid: "not supported by this model" for cid in skipped},
         "timing_s": {
-            "total": total,
-            "design": timer.seconds.get("design", 0.0),
-            "per_case": {cid: timer.seconds.get(cid) for cid in ok},
+            "total": max(p["total"] for p in parts),
+            "design": parts[0]["seconds"].get("design", 0.0),
+            "per_case": {cid: seconds.get(cid) for cid in ok},
         },
+        **parallel.parallel_info(w, list(ok)),
     }
-    raos, omega = {}, None
-    for cid, case in ok.items():
-        summary["cases"][cid] = _case_results(prob, cid, case, out_dir)
-        if case.has_waves:
-            get = _getter(prob, cid)
-            omega = get("omega")
-            raos[cid] = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in ("surge", "heave", "pitch")}
+    raos = parallel.merge_cases([p["raos"] for p in parts], [cid for cid in ok if ok[cid].has_waves])
     if raos:
-        plot_raos(out_dir / "rao.png", omega, raos)
+        plot_raos(out_dir / "rao.png", next(p["omega"] for p in parts if p["omega"] is not None), raos)
     write_json(out_dir / "summary.json", summary)
     return summary
+
+
+def prime_bem(design, model: str | None, cache_dir, comm=None) -> None:
+    """Run the design step alone, which fills the BEM cache (rank 0, before the others build their cases)."""
+    _run(build_design_problem(design, model=model, cache_dir=cache_dir, comm=comm))
 
 
 def _getter(prob: om.Problem, cid: str) -> Callable[[str], np.ndarray]:

@@ -1,0 +1,164 @@
+"""Benchmark of ``fowt-mdao run`` on the 12 verification cases: serial against ``mpiexec -n 2`` (BEM cached).
+
+Run ``.venv/bin/python benchmarks/bench_mpi.py [--repeats 3] [--ranks 2]`` (needs the ``mpi`` extra).
+Each timed run is the whole command in a fresh process (imports, set-up, run, CSVs and plots);
+serial and MPI runs alternate so that a changing background load hits both alike. Every process
+reports its own wall time, CPU time and peak memory (``resource.getrusage``). The MPI summary
+is checked against the serial one (largest relative difference). Results are printed and written
+to ``benchmarks/results_mpi.json``. Not a test.
+"""
+
+import os
+
+for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ[_var] = "1"  # one core per process, set before numpy loads
+
+import argparse  # noqa: E402
+import json  # noqa: E402
+import platform  # noqa: E402
+import resource  # noqa: E402
+import statistics  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
+import time  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+_START = time.perf_counter()
+ROOT = Path(__file__).resolve().parents[1]
+MPIEXEC = Path(sys.executable).parent / "mpiexec"
+
+
+def worker(report: Path, cli_args: list[str]) -> int:
+    """Run the CLI in this process; write (rank 0) every rank's wall, CPU and peak memory to ``report``."""
+    from fowt_mdao.cli import main
+    from fowt_mdao.parallel import gather, world
+
+    code = main(cli_args)
+    use = resource.getrusage(resource.RUSAGE_SELF)
+    w = world()
+    mine = {
+        "rank": w.rank,
+        "exit_code": code,
+        "wall_s": time.perf_counter() - _START,
+        "cpu_s": use.ru_utime + use.ru_stime,
+        "max_rss_mb": use.ru_maxrss / 1024.0,  # kB on Linux
+    }
+    ranks = gather(w, mine)
+    if w.root:
+        report.write_text(json.dumps({"ranks": ranks}, indent=2) + "\n")
+    return code
+
+
+def _launch(ranks: int, report: Path, cli_args: list[str]) -> dict:
+    """One command in fresh processes: outside wall time, load average, the workers' reports."""
+    cmd = [sys.executable, __file__, "--worker", str(report), "--", *cli_args]
+    if ranks > 1:
+        cmd = [str(MPIEXEC), "-n", str(ranks), *cmd]
+    load = os.getloadavg()[0]
+    t0 = time.perf_counter()
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, stdin=subprocess.DEVNULL)
+    wall = time.perf_counter() - t0
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed ({done.returncode}):\n{done.stderr[-3000:]}")
+    return {"wall_s": wall, "load_1min_before": load, **json.loads(report.read_text())}
+
+
+def max_relative_difference(a, b) -> float:
+    """Largest relative difference between the numbers of two nested JSON values of the same shape."""
+    if isinstance(a, dict):
+        if list(a) != list(b):
+            raise ValueError(f"keys differ: {set(a) ^ set(b)}")
+        return max((max_relative_difference(a[k], b[k]) for k in a), default=0.0)
+    if isinstance(a, list):
+        return max((max_relative_difference(x, y) for x, y in zip(a, b, strict=True)), default=0.0)
+    if isinstance(a, float | int) and not isinstance(a, bool):
+        return 0.0 if a == b else abs(a - b) / max(abs(a), abs(b))
+    if a != b:
+        raise ValueError(f"{a!r} != {b!r}")
+    return 0.0
+
+
+def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
+    """Serial and ``ranks``-rank runs of ``fowt-mdao run``, alternating, after one warm-up that fills the cache."""
+    runs: dict[str, list[dict]] = {"serial": [], "mpi": []}
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        args = lambda out: ["--cache-dir", str(tmp / "cache"), "run", cases, "--design", design, "--out", str(out)]  # noqa: E731
+        _launch(1, tmp / "warm.json", args(tmp / "warm"))  # BEM solve, Capytaine and matplotlib caches
+        for i in range(repeats):
+            runs["serial"].append(_launch(1, tmp / f"s{i}.json", args(tmp / f"serial{i}")))
+            runs["mpi"].append(_launch(ranks, tmp / f"m{i}.json", args(tmp / f"mpi{i}")))
+        serial, mpi = (json.loads((tmp / f"{k}0" / "summary.json").read_text()) for k in ("serial", "mpi"))
+    if mpi.get("parallel", {}).get("ranks") != ranks:
+        raise RuntimeError(f"the MPI run did not share the cases over {ranks} ranks: {mpi.get('parallel')}")
+    med = {k: statistics.median(r["wall_s"] for r in v) for k, v in runs.items()}
+    best = {k: min(r["wall_s"] for r in v) for k, v in runs.items()}
+    per_rank = [
+        {
+            "rank": r,
+            "cases": mpi["parallel"]["cases_per_rank"][r],
+            "max_rss_mb": max(run["ranks"][r]["max_rss_mb"] for run in runs["mpi"]),
+            "cpu_s_median": statistics.median(run["ranks"][r]["cpu_s"] for run in runs["mpi"]),
+        }
+        for r in range(ranks)
+    ]
+    serial_cpu = statistics.median(run["ranks"][0]["cpu_s"] for run in runs["serial"])
+    return {
+        "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
+        "python": platform.python_version(),
+        "cases": len(serial["cases"]),
+        "ranks": ranks,
+        "repeats": repeats,
+        "wall_s": {
+            "serial_median": med["serial"],
+            "mpi_median": med["mpi"],
+            "serial_min": best["serial"],
+            "mpi_min": best["mpi"],
+        },
+        "speedup": med["serial"] / med["mpi"],
+        "speedup_of_min": best["serial"] / best["mpi"],
+        "cpu_bound_speedup": serial_cpu / max(r["cpu_s_median"] for r in per_rank),
+        "serial": {
+            "max_rss_mb": max(run["ranks"][0]["max_rss_mb"] for run in runs["serial"]),
+            "cpu_s_median": serial_cpu,
+        },
+        "mpi_ranks": per_rank,
+        "max_relative_difference": max_relative_difference(serial["cases"], mpi["cases"]),
+        "load_1min_before_runs": [round(r["load_1min_before"], 2) for v in runs.values() for r in v],
+        "runs": runs,
+    }
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--cases", default="cases/verification.yaml")
+    parser.add_argument("--design", default="inputs/oc3_reference.yaml")
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--out", default=str(ROOT / "benchmarks" / "results_mpi.json"))
+    parser.add_argument("--worker", default=None, help=argparse.SUPPRESS)
+    args, rest = parser.parse_known_args()
+    if args.worker:
+        return worker(Path(args.worker), [a for a in rest if a != "--"])
+    if not MPIEXEC.exists():
+        sys.exit(f"no {MPIEXEC}: pip install 'fowt_mdao[mpi]'")
+    r = bench(args.cases, args.design, args.repeats, args.ranks)
+    Path(args.out).write_text(json.dumps(r, indent=2) + "\n")
+    w = r["wall_s"]
+    print(
+        f"{r['cases']} cases, whole command: serial {w['serial_median']:.1f} s, {r['ranks']} ranks "
+        f"{w['mpi_median']:.1f} s (medians) -> {r['speedup']:.2f}x, fastest runs {r['speedup_of_min']:.2f}x, "
+        f"CPU-time bound {r['cpu_bound_speedup']:.2f}x; "
+        f"1-min load before the runs {r['load_1min_before_runs']} on {r['machine']}"
+    )
+    print(
+        f"peak memory: serial {r['serial']['max_rss_mb']:.0f} MB; "
+        + ", ".join(f"rank {p['rank']} {p['max_rss_mb']:.0f} MB ({len(p['cases'])} cases)" for p in r["mpi_ranks"])
+    )
+    print(f"largest relative difference serial vs MPI: {r['max_relative_difference']:.3g}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,160 @@
+"""MPI: cases shared over ``mpiexec -n 2`` ranks give the serial run's results (``fowt_mdao.parallel``)."""
+
+import filecmp
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from fowt_mdao.cli import main
+from fowt_mdao.parallel import World, distribute, launched_size, merge_cases, share
+
+ROOT = Path(__file__).resolve().parents[1]
+DESIGN = str(ROOT / "inputs" / "oc3_reference.yaml")
+RTOL = 1e-10
+CASES = {  # two wave cases and one wind + wave case of Table 3
+    "name": "mpi subset",
+    "cases": {
+        "1.1": {"hs_m": 1.0, "tp_s": 8.0},
+        "1.5": {"hs_m": 1.0, "tp_s": 32.0},
+        "3.1": {"hs_m": 1.44, "tp_s": 8.14, "wind_speed_m_s": 8.5, "turbulence_intensity": 0.14},
+    },
+}
+
+
+# --- serial helpers (no MPI needed) ---
+
+
+def test_distribute_deals_round_robin_and_covers_every_case():
+    ids = [f"c{i}" for i in range(7)]
+    parts = distribute(ids, 3)
+    assert parts == [["c0", "c3", "c6"], ["c1", "c4"], ["c2", "c5"]]
+    assert sorted(sum(parts, [])) == sorted(ids)
+    assert distribute(ids[:1], 2) == [["c0"], []]
+    with pytest.raises(ValueError):
+        distribute(ids, 0)
+
+
+def test_serial_world_is_the_identity():
+    w = World()
+    assert (w.rank, w.size, w.root, w.local_comm) == (0, 1, True, None)
+    assert share(["a", "b"], w) == ["a", "b"]
+    assert merge_cases([{"b": 2}, {"a": 1}], ["a", "b"]) == {"a": 1, "b": 2}
+    assert launched_size({}) == 1 and launched_size({"PMI_SIZE": "4"}) == 4
+
+
+# --- mpiexec -n 2 ---
+
+
+@pytest.fixture(scope="module")
+def mpiexec() -> list[str]:
+    """``mpiexec -n 2`` of mpi4py's MPI (the venv's MPICH first), or skip."""
+    pytest.importorskip("mpi4py")
+    venv = Path(sys.executable).parent / "mpiexec"
+    exe = str(venv) if venv.exists() else shutil.which("mpiexec")
+    if exe is None:
+        pytest.skip("no mpiexec (pip install 'fowt_mdao[mpi]')")
+    code = "from mpi4py import MPI; c = MPI.COMM_WORLD; c.Get_rank() or print(c.Get_size())"
+    done = subprocess.run(
+        [exe, "-n", "2", sys.executable, "-c", code],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        stdin=subprocess.DEVNULL,
+    )
+    if done.returncode != 0 or done.stdout.split() != ["2"]:
+        pytest.skip(f"{exe} does not start mpi4py's MPI: {done.stdout.strip()} {done.stderr.strip()[-200:]}")
+    return [exe, "-n", "2"]
+
+
+def _mpi(mpiexec: list[str], *args: str) -> subprocess.CompletedProcess:
+    env = os.environ | {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+    env.pop("PYTHONUNBUFFERED", None)  # whole lines per rank in the merged output
+    return subprocess.run(
+        [*mpiexec, sys.executable, "-m", "fowt_mdao.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=600,
+        env=env,
+        stdin=subprocess.DEVNULL,
+        cwd=ROOT,
+    )
+
+
+def assert_close(a, b, path: str = "") -> None:
+    """Nested dicts / lists of numbers equal to RTOL relative; other leaves equal."""
+    if isinstance(a, dict):
+        assert list(a) == list(b), path
+        for k in a:
+            assert_close(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, list):
+        assert len(a) == len(b), path
+        for i, (x, y) in enumerate(zip(a, b)):
+            assert_close(x, y, f"{path}[{i}]")
+    elif isinstance(a, float) and isinstance(b, float):
+        assert abs(a - b) <= RTOL * max(abs(a), abs(b)), f"{path}: {a!r} != {b!r}"
+    else:
+        assert a == b, f"{path}: {a!r} != {b!r}"
+
+
+def _same_files(serial: Path, parallel: Path, pattern: str) -> None:
+    names = sorted(p.name for p in serial.glob(pattern))
+    assert names and names == sorted(p.name for p in parallel.glob(pattern))
+    assert all(filecmp.cmp(serial / n, parallel / n, shallow=False) for n in names)
+
+
+def test_run_under_mpiexec_matches_serial(tmp_path, cache_dir, mpiexec):
+    path = tmp_path / "cases.yaml"
+    path.write_text(yaml.safe_dump(CASES))
+    serial, parallel = tmp_path / "serial", tmp_path / "mpi"
+    args = ["--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--out"]
+    assert main([*args, str(serial)]) == 0  # fills the session's BEM cache if needed
+    done = _mpi(mpiexec, *args, str(parallel))
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.count("fowt-mdao run") == 1 and any(
+        line.startswith("rank 1: [1/1] case 1.5 done") for line in done.stdout.splitlines()
+    )
+    s, p = (json.loads((d / "summary.json").read_text()) for d in (serial, parallel))
+    assert p["parallel"] == {"ranks": 2, "cases_per_rank": [["1.1", "3.1"], ["1.5"]]}
+    assert_close(s["cases"], p["cases"])
+    _same_files(serial, parallel, "timeseries_*.csv")
+    assert (parallel / "rao.png").is_file() and (parallel / "psd_1.5.png").is_file()
+
+
+def test_evaluate_under_mpiexec_matches_serial(tmp_path, cache_dir, mpiexec):
+    data = yaml.safe_load((ROOT / "cases" / "design_load_cases.yaml").read_text())
+    keep = {"F03": 0.6, "F05": 0.4}
+    data["cases"] = {
+        cid: c | ({"probability": keep[cid]} if cid in keep else {})
+        for cid, c in data["cases"].items()
+        if cid in keep or c["kind"] == "ultimate"
+    }
+    path = tmp_path / "dlc.yaml"
+    path.write_text(yaml.safe_dump(data))
+    serial, parallel = tmp_path / "serial", tmp_path / "mpi"
+    args = ["--cache-dir", str(cache_dir), "evaluate", DESIGN, "--dlc", str(path), "--save-timeseries", "--out"]
+    assert main([*args, str(serial)]) == 0
+    done = _mpi(mpiexec, *args, str(parallel))
+    assert done.returncode == 0, done.stderr[-2000:]
+    s, p = (json.loads((d / "evaluation.json").read_text()) for d in (serial, parallel))
+    assert p["parallel"]["cases_per_rank"] == [["F03", "U01"], ["F05"]]
+    for key in ("fatigue", "ultimate", "serviceability", "settings"):
+        assert_close(s[key], p[key], key)
+    _same_files(serial, parallel, "timeseries_*.csv")
+    assert (parallel / "fatigue_fairlead_F05.png").is_file()
+
+
+def test_error_on_one_rank_fails_every_rank_once(tmp_path, cache_dir, mpiexec):
+    bad = {"name": "bad", "cases": {"1.1": {"hs_m": 1.0, "tp_s": 8.0}, "2.9": {"wind_speed_m_s": 30.0}}}
+    bad["cases"]["2.9"]["turbulence_intensity"] = 0.14
+    path = tmp_path / "bad.yaml"
+    path.write_text(yaml.safe_dump(bad))
+    done = _mpi(mpiexec, "--cache-dir", str(cache_dir), "run", str(path), "--out", str(tmp_path / "out"))
+    assert done.returncode == 2, done.stderr[-2000:]  # rank 1's InputError (wind speed outside the aero table)
+    assert done.stderr.count("cases.2.9.wind_speed_m_s") == 1
+    assert not (tmp_path / "out" / "summary.json").exists()

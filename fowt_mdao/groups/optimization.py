@@ -9,7 +9,7 @@ class MooringOptimizationGroup(om.Group):
     """The problem of Sec. 5 around a model group holding one (rated) case."""
 
     def initialize(self):
-        self.options.declare("model", types=om.Group, desc="C1Group or C2Group with the rated case")
+        self.options.declare("model", types=om.Group, recordable=False, desc="C1Group or C2Group with the rated case")
         self.options.declare("case_path", types=str, desc="path of the rated CaseGroup inside the model")
         self.options.declare("n_time", types=int, desc="time steps of the rated case")
         self.options.declare("draft", types=float, desc="platform draft [m]")

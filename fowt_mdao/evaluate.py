@@ -11,7 +11,7 @@ from fowt_mdao.adapters.rainflow import rainflow_cycles
 from fowt_mdao.components.fatigue import LOCATIONS, SPECTRAL
 from fowt_mdao.config import load_design, load_dlc
 from fowt_mdao.groups.c1 import case_group_name
-from fowt_mdao.io.files import write_csv, write_json
+from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.io.plots import plot_fatigue_case
 from fowt_mdao.model import build_problem, fatigue_options
 from fowt_mdao.physics.fatigue import cumulative_cycle_curve
@@ -59,6 +59,8 @@ def evaluate(
     fat = fatigue_options(design, dlc)
     w = parallel.world()
     mine, out_dir = parallel.share(list(dlc.cases), w), Path(out)
+    if w.root:  # before any rank writes: temporaries of an interrupted earlier run
+        remove_stale_temporaries(out_dir)
     parallel.root_first(w, lambda: prime_bem(design, model, cache_dir, w.local_comm))
 
     def run_share() -> dict:

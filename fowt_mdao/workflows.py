@@ -10,7 +10,7 @@ import openmdao.api as om
 from fowt_mdao import parallel
 from fowt_mdao.config import load_cases, load_design
 from fowt_mdao.groups.c1 import case_group_name
-from fowt_mdao.io.files import write_csv, write_json
+from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.io.plots import plot_psd, plot_raos, plot_time_series
 from fowt_mdao.model import build_design_problem, build_hydro_problem, build_problem, supported_cases
 from fowt_mdao.physics.errors import EquilibriumError, PhysicsError
@@ -119,6 +119,8 @@ def run_cases(
     if not ok:
         raise PhysicsError("none of the cases is supported by this model yet")
     mine, out_dir = parallel.share(list(ok), w), Path(out)
+    if w.root:  # before any rank writes: temporaries of an interrupted earlier run
+        remove_stale_temporaries(out_dir)
     parallel.root_first(w, lambda: prime_bem(design, model, cache_dir, w.local_comm))
 
     def run_share() -> dict:

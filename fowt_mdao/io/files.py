@@ -27,6 +27,15 @@ def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     return path
 
 
+def remove_stale_temporaries(folder: Path) -> int:
+    """Delete the hidden temporary files that an interrupted :func:`atomic_write` left in ``folder``."""
+    folder = Path(folder)
+    stale = list(folder.glob(".*.tmp")) if folder.is_dir() else []
+    for path in stale:
+        path.unlink(missing_ok=True)
+    return len(stale)
+
+
 def write_json(path: Path, data: dict) -> Path:
     """Atomically write ``data`` as indented JSON."""
     return atomic_write(path, lambda p: p.write_text(json.dumps(data, indent=2, default=_jsonable) + "\n"))

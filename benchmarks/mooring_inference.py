@@ -31,13 +31,14 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from fowt_mdao.adapters.moordyn_sim import fairlead_positions, simulate_fairlead_loads  # noqa: E402
+from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads  # noqa: E402
 from fowt_mdao.adapters.mooring_table import MooringTable  # noqa: E402
 from fowt_mdao.config import load_cases, load_design  # noqa: E402
 from fowt_mdao.model import build_problem, mooring_layout  # noqa: E402
 from fowt_mdao.mooring_tension import SURROGATE_PATH, _surrogate_loads  # noqa: E402
+from fowt_mdao.physics.mooring import fairlead_positions, upwind_fairlead_motion  # noqa: E402
 from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate  # noqa: E402
-from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features  # noqa: E402
+from fowt_mdao.surrogates.mooring_windows import layout_scalars, window_features  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 DESIGN = ROOT / "inputs" / "oc3_reference.yaml"
@@ -72,21 +73,10 @@ def case_motion() -> dict[str, np.ndarray]:
     }
 
 
-def surrogate_inputs(design, layout, motion: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def surrogate_inputs(layout, motion: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Line scalars and fairlead x_F, z_F as ``mooring_tension._surrogate_loads`` builds them."""
-    pos = fairlead_positions(layout, motion["surge"], motion["heave"], motion["pitch"])
-    psi = layout.headings[layout.upwind_line]
-    x_f = layout.fairlead_radius - (pos[:, 0] * np.cos(psi) + pos[:, 1] * np.sin(psi))
-    m = design.mooring
-    scalars = line_scalars(
-        m.chain.nominal_diameter_m,
-        m.unstretched_length_m,
-        m.fairlead_z_m,
-        m.anchor_z_m,
-        m.fairlead_radius_m,
-        m.anchor_radius_m,
-    )
-    return scalars, x_f, pos[:, 2]
+    x_f, z_f = upwind_fairlead_motion(layout, motion["surge"], motion["heave"], motion["pitch"])
+    return layout_scalars(layout), x_f, z_f
 
 
 def profile_predict(sur: MooringSurrogate, scalars, x_f, z_f, dt: float, repeat: int) -> dict:
@@ -184,11 +174,11 @@ def main() -> None:
 
     # surrogate: predict alone, and the whole mooring-tension path after reading the CSV
     sur = MooringSurrogate.load(SURROGATE_PATH)
-    scalars, x_f, z_f = surrogate_inputs(design, layout, motion)
+    scalars, x_f, z_f = surrogate_inputs(layout, motion)
     sur.predict(scalars, x_f, z_f, dt)  # warm-up
     t_pred, (fx, fz) = timed(lambda: sur.predict(scalars, x_f, z_f, dt), args.repeat)
     mt_motion = {"time_s": motion["time"], "surge_m": motion["surge"], "heave_m": motion["heave"]}
-    t_path, loads = timed(lambda: _surrogate_loads(design, layout, mt_motion, motion["pitch"]), args.repeat)
+    t_path, loads = timed(lambda: _surrogate_loads(layout, mt_motion, motion["pitch"]), args.repeat)
     meta = sur.metadata
     result["surrogate"] = {
         "model": str(SURROGATE_PATH.relative_to(ROOT)),

@@ -189,11 +189,16 @@ def build_problem(
     prob.setup()
     _set_design(prob, design)
     for cid, case in chosen.items():
-        base = f"cases.{case_group_name(cid)}"
-        if case.has_waves:
-            prob.set_val(f"{base}.hs", case.hs_m, units="m")
-            prob.set_val(f"{base}.tp", case.tp_s, units="s")
-        if case.has_wind:
-            prob.set_val(f"{base}.wind_speed", case.wind_speed_m_s, units="m/s")
-            prob.set_val(f"{base}.turbulence_intensity", case.turbulence_intensity)
+        set_case_environment(prob, cid, case)
     return prob
+
+
+def set_case_environment(prob: om.Problem, case_id: str, case) -> None:
+    """Sea state and wind of one case on its CaseGroup (``cases.<name>``)."""
+    base = f"cases.{case_group_name(case_id)}"
+    if case.has_waves:
+        prob.set_val(f"{base}.hs", case.hs_m, units="m")
+        prob.set_val(f"{base}.tp", case.tp_s, units="s")
+    if case.has_wind:
+        prob.set_val(f"{base}.wind_speed", case.wind_speed_m_s, units="m/s")
+        prob.set_val(f"{base}.turbulence_intensity", case.turbulence_intensity)

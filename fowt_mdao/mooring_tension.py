@@ -57,7 +57,7 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
             chain=design.mooring.chain.model_dump(),
         )
     else:
-        loads = _surrogate_loads(design, layout, motion, pitch)
+        loads = _surrogate_loads(layout, motion, pitch)
     columns = {
         "time_s": motion["time_s"],
         "fx_kN": loads.fx / 1e3,
@@ -68,11 +68,11 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
     return columns
 
 
-def _surrogate_loads(design, layout, motion: dict, pitch: np.ndarray) -> FairleadLoads:
+def _surrogate_loads(layout, motion: dict, pitch: np.ndarray) -> FairleadLoads:
     """The windowed network of the mooring surrogate applied to the upwind fairlead's motion."""
-    from fowt_mdao.adapters.moordyn_sim import fairlead_positions
+    from fowt_mdao.physics.mooring import upwind_fairlead_motion
     from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
-    from fowt_mdao.surrogates.mooring_windows import line_scalars
+    from fowt_mdao.surrogates.mooring_windows import layout_scalars
 
     path = SURROGATE_PATH
     if not path.is_file():
@@ -83,17 +83,7 @@ def _surrogate_loads(design, layout, motion: dict, pitch: np.ndarray) -> Fairlea
             f"no trained mooring surrogate at {path}; run `fowt-mdao mooring-train` (issue 6)",
         )
     sur = MooringSurrogate.load(path)
-    pos = fairlead_positions(layout, motion["surge_m"], motion["heave_m"], pitch)
-    psi = layout.headings[layout.upwind_line]
-    x_f = layout.fairlead_radius - (pos[:, 0] * np.cos(psi) + pos[:, 1] * np.sin(psi))
-    m = design.mooring
-    scalars = line_scalars(
-        m.chain.nominal_diameter_m,
-        m.unstretched_length_m,
-        m.fairlead_z_m,
-        m.anchor_z_m,
-        m.fairlead_radius_m,
-        m.anchor_radius_m,
-    )
-    fx, fz = sur.predict(scalars, x_f, pos[:, 2], float(motion["time_s"][1] - motion["time_s"][0]))
+    x_f, z_f = upwind_fairlead_motion(layout, motion["surge_m"], motion["heave_m"], pitch)
+    dt = float(motion["time_s"][1] - motion["time_s"][0])
+    fx, fz = sur.predict(layout_scalars(layout), x_f, z_f, dt)
     return FairleadLoads(tension=np.hypot(fx, fz), fx=fx, fz=fz)

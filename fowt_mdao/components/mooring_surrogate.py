@@ -9,7 +9,7 @@ from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.physics.mooring import upwind_fairlead_motion
 from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
-from fowt_mdao.surrogates.mooring_windows import line_scalars
+from fowt_mdao.surrogates.mooring_windows import layout_scalars
 
 
 class MooringTensionSurrogate(MooringTensionQuasiStatic):
@@ -38,14 +38,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         motions = [inputs[name] for name in ("surge_ts", "heave_ts", "pitch_ts")]
         if not all(np.all(np.isfinite(m)) for m in motions):
             raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
-        scalars = line_scalars(
-            layout.nominal_diameter,
-            layout.unstretched_length,
-            layout.fairlead_z,
-            layout.anchor_z,
-            layout.fairlead_radius,
-            layout.anchor_radius,
-        )
+        scalars = layout_scalars(layout)
         try:
             self._surrogate.check_domain(scalars)
         except SurrogateDomainError as exc:

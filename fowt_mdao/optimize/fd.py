@@ -9,7 +9,8 @@ import numpy as np
 import openmdao.api as om
 
 
-def _layout(driver) -> tuple[list[str], dict[str, slice], int]:
+def design_layout(driver) -> tuple[list[str], dict[str, slice], int]:
+    """Design-variable names, their slices in the driver's flat vector, and its length."""
     names, slices, start = list(driver._designvars), {}, 0
     for n in names:
         size = int(driver._designvars[n]["size"])
@@ -45,7 +46,7 @@ def one_sided_totals(driver, of: list[str], wrt: list[str], x0: np.ndarray) -> d
     model's design variables may still hold the failed FD point, so x0 is given, not read back.
     """
     step = driver._problem().model._owns_approx_jac_meta.get("step", 1e-6)
-    _, slices, _ = _layout(driver)
+    _, slices, _ = design_layout(driver)
     if not _run_at(driver, x0):
         return None
     unscaled = driver.get_design_var_values(driver_scaling=False)

@@ -16,7 +16,7 @@ import openmdao.api as om
 from openmdao.core.driver import Driver, RecordingDebugging
 
 from fowt_mdao.adapters import require
-from fowt_mdao.optimize.fd import as_array, one_sided_totals
+from fowt_mdao.optimize.fd import as_array, design_layout, one_sided_totals
 
 
 class IpoptDriver(Driver):
@@ -49,14 +49,6 @@ class IpoptDriver(Driver):
         return "IpoptDriver_IPOPT"
 
     # -- evaluation -------------------------------------------------------------------------------
-    def _layout(self):
-        names, slices, start = list(self._designvars), {}, 0  # sizes as Python ints for cyipopt
-        for n in names:
-            size = int(self._designvars[n]["size"])
-            slices[n] = slice(start, start + size)
-            start += size
-        return names, slices, start
-
     def _evaluate(self, x: np.ndarray, record: bool = True) -> bool:
         """Run the model at x (driver scaling) unless it was the last point; False when it failed."""
         if self._last_x is not None and np.array_equal(x, self._last_x):
@@ -128,7 +120,7 @@ class IpoptDriver(Driver):
         self.iter_count, self.failed_iterations, self.failed_gradients = 0, [], 0
         self.failure_messages = []
         self._last_x, self._last_ok, self._jac_x = None, False, None
-        self._dv_names, self._dv_slices, n = self._layout()
+        self._dv_names, self._dv_slices, n = design_layout(self)
         self._con_names = list(self._cons)
         self._n_con = int(sum(self._cons[c]["size"] for c in self._con_names))
         self._of = list(self._objs) + self._con_names

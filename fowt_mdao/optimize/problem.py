@@ -12,7 +12,7 @@ from fowt_mdao.config.optimization_schema import DriverSettings, OptimizationFil
 from fowt_mdao.config.schema import CasesFile, Design
 from fowt_mdao.groups.c1 import case_group_name, statics_bounds
 from fowt_mdao.groups.optimization import MooringOptimizationGroup
-from fowt_mdao.model import MODELS, _set_design, load_aero
+from fowt_mdao.model import MODELS, _set_design, load_aero, set_case_environment
 from fowt_mdao.physics.mooring_design import cost_rate, shape_parameter
 from fowt_mdao.physics.time_series import fft_grid
 
@@ -156,13 +156,7 @@ def build_optimization(
         prob.driver.add_recorder(om.SqliteRecorder(str(recorder)))
     prob.setup()
     _set_design(prob, design, skip=frozenset({"fairlead_z", "line_length"}))
-    base = f"cases.{case_group_name(opt.case)}"
-    if case.has_waves:
-        prob.set_val(f"{base}.hs", case.hs_m, units="m")
-        prob.set_val(f"{base}.tp", case.tp_s, units="s")
-    if case.has_wind:
-        prob.set_val(f"{base}.wind_speed", case.wind_speed_m_s, units="m/s")
-        prob.set_val(f"{base}.turbulence_intensity", case.turbulence_intensity)
+    set_case_environment(prob, opt.case, case)
     for key, value in start.items():
         prob.set_val(DESIGN_VARIABLES[key][0], value, units=DESIGN_VARIABLES[key][1])
     return prob, name

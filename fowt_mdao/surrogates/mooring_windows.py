@@ -31,3 +31,15 @@ def line_scalars(
 ) -> np.ndarray:
     """Table 13 scalars: diameter, length, fairlead-to-anchor height z and radius R [m]."""
     return np.array([d, length, fairlead_z - anchor_z, anchor_r - fairlead_r])
+
+
+def layout_scalars(layout) -> np.ndarray:
+    """Table 13 scalars of a :class:`~fowt_mdao.physics.mooring.MooringLayout`."""
+    return line_scalars(
+        layout.nominal_diameter,
+        layout.unstretched_length,
+        layout.fairlead_z,
+        layout.anchor_z,
+        layout.fairlead_radius,
+        layout.anchor_radius,
+    )

@@ -25,6 +25,7 @@ from pathlib import Path  # noqa: E402
 from unittest import mock  # noqa: E402
 
 import numpy as np  # noqa: E402
+from machine import cpu_name  # noqa: E402  (benchmarks/machine.py, beside this script)
 
 from fowt_mdao.components.bem import bem_variables, read_bem_inputs  # noqa: E402
 from fowt_mdao.config import load_cases, load_design  # noqa: E402
@@ -286,17 +287,6 @@ def markdown(res: dict) -> str:
             "",
         ]
     )
-
-
-def cpu_name() -> str:
-    """The CPU model from /proc/cpuinfo, else the platform's processor name."""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def main() -> None:

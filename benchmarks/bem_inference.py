@@ -32,6 +32,7 @@ from collections.abc import Callable  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
+from machine import cpu_name  # noqa: E402  (benchmarks/machine.py, beside this script)
 
 from fowt_mdao.config import load_design  # noqa: E402
 from fowt_mdao.surrogates.bem_surrogate import BemSurrogate  # noqa: E402
@@ -126,17 +127,6 @@ def bench_capytaine(design, omega: np.ndarray, reps: int) -> dict:
         "total_s": min(times),
         "per_frequency_ms": min(times) / omega.size * 1e3,
     }
-
-
-def cpu_name() -> str:
-    """The CPU model from /proc/cpuinfo, else the platform's processor name."""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or platform.machine()
 
 
 def markdown(res: dict) -> str:

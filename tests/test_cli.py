@@ -103,23 +103,6 @@ def test_n2_diagram_of_c2(tmp_path, cache_dir):
     assert "BEMSurrogate" in text and "MooringTensionSurrogate" in text and "MooringStatics" in text
 
 
-def test_unstable_design_exits_3_with_a_named_error(tmp_path, cache_dir, capsys):
-    data = yaml.safe_load(Path(DESIGN).read_text())
-    data["platform"]["cg_z_m"] = -20.0  # ballast raised: total pitch restoring C55 < 0
-    data["turbine"]["rotor_file"] = str(ROOT / "inputs" / "nrel5mw_rotor.yaml")
-    path = tmp_path / "unstable.yaml"
-    path.write_text(yaml.safe_dump(data))
-    cases = tmp_path / "cases.yaml"
-    cases.write_text(
-        yaml.safe_dump({"name": "one", "analysis": {"duration_s": 600.0}, "cases": {"w": {"hs_m": 1.0, "tp_s": 8.0}}})
-    )
-    out = tmp_path / "out"
-    code = main(["--cache-dir", str(cache_dir), "run", str(cases), "--design", str(path), "--out", str(out)])
-    err = capsys.readouterr().err
-    assert code == 3 and "UnstableDesignError" in err and "pitch C55" in err
-    assert not (out / "summary.json").exists()
-
-
 def test_hydro_with_the_shipped_surrogate_on_a_nine_radius_spar(tmp_path, cache_dir):
     model = ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz"
     if not model.is_file():

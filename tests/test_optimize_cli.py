@@ -3,6 +3,7 @@
 import json
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 from openmdao.utils.assert_utils import assert_near_equal
@@ -43,6 +44,21 @@ def test_short_c2_run(tmp_path, cache_dir):
         assert key in r
     assert r["iterations"] <= 2 and r["driver"].startswith(("IpoptDriver", "pyOptSparseDriver"))
     assert (out / "history_C2.png").stat().st_size > 10_000
+
+
+def test_failed_evaluations_are_flagged_and_the_optimiser_goes_on(tmp_path, cache_dir):
+    """Below d = 0.056 m the mooring surrogate's domain ends: IPOPT steps there, backs off and continues."""
+    cfg = _config(tmp_path, design_variables__chain_diameter_m={"lower": 0.03, "upper": 0.084}, driver__max_iter=3)
+    out = tmp_path / "out"
+    assert main(["--cache-dir", str(cache_dir), "optimize", str(cfg), "--model", "C2", "--out", str(out)]) == 0
+    r = json.loads((out / "optimization.json").read_text())
+    assert r["failed_evaluations"] == len(r["failures"]) > 0 and r["iterations"] == 3
+    for failure in r["failures"]:
+        assert failure["design_variables"]["chain_diameter_m"] < 0.056 and "chain_diameter_m" in failure["error"]
+        assert all(np.isfinite(v) for v in failure["design_variables"].values())
+    final = r["final"]
+    assert 0.056 <= final["design_variables"]["chain_diameter_m"] and final["cost_usd"] < r["initial"]["cost_usd"]
+    assert all(np.isfinite(c["value"]) and c["margin"] > -0.01 * c["limit"] for c in final["constraints"].values())
 
 
 def test_bad_bounds_exit_2(tmp_path, capsys):

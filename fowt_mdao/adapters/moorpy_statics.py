@@ -47,7 +47,10 @@ class MoorPyMooring:
                 fairlead = system.addPoint(1, rel)
                 body.attachPoint(fairlead.number, rel)
                 system.addLine(layout.unstretched_length, "chain", pointA=anchor.number, pointB=fairlead.number)
-            system.initialize()
+            try:
+                system.initialize()  # solves every line at rest
+            except Exception as exc:  # MoorPy raises CatenaryError, ValueError or worse
+                raise MooringError(f"MoorPy catenary solve failed at rest: {exc}") from exc
         self._system = system
         self._body = body
 

@@ -6,7 +6,7 @@ import openmdao.api as om
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.components._dof import ALL_PAIRS, add_stiffness_vars, entry_name
 from fowt_mdao.physics.errors import MooringError
-from fowt_mdao.physics.mooring import ChainProperties, MooringLayout
+from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, check_line_reach, line_spans
 
 MOORING_GEOMETRY = ["chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"]
 
@@ -85,10 +85,11 @@ class MooringStatics(om.ExplicitComponent):
             layout.unstretched_length,
             layout.nominal_diameter,
         )
-        if self._model is None or geometry != self._geometry:
-            self._model = MoorPyMooring(layout, self.options["water_depth"], self.options["rho"], self.options["g"])
-            self._geometry = geometry
         try:
+            if self._model is None or geometry != self._geometry:
+                check_line_reach(layout.unstretched_length, *line_spans(layout))
+                self._model = MoorPyMooring(layout, self.options["water_depth"], self.options["rho"], self.options["g"])
+                self._geometry = geometry
             state = self._model.state(self._eta(inputs))
         except MooringError as exc:
             raise om.AnalysisError(str(exc)) from exc

@@ -14,6 +14,8 @@ from fowt_mdao.config.errors import InputError
 from fowt_mdao.config.mooring_dataset_schema import MooringDatasetConfig
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
+from fowt_mdao.physics.errors import MooringGeometryError
+from fowt_mdao.physics.mooring import check_line_reach
 
 
 def _read_yaml(path: Path) -> Any:
@@ -170,24 +172,10 @@ def _check_mooring(path: Path, d: Design) -> None:
             m.anchor_radius_m,
             f"must exceed the fairlead radius ({m.fairlead_radius_m})",
         )
-    span_h = m.anchor_radius_m - m.fairlead_radius_m
-    span_v = m.fairlead_z_m - m.anchor_z_m
-    straight = float(np.hypot(span_h, span_v))
-    if m.unstretched_length_m <= straight:
-        raise InputError(
-            path,
-            "mooring.unstretched_length_m",
-            m.unstretched_length_m,
-            f"must exceed the fairlead-anchor distance {straight:.2f} m (a shorter line cannot reach)",
-        )
-    if m.unstretched_length_m >= span_h + span_v:
-        raise InputError(
-            path,
-            "mooring.unstretched_length_m",
-            m.unstretched_length_m,
-            f"must be below {span_h + span_v:.2f} m (horizontal + vertical span); "
-            "a longer line hangs slack with no catenary restoring",
-        )
+    try:  # a well-formed design whose line cannot hang: infeasible (exit 3), not bad input
+        check_line_reach(m.unstretched_length_m, m.anchor_radius_m - m.fairlead_radius_m, m.fairlead_z_m - m.anchor_z_m)
+    except MooringGeometryError as exc:
+        raise MooringGeometryError(f"{path}: mooring.unstretched_length_m = {m.unstretched_length_m}: {exc}") from None
     if len(set(np.round(np.mod(m.line_headings_deg, 360.0), 6))) != len(m.line_headings_deg):
         raise InputError(path, "mooring.line_headings_deg", m.line_headings_deg, "headings must be distinct")
     chain = m.chain

@@ -71,6 +71,21 @@ def history_from(recorder: Path, failed: list[int]) -> dict[str, np.ndarray]:
     return {k: np.array(v) for k, v in rows.items()} | {"failed": np.array(flags, bool)}
 
 
+def failure_records(history: dict[str, np.ndarray], driver) -> list[dict]:
+    """Each failed evaluation, flagged: its index, its (finite) design variables and the error that stopped it."""
+    messages = [m for m in getattr(driver, "failure_messages", []) if not m.startswith("gradient: ")]
+    indices = np.flatnonzero(history["failed"])
+    messages += [""] * (len(indices) - len(messages))  # a driver that keeps no messages
+    return [
+        {
+            "evaluation": int(k),
+            "design_variables": {key: float(history[key][k]) for key in DESIGN_VARIABLES},
+            "error": message,
+        }
+        for k, message in zip(indices, messages)
+    ]
+
+
 def _profile(layout: MooringLayout, design, point: dict) -> np.ndarray:
     dv = point["design_variables"]
     lay = MooringLayout(
@@ -123,9 +138,8 @@ def optimize(
     prob.cleanup()
     layout = mooring_layout(design)
     profiles = {"initial": _profile(layout, design, initial), f"{name} optimum": _profile(layout, design, final)}
-    plot_optimization_history(
-        out_dir / f"history_{name}.png", history_from(recorder, failed), limits, profiles, f"{opt.name}: model {name}"
-    )
+    history = history_from(recorder, failed)
+    plot_optimization_history(out_dir / f"history_{name}.png", history, limits, profiles, f"{opt.name}: model {name}")
     result = {
         "name": opt.name,
         "model": name,
@@ -139,6 +153,7 @@ def optimize(
         "model_evaluations": driver.iter_count,
         "failed_evaluations": len(failed),
         "failed_gradients": int(getattr(driver, "failed_gradients", 0)),
+        "failures": failure_records(history, driver),
         "wall_time_s": wall,
         "total_time_s": time.perf_counter() - t_start,
         "driver": driver_name,

@@ -17,6 +17,10 @@ class MooringError(PhysicsError):
     """Quasi-static mooring solve failed (catenary out of range, no convergence)."""
 
 
+class MooringGeometryError(MooringError):
+    """A line that cannot form a catenary: shorter than the fairlead-anchor distance or longer than its spans."""
+
+
 class BEMError(PhysicsError):
     """The potential-flow solve failed or returned non-finite coefficients."""
 

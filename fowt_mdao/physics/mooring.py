@@ -5,6 +5,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fowt_mdao.physics.errors import MooringGeometryError
+
 
 @dataclass(frozen=True)
 class ChainProperties:
@@ -54,6 +56,33 @@ class MooringLayout:
     def upwind_line(self) -> int:
         """Zero-based index of the upwind line (anchor heading closest to 180 deg; first on ties)."""
         return int(np.argmin(np.round(np.cos(self.headings) + 1.0, 9)))
+
+
+def line_spans(layout: MooringLayout) -> tuple[float, float]:
+    """Horizontal and vertical fairlead-to-anchor spans [m] of a line at rest."""
+    return layout.anchor_radius - layout.fairlead_radius, layout.fairlead_z - layout.anchor_z
+
+
+def check_line_reach(length: float, span_h: float, span_v: float) -> None:
+    """Raise unless the line can hang as a catenary: chord < length < span_h + span_v [m].
+
+    Raises
+    ------
+    MooringGeometryError
+        A shorter line cannot reach its anchor; a longer one lies slack with no catenary restoring.
+
+    """
+    chord = math.hypot(span_h, span_v)
+    if not length > chord:
+        raise MooringGeometryError(
+            f"line length {length:.2f} m must exceed the fairlead-anchor distance {chord:.2f} m "
+            "(a shorter line cannot reach its anchor)"
+        )
+    if not length < span_h + span_v:
+        raise MooringGeometryError(
+            f"line length {length:.2f} m must be below {span_h + span_v:.2f} m (horizontal + vertical span); "
+            "a longer line hangs slack with no catenary restoring"
+        )
 
 
 def fairlead_positions(

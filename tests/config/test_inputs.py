@@ -36,7 +36,6 @@ CASES = [
     ({"platform.colour": "red"}, "platform.colour", "unknown key"),
     ({"mooring.fairlead_z_m": 5.0}, "mooring.fairlead_z_m", "below the waterline"),
     ({"mooring.fairlead_z_m": -130.0}, "mooring.fairlead_z_m", "above the keel"),
-    ({"mooring.unstretched_length_m": 800.0}, "mooring.unstretched_length_m", "fairlead-anchor distance"),
     ({"mooring.chain": KeyError}, "mooring.chain", "missing"),
     ({"mooring.anchor_z_m": -300.0}, "mooring.anchor_z_m", "seabed"),
     ({"turbine.tower.wall_thickness_m": [0.027] * 3}, "turbine.tower.wall_thickness_m", "11 values"),

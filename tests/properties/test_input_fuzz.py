@@ -1,4 +1,4 @@
-"""Property-based tests of the input schema: a malformed design or cases file is one InputError, never a traceback."""
+"""Property-based tests of the input schema: a malformed design or cases file is one named error, never a traceback."""
 
 import copy
 from pathlib import Path
@@ -12,6 +12,7 @@ from hypothesis import strategies as st  # noqa: E402
 
 from fowt_mdao.cli import main  # noqa: E402
 from fowt_mdao.config import InputError, load_cases, load_design  # noqa: E402
+from fowt_mdao.physics.errors import MooringGeometryError  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 DESIGN = yaml.safe_load((ROOT / "inputs" / "oc3_reference.yaml").read_text())
@@ -71,7 +72,7 @@ def test_design_loads_or_fails_with_one_input_error(tmp_path_factory, doc):
     path = _write(tmp_path_factory, doc)
     try:
         load_design(path)
-    except InputError as exc:
+    except (InputError, MooringGeometryError) as exc:  # bad input (exit 2) or a line that cannot hang (exit 3)
         assert str(path) in str(exc) and ": " in str(exc)  # names the file, the key and what is allowed
 
 

@@ -157,12 +157,13 @@ def _cmd_evaluate(args) -> int:
 def _cmd_bem_dataset(args) -> int:
     from tqdm import tqdm
 
-    from fowt_mdao.adapters.mpi import world
     from fowt_mdao.config import load_bem_dataset_config
+    from fowt_mdao.parallel import world
     from fowt_mdao.surrogates.bem_dataset import generate
 
     cfg = load_bem_dataset_config(args.config)
-    rank, size = world()
+    w = world()
+    rank, size = w.rank, w.size
     bar = tqdm(desc=f"bem-dataset rank {rank}/{size} (shards)", disable=rank != 0 and not args.verbose)
 
     def progress(done: int, total: int) -> None:
@@ -212,12 +213,13 @@ def _cmd_mooring_tension(args) -> int:
 def _cmd_mooring_dataset(args) -> int:
     from tqdm import tqdm
 
-    from fowt_mdao.adapters.mpi import world
     from fowt_mdao.config import load_mooring_dataset_config
+    from fowt_mdao.parallel import world
     from fowt_mdao.surrogates.mooring_dataset import generate
 
     cfg = load_mooring_dataset_config(args.config)
-    rank, size = world()
+    w = world()
+    rank, size = w.rank, w.size
     bar = tqdm(desc=f"mooring-dataset rank {rank}/{size} (shards)", disable=rank != 0)
 
     def progress(done: int, total: int, counts: dict) -> None:
@@ -225,9 +227,7 @@ def _cmd_mooring_dataset(args) -> int:
         bar.set_postfix(counts)
         bar.update(1)
 
-    counts = generate(
-        cfg, Path(args.config), Path(args.out), rank=rank, size=size, cache_dir=args.cache_dir, progress=progress
-    )
+    counts = generate(cfg, Path(args.config), Path(args.out), w, cache_dir=args.cache_dir, progress=progress)
     bar.close()
     print(
         f"rank {rank}: samples kept {counts['kept']}, dropped infeasible {counts['infeasible']}, "

@@ -8,6 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -158,3 +159,47 @@ def test_error_on_one_rank_fails_every_rank_once(tmp_path, cache_dir, mpiexec):
     assert done.returncode == 2, done.stderr[-2000:]  # rank 1's InputError (wind speed outside the aero table)
     assert done.stderr.count("cases.2.9.wind_speed_m_s") == 1
     assert not (tmp_path / "out" / "summary.json").exists()
+
+
+def _resume_under_mpiexec(mpiexec, command: str, cfg: Path, tmp_path: Path, *extra: str) -> tuple[Path, Path]:
+    """A serial dataset, then the same with two of its shards removed and refilled by ``mpiexec -n 2``."""
+    serial, parallel = tmp_path / "serial", tmp_path / "mpi"
+    assert main([*extra, command, str(cfg), "--out", str(serial)]) == 0
+    shutil.copytree(serial, parallel)
+    shards = sorted((parallel / "shards").glob("shard_*.npz"))
+    for path in shards[1:]:  # each rank gets one missing shard to make
+        path.unlink()
+    done = _mpi(mpiexec, *extra, command, str(cfg), "--out", str(parallel))
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert sorted(p.name for p in (parallel / "shards").iterdir()) == [p.name for p in shards]  # no temporaries
+    return serial, parallel
+
+
+def test_bem_dataset_under_mpiexec_resumes_serial_shards(tmp_path, mpiexec):
+    from fowt_mdao.surrogates.bem_dataset import load_dataset
+
+    cfg = yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text())
+    cfg.update(n_designs=6, shard_size=2, omega_segments_rad_s=[[0.4, 0.8, 0.4]], max_panel_size_m=12.0, n_azimuth=8)
+    path = tmp_path / "bem.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    serial, parallel = _resume_under_mpiexec(mpiexec, "bem-dataset", path, tmp_path)
+    a, b = load_dataset(serial), load_dataset(parallel)  # load_dataset rejects duplicated samples
+    assert list(a["sample_id"]) == list(b["sample_id"]) == list(range(6))
+    for key in ("targets", "draft", "radii", "mass", "cb_z"):
+        assert np.allclose(a[key], b[key], rtol=RTOL, atol=0.0), key
+
+
+def test_mooring_dataset_under_mpiexec_resumes_serial_shards(tmp_path, cache_dir, mpiexec):
+    pytest.importorskip("moordyn")
+    from fowt_mdao.surrogates.mooring_train import load_records
+
+    raw = yaml.safe_load((ROOT / "datasets" / "mooring_dataset.yaml").read_text())
+    raw.update(design=DESIGN, n_samples=6, shard_size=2, record_s=60.0, discard_s=20.0, ramp_s=10.0)
+    path = tmp_path / "mooring.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    serial, parallel = _resume_under_mpiexec(mpiexec, "mooring-dataset", path, tmp_path, "--cache-dir", str(cache_dir))
+    a, b = load_records(serial), load_records(parallel)
+    order_a, order_b = np.argsort(a["sample_id"]), np.argsort(b["sample_id"])
+    assert list(a["sample_id"][order_a]) == list(b["sample_id"][order_b]) and a["sample_id"].size > 0
+    for key in ("variables", "x_f", "z_f", "fx", "fz"):
+        assert np.allclose(a[key][order_a], b[key][order_b], rtol=RTOL, atol=0.0), key

@@ -19,6 +19,7 @@ import numpy as np
 from fowt_mdao.config import InputError, load_design
 from fowt_mdao.config.mooring_dataset_schema import Levels, MooringDatasetConfig
 from fowt_mdao.config.schema import CasesFile
+from fowt_mdao.parallel import World
 from fowt_mdao.physics.errors import PhysicsError
 from fowt_mdao.physics.mooring import upwind_fairlead_motion
 from fowt_mdao.physics.mooring_design import shape_parameter
@@ -90,8 +91,8 @@ def feasible(values: dict, alpha_range: tuple[float, float] = (0.0, 1.0)) -> boo
     return alpha_range[0] <= shape_parameter(values["line_length_m"], h, v) <= alpha_range[1]
 
 
-def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=None) -> dict[str, np.ndarray]:
-    """Features and targets of one sample (raises PhysicsError when the physics fails)."""
+def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=None, comm=None) -> dict[str, np.ndarray]:
+    """Features and targets of one sample (raises PhysicsError when the physics fails); ``comm`` for OpenMDAO."""
     from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads
     from fowt_mdao.model import build_problem, mooring_layout
 
@@ -103,7 +104,7 @@ def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=Non
         "turbulence_intensity": values["turbulence_intensity"],
     }
     cases = CasesFile.model_validate({"name": "sample", "cases": {"s": case}})
-    prob = build_problem(design, cases, cache_dir=cache_dir)
+    prob = build_problem(design, cases, cache_dir=cache_dir, comm=comm)
     try:
         prob.run_model()
     except Exception as exc:  # OpenMDAO AnalysisError wraps the named physics error
@@ -144,9 +145,14 @@ def _shard(out: Path, k: int) -> Path:
 
 
 def generate(
-    cfg: MooringDatasetConfig, config_path: Path, out: Path, rank: int = 0, size: int = 1, cache_dir=None, progress=None
+    cfg: MooringDatasetConfig, config_path: Path, out: Path, w: World | None = None, cache_dir=None, progress=None
 ) -> dict[str, int]:
-    """Simulate the missing shards of this rank; returns counts of kept and dropped samples."""
+    """Simulate the missing shards of this rank (of ``w``, default serial); returns counts of kept and dropped samples.
+
+    Under ``mpiexec`` each rank takes every size-th shard and builds its C1 problems on ``MPI.COMM_SELF``.
+    """
+    w = World() if w is None else w
+    rank, size = w.rank, w.size
     base = load_design((config_path.parent / cfg.design).resolve())
     doe = sample_doe(cfg)
     n_shards = -(-doe.shape[0] // cfg.shard_size)
@@ -163,7 +169,7 @@ def generate(
                 status.append("infeasible")
                 continue
             try:
-                kept.append((i, simulate_sample(cfg, base, values, cache_dir)))
+                kept.append((i, simulate_sample(cfg, base, values, cache_dir, w.local_comm)))
                 status.append("kept")
             except (PhysicsError, InputError):
                 status.append("failed")

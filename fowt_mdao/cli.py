@@ -8,7 +8,7 @@ from pathlib import Path
 
 from fowt_mdao.adapters import MissingDependencyError
 from fowt_mdao.config import InputError
-from fowt_mdao.parallel import world
+from fowt_mdao.parallel import serial_only, world
 from fowt_mdao.physics.errors import PhysicsError
 
 
@@ -158,7 +158,6 @@ def _cmd_bem_dataset(args) -> int:
     from tqdm import tqdm
 
     from fowt_mdao.config import load_bem_dataset_config
-    from fowt_mdao.parallel import world
     from fowt_mdao.surrogates.bem_dataset import generate
 
     cfg = load_bem_dataset_config(args.config)
@@ -214,7 +213,6 @@ def _cmd_mooring_dataset(args) -> int:
     from tqdm import tqdm
 
     from fowt_mdao.config import load_mooring_dataset_config
-    from fowt_mdao.parallel import world
     from fowt_mdao.surrogates.mooring_dataset import generate
 
     cfg = load_mooring_dataset_config(args.config)
@@ -385,6 +383,8 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     """Entry point; returns the exit code."""
     args = build_parser().parse_args(argv)
+    if args.func not in _PARALLEL_COMMANDS and serial_only():
+        return 0  # under mpiexec, commands without parallel work run on rank 0 alone
     logging.getLogger("capytaine").setLevel(logging.ERROR)
     warnings.filterwarnings("ignore", module="openmdao")
     try:
@@ -395,6 +395,9 @@ def main(argv: list[str] | None = None) -> int:
         return _fail(exc, f"physics failure ({type(exc).__name__}): {exc}", 3)
     except MissingDependencyError as exc:
         return _fail(exc, f"error: {exc}", 2)
+
+
+_PARALLEL_COMMANDS = {_cmd_run, _cmd_evaluate, _cmd_bem_dataset, _cmd_mooring_dataset}
 
 
 def _fail(exc: Exception, message: str, code: int) -> int:

@@ -22,6 +22,7 @@ T = TypeVar("T")
 
 # Set by mpiexec: the number of ranks (MPICH/Hydra, Intel MPI, MVAPICH: PMI_SIZE; Open MPI).
 _SIZE_VARIABLES = ("PMI_SIZE", "OMPI_COMM_WORLD_SIZE", "MPI_LOCALNRANKS")
+_RANK_VARIABLES = ("PMI_RANK", "OMPI_COMM_WORLD_RANK", "MPI_LOCALRANKID")
 
 
 @dataclass(frozen=True)
@@ -61,6 +62,29 @@ def launched_size(environ: Mapping[str, str] | None = None) -> int:
         if value.isdigit():
             return int(value)
     return 1
+
+
+def launched_rank(environ: Mapping[str, str] | None = None) -> int:
+    """The process's rank as ``mpiexec`` announced it in the environment (0 without ``mpiexec``)."""
+    env = os.environ if environ is None else environ
+    for name in _RANK_VARIABLES:
+        value = env.get(name, "")
+        if value.isdigit():
+            return int(value)
+    return 0
+
+
+def serial_only(environ: dict[str, str] | None = None) -> bool:
+    """For a command without parallel work under ``mpiexec -n N``: True on the ranks that should do nothing.
+
+    Rank 0 runs the command alone: OpenMDAO is told not to use MPI (``OPENMDAO_USE_MPI=0``, set
+    before it is imported), so its problems are serial and need no PETSc.
+    """
+    env = os.environ if environ is None else environ
+    if launched_size(env) <= 1:
+        return False
+    env["OPENMDAO_USE_MPI"] = "0"
+    return launched_rank(env) != 0
 
 
 @functools.cache

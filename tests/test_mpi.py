@@ -13,7 +13,7 @@ import pytest
 import yaml
 
 from fowt_mdao.cli import main
-from fowt_mdao.parallel import World, distribute, launched_size, merge_cases, share
+from fowt_mdao.parallel import World, distribute, launched_size, merge_cases, serial_only, share
 
 ROOT = Path(__file__).resolve().parents[1]
 DESIGN = str(ROOT / "inputs" / "oc3_reference.yaml")
@@ -47,6 +47,14 @@ def test_serial_world_is_the_identity():
     assert share(["a", "b"], w) == ["a", "b"]
     assert merge_cases([{"b": 2}, {"a": 1}], ["a", "b"]) == {"a": 1, "b": 2}
     assert launched_size({}) == 1 and launched_size({"PMI_SIZE": "4"}) == 4
+
+
+def test_serial_only_commands_leave_the_other_ranks_idle():
+    alone: dict[str, str] = {}
+    assert not serial_only(alone) and "OPENMDAO_USE_MPI" not in alone  # no mpiexec: nothing changes
+    root, other = {"PMI_SIZE": "2", "PMI_RANK": "0"}, {"OMPI_COMM_WORLD_SIZE": "2", "OMPI_COMM_WORLD_RANK": "1"}
+    assert not serial_only(root) and root["OPENMDAO_USE_MPI"] == "0"
+    assert serial_only(other)
 
 
 # --- mpiexec -n 2 ---
@@ -159,6 +167,15 @@ def test_error_on_one_rank_fails_every_rank_once(tmp_path, cache_dir, mpiexec):
     assert done.returncode == 2, done.stderr[-2000:]  # rank 1's InputError (wind speed outside the aero table)
     assert done.stderr.count("cases.2.9.wind_speed_m_s") == 1
     assert not (tmp_path / "out" / "summary.json").exists()
+
+
+@pytest.mark.parametrize("command", ["hydro", "n2"])
+def test_serial_commands_run_once_under_mpiexec(tmp_path, cache_dir, mpiexec, command):
+    """Commands without parallel work run on rank 0 alone: one output, exit 0, no PETSc needed."""
+    out = tmp_path / ("h.json" if command == "hydro" else "n2.html")
+    done = _mpi(mpiexec, "--cache-dir", str(cache_dir), command, DESIGN, "--out", str(out))
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.count(f"written {out}") == 1 and out.stat().st_size > 1000
 
 
 def _resume_under_mpiexec(mpiexec, command: str, cfg: Path, tmp_path: Path, *extra: str) -> tuple[Path, Path]:

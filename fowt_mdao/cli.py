@@ -185,6 +185,7 @@ def _cmd_bem_train(args) -> int:
         load_bem_dataset_config(args.dataset_config),
         load_training_config(Path(args.config)),
         Path(args.out),
+        workers=args.workers,
     )
     if args.report:
         write_report(meta, Path(args.report))
@@ -337,6 +338,7 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--config", default="datasets/bem_training.yaml")
     t.add_argument("--out", default="fowt_mdao/data/bem_surrogate.npz")
     t.add_argument("--report", default="docs/bem_surrogate_metrics.json")
+    t.add_argument("--workers", type=int, default=1, help="configurations trained at once (one CPU thread each)")
     t.set_defaults(func=_cmd_bem_train)
     r = sub.add_parser("bem-report", help="verification report of the BEM surrogate (docs + figures)")
     r.add_argument("--model", default="fowt_mdao/data/bem_surrogate.npz")

@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fowt_mdao.config import InputError
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, load_dataset
 from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
@@ -20,13 +21,28 @@ def grid_from(cfg: dict) -> list[Hyper]:
     """Every combination of depth, width, activation and learning rate of a training configuration."""
     combos = itertools.product(cfg["depth"], cfg["width"], cfg["activation"], cfg["learning_rate"])
     return [
-        Hyper(d, w, a, lr, max_epochs=cfg["max_epochs"], batch_size=cfg["batch_size"], patience=cfg["patience"])
+        Hyper(
+            d,
+            w,
+            a,
+            lr,
+            max_epochs=cfg["max_epochs"],
+            batch_size=cfg["batch_size"],
+            patience=cfg["patience"],
+            lr_patience=cfg.get("lr_patience"),
+            min_lr=cfg.get("min_lr", 1e-5),
+        )
         for d, w, a, lr in combos
     ]
 
 
 def train_bem_surrogate(
-    data_dir: Path, dataset_cfg: BemDatasetConfig, train_cfg: dict, out: Path, echo: Callable[[str], None] = print
+    data_dir: Path,
+    dataset_cfg: BemDatasetConfig,
+    train_cfg: dict,
+    out: Path,
+    echo: Callable[[str], None] = print,
+    workers: int = 1,
 ) -> dict:
     """Search, select, evaluate on the held-out test designs and write the model file; returns the report."""
     t0 = time.perf_counter()
@@ -45,7 +61,9 @@ def train_bem_surrogate(
             f"val MSE {trial.val_mse:.3e} (epoch {trial.best_epoch}, {trial.n_parameters} parameters)"
         )
 
-    res = search(x, y, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"], progress=progress)
+    res = search(
+        x, y, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"], progress=progress, workers=workers
+    )
     tr, va, te = res.split
     pred = res.y_scaler.inverse(res.chosen.model(res.x_scaler.transform(x[te])))
     by_col, by_mode = metrics_by_column(y[te], pred, TARGETS), metrics_by_mode(y[te], pred, TARGETS)
@@ -89,7 +107,7 @@ def train_bem_surrogate(
 
 
 def load_training_config(path: Path) -> dict:
-    """The training configuration (YAML): grid, epochs, batch size, patience, seed, tolerance."""
+    """The training configuration (YAML): grid, epochs, batch size, patience, seed, tolerance, LR halving."""
     import yaml
 
     cfg = yaml.safe_load(Path(path).read_text())
@@ -104,9 +122,15 @@ def load_training_config(path: Path) -> dict:
         "seed",
         "tolerance",
     )
-    missing = [k for k in required if k not in cfg]
-    if missing:
-        raise ValueError(f"{path}: missing keys {missing}")
+    optional = ("lr_patience", "min_lr")
+    if not isinstance(cfg, dict):
+        raise InputError(path, "(document)", cfg, "must be a mapping of training settings")
+    for key in required:
+        if key not in cfg:
+            raise InputError(path, key, None, "missing")
+    for key in cfg:
+        if key not in required + optional:
+            raise InputError(path, key, cfg[key], f"unknown key; allowed: {', '.join(required + optional)}")
     return cfg
 
 

@@ -1,12 +1,15 @@
 """Training with PyTorch: hold-out split by design, hyperparameter search, the paper's selection rule.
 
 Hold-out (Sec. 4.1.2): train / validation / test sets share no design. Every configuration of the
-grid is trained with Adam on the MSE of standardised targets, with early stopping on the validation
-MSE; the chosen network is the smallest (fewest parameters) whose validation MSE is within
-``tolerance`` (5 %) of the best. Seeds are fixed; a GPU is used when present.
+grid is trained with Adam on the MSE of standardised targets (optionally halving the learning rate
+on a validation plateau), with early stopping on the validation MSE; the chosen network is the
+smallest (fewest parameters) whose validation MSE is within ``tolerance`` (5 %) of the best. Seeds
+are fixed; a GPU is used when present.
 """
 
+import multiprocessing
 from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -26,6 +29,8 @@ class Hyper:
     max_epochs: int = 300
     batch_size: int = 512
     patience: int = 25
+    lr_patience: int | None = None  # halve the learning rate after this many epochs without improvement
+    min_lr: float = 1e-5
 
 
 @dataclass(frozen=True)
@@ -37,6 +42,7 @@ class Trial:
     best_epoch: int
     n_parameters: int
     model: Mlp
+    final_lr: float | None = None  # learning rate at the end (below the initial one after plateaus)
 
 
 def split_by_group(groups: np.ndarray, fractions=(0.8, 0.1, 0.1), seed: int = 0) -> tuple[np.ndarray, ...]:
@@ -53,6 +59,11 @@ def _device():
     return torch.device("cuda" if torch.cuda.is_available() else "cpu")
 
 
+def _one_thread() -> None:
+    """Worker initialiser: one torch thread per process."""
+    require("torch", "train").set_num_threads(1)
+
+
 def train(z_tr: np.ndarray, t_tr: np.ndarray, z_va: np.ndarray, t_va: np.ndarray, hyper: Hyper, seed: int = 0) -> Trial:
     """Train one network on standardised data; keep the weights of the best validation epoch."""
     torch = require("torch", "train")
@@ -66,6 +77,13 @@ def train(z_tr: np.ndarray, t_tr: np.ndarray, z_va: np.ndarray, t_va: np.ndarray
     layers.append(torch.nn.Linear(n_in, t_tr.shape[1]))
     net = torch.nn.Sequential(*layers).to(dev).double()
     opt = torch.optim.Adam(net.parameters(), lr=hyper.learning_rate)
+    plateau = (
+        None
+        if hyper.lr_patience is None
+        else torch.optim.lr_scheduler.ReduceLROnPlateau(
+            opt, factor=0.5, patience=hyper.lr_patience, min_lr=hyper.min_lr
+        )
+    )
     xt, yt = (torch.as_tensor(a, dtype=torch.float64, device=dev) for a in (z_tr, t_tr))
     xv, yv = (torch.as_tensor(a, dtype=torch.float64, device=dev) for a in (z_va, t_va))
     gen = torch.Generator(device="cpu").manual_seed(seed)
@@ -80,6 +98,8 @@ def train(z_tr: np.ndarray, t_tr: np.ndarray, z_va: np.ndarray, t_va: np.ndarray
         net.eval()
         with torch.no_grad():
             val = float(torch.mean((net(xv) - yv) ** 2))
+        if plateau is not None:
+            plateau.step(val)
         if val < best:
             best, best_epoch, stale = val, epoch, 0
             best_state = {k: v.detach().cpu().clone() for k, v in net.state_dict().items()}
@@ -94,7 +114,14 @@ def train(z_tr: np.ndarray, t_tr: np.ndarray, z_va: np.ndarray, t_va: np.ndarray
         biases=[m.bias.detach().cpu().numpy() for m in linears],
         activation=hyper.activation,
     )
-    return Trial(hyper=hyper, val_mse=best, best_epoch=best_epoch, n_parameters=model.n_parameters, model=model)
+    return Trial(
+        hyper=hyper,
+        val_mse=best,
+        best_epoch=best_epoch,
+        n_parameters=model.n_parameters,
+        model=model,
+        final_lr=float(opt.param_groups[0]["lr"]),
+    )
 
 
 def select(trials: list[Trial], tolerance: float = 0.05) -> Trial:
@@ -117,7 +144,8 @@ class SearchResult:
     def table(self) -> list[dict]:
         """One row per configuration (for the report)."""
         return [
-            asdict(t.hyper) | {"val_mse": t.val_mse, "best_epoch": t.best_epoch, "n_parameters": t.n_parameters}
+            asdict(t.hyper)
+            | {"val_mse": t.val_mse, "best_epoch": t.best_epoch, "n_parameters": t.n_parameters, "final_lr": t.final_lr}
             for t in self.trials
         ]
 
@@ -130,14 +158,29 @@ def search(
     seed: int = 0,
     tolerance: float = 0.05,
     progress: Callable[[int, int, Trial], None] | None = None,
+    workers: int = 1,
 ) -> SearchResult:
-    """Hold-out split, scalers fitted on the training set, every configuration trained, then :func:`select`."""
+    """Hold-out split, scalers fitted on the training set, every configuration trained, then :func:`select`.
+
+    With ``workers`` > 1 the configurations train in that many processes of one thread each (the
+    same seeds, so the same networks as one process of one thread); ``progress`` then follows the
+    order in which they finish.
+    """
     tr, va, te = split_by_group(groups, seed=seed)
     xs, ys = Scaler.fit(x[tr]), Scaler.fit(y[tr])
-    trials = []
-    for k, hyper in enumerate(grid):
-        trial = train(xs.transform(x[tr]), ys.transform(y[tr]), xs.transform(x[va]), ys.transform(y[va]), hyper, seed)
-        trials.append(trial)
-        if progress is not None:
-            progress(k + 1, len(grid), trial)
+    data = (xs.transform(x[tr]), ys.transform(y[tr]), xs.transform(x[va]), ys.transform(y[va]))
+    trials: list[Trial | None] = [None] * len(grid)
+    if workers <= 1:
+        for k, hyper in enumerate(grid):
+            trials[k] = train(*data, hyper, seed)
+            if progress is not None:
+                progress(k + 1, len(grid), trials[k])
+    else:
+        context = multiprocessing.get_context("spawn")  # torch is not fork-safe
+        with ProcessPoolExecutor(workers, mp_context=context, initializer=_one_thread) as pool:
+            jobs = {pool.submit(train, *data, hyper, seed): k for k, hyper in enumerate(grid)}
+            for done, job in enumerate(as_completed(jobs), start=1):
+                trials[jobs[job]] = job.result()
+                if progress is not None:
+                    progress(done, len(grid), trials[jobs[job]])
     return SearchResult(chosen=select(trials, tolerance), trials=trials, x_scaler=xs, y_scaler=ys, split=(tr, va, te))

@@ -63,6 +63,20 @@ def test_search_learns_a_smooth_function_and_numpy_matches_torch():
     assert_near_equal(net(torch.tensor(z)).detach().numpy(), m(z), 1e-12)
 
 
+def test_plateaus_halve_the_learning_rate_and_parallel_search_equals_serial():
+    rng = np.random.default_rng(2)
+    groups = np.repeat(np.arange(40), 15)
+    x = rng.uniform(-1, 1, (600, 2))
+    y = np.column_stack([np.sin(3 * x[:, 0]) * x[:, 1]])
+    base = dict(max_epochs=60, batch_size=64, patience=60)
+    grid = [Hyper(1, 8, "sigmoid", 0.05, **base), Hyper(1, 8, "sigmoid", 0.05, lr_patience=2, **base)]
+    serial, parallel = search(x, y, groups, grid, seed=0), search(x, y, groups, grid, seed=0, workers=2)
+    constant, halved = serial.trials
+    assert constant.final_lr == 0.05 and 1e-5 <= halved.final_lr <= 0.05 / 2
+    for a, b in zip(serial.trials, parallel.trials, strict=True):
+        assert a.val_mse == b.val_mse and all(np.array_equal(u, v) for u, v in zip(a.model.weights, b.model.weights))
+
+
 def test_metrics_by_hand():
     m = metrics(np.array([1.0, 2.0, 3.0]), np.array([1.0, 2.0, 4.0]))
     assert_near_equal([m["MSE"], m["MAE"], m["R2"]], [1 / 3, 1 / 3, 1 - 1 / 2], 1e-12)

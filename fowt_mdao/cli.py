@@ -249,6 +249,7 @@ def _cmd_mooring_train(args) -> int:
         dataset.sample_dt_s,
         Path(args.out),
         training_domain(dataset),
+        workers=args.workers,
     )
     return 0
 
@@ -361,6 +362,7 @@ def build_parser() -> argparse.ArgumentParser:
     mt.add_argument("--dataset-config", default="datasets/mooring_dataset.yaml")
     mt.add_argument("--config", default="datasets/mooring_training.yaml")
     mt.add_argument("--out", default="fowt_mdao/data/mooring_surrogate.npz")
+    mt.add_argument("--workers", type=int, default=1, help="configurations trained at once (one CPU thread each)")
     mt.set_defaults(func=_cmd_mooring_train)
     mr = sub.add_parser("mooring-report", help="verification report of the mooring surrogate")
     mr.add_argument("--model", default="fowt_mdao/data/mooring_surrogate.npz")

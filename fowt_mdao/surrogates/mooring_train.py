@@ -68,6 +68,7 @@ def train_mooring_surrogate(
     out: Path,
     domain: dict[str, list[float]],
     echo: Callable[[str], None] = print,
+    workers: int = 1,
 ) -> dict:
     """Search Delta x architecture; test metrics of per-sample mean and std (Table 15); write the model.
 
@@ -82,7 +83,7 @@ def train_mooring_surrogate(
     for delta in train_cfg["delta_s"]:
         half = int(round(delta / sample_dt))
         x, y, groups = _rows(recs, scalars, half, train_cfg["row_stride"])
-        res = search(x, y, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"])
+        res = search(x, y, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"], workers=workers)
         echo(f"  Delta {delta:g} s: best val MSE {min(t.val_mse for t in res.trials):.3e}")
         best.append((delta, half, res))
     chosen_trial = select([r.chosen for _, _, r in best], train_cfg["tolerance"])

@@ -75,7 +75,7 @@ def train(z_tr: np.ndarray, t_tr: np.ndarray, z_va: np.ndarray, t_va: np.ndarray
         layers += [torch.nn.Linear(n_in, hyper.width), act()]
         n_in = hyper.width
     layers.append(torch.nn.Linear(n_in, t_tr.shape[1]))
-    net = torch.nn.Sequential(*layers).to(dev).double()
+    net = torch.nn.Sequential(*layers).to(dev)  # float32: twice as fast for the deeper networks
     opt = torch.optim.Adam(net.parameters(), lr=hyper.learning_rate)
     plateau = (
         None
@@ -84,8 +84,8 @@ def train(z_tr: np.ndarray, t_tr: np.ndarray, z_va: np.ndarray, t_va: np.ndarray
             opt, factor=0.5, patience=hyper.lr_patience, min_lr=hyper.min_lr
         )
     )
-    xt, yt = (torch.as_tensor(a, dtype=torch.float64, device=dev) for a in (z_tr, t_tr))
-    xv, yv = (torch.as_tensor(a, dtype=torch.float64, device=dev) for a in (z_va, t_va))
+    xt, yt = (torch.as_tensor(a, dtype=torch.float32, device=dev) for a in (z_tr, t_tr))
+    xv, yv = (torch.as_tensor(a, dtype=torch.float32, device=dev) for a in (z_va, t_va))
     gen = torch.Generator(device="cpu").manual_seed(seed)
     best, best_epoch, best_state, stale = np.inf, 0, None, 0
     for epoch in range(1, hyper.max_epochs + 1):
@@ -110,8 +110,8 @@ def train(z_tr: np.ndarray, t_tr: np.ndarray, z_va: np.ndarray, t_va: np.ndarray
     net.load_state_dict(best_state)
     linears = [m for m in net if isinstance(m, torch.nn.Linear)]
     model = Mlp(
-        weights=[m.weight.detach().cpu().numpy() for m in linears],
-        biases=[m.bias.detach().cpu().numpy() for m in linears],
+        weights=[m.weight.detach().cpu().numpy().astype(np.float64) for m in linears],
+        biases=[m.bias.detach().cpu().numpy().astype(np.float64) for m in linears],
         activation=hyper.activation,
     )
     return Trial(

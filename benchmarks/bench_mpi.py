@@ -3,7 +3,9 @@
 Run ``.venv/bin/python benchmarks/bench_mpi.py [--repeats 3] [--ranks 2]`` (needs the ``mpi`` extra).
 Each timed run is the whole command in a fresh process (imports, set-up, run, CSVs and plots);
 serial and MPI runs alternate so that a changing background load hits both alike. Every process
-reports its own wall time, CPU time and peak memory (``resource.getrusage``). The MPI summary
+reports its own wall time, CPU time, peak memory (``resource.getrusage``) and the time of the
+command after its imports (each process pays about 2.5 s of imports, OpenMDAO's 1.9 s the largest,
+which no parallel split can share). The MPI summary
 is checked against the serial one (largest relative difference). Results are printed and written
 to ``benchmarks/results_mpi.json``. Not a test.
 """
@@ -34,13 +36,16 @@ def worker(report: Path, cli_args: list[str]) -> int:
     from fowt_mdao.cli import main
     from fowt_mdao.parallel import gather, world
 
+    t_command = time.perf_counter()  # fowt_mdao, OpenMDAO, SciPy and matplotlib imported
     code = main(cli_args)
+    command_s = time.perf_counter() - t_command
     use = resource.getrusage(resource.RUSAGE_SELF)
     w = world()
     mine = {
         "rank": w.rank,
         "exit_code": code,
         "wall_s": time.perf_counter() - _START,
+        "command_s": command_s,
         "cpu_s": use.ru_utime + use.ru_stime,
         "max_rss_mb": use.ru_maxrss / 1024.0,  # kB on Linux
     }
@@ -104,6 +109,10 @@ def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
         for r in range(ranks)
     ]
     serial_cpu = statistics.median(run["ranks"][0]["cpu_s"] for run in runs["serial"])
+    command = {
+        "serial_median": statistics.median(run["ranks"][0]["command_s"] for run in runs["serial"]),
+        "mpi_median": statistics.median(max(r["command_s"] for r in run["ranks"]) for run in runs["mpi"]),
+    }
     return {
         "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
         "python": platform.python_version(),
@@ -116,7 +125,9 @@ def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
             "serial_min": best["serial"],
             "mpi_min": best["mpi"],
         },
+        "command_s": command,  # main() alone: after the imports, MPI start-up included
         "speedup": med["serial"] / med["mpi"],
+        "speedup_after_imports": command["serial_median"] / command["mpi_median"],
         "speedup_of_min": best["serial"] / best["mpi"],
         "cpu_bound_speedup": serial_cpu / max(r["cpu_s_median"] for r in per_rank),
         "serial": {
@@ -149,7 +160,7 @@ def main() -> int:
     print(
         f"{r['cases']} cases, whole command: serial {w['serial_median']:.1f} s, {r['ranks']} ranks "
         f"{w['mpi_median']:.1f} s (medians) -> {r['speedup']:.2f}x, fastest runs {r['speedup_of_min']:.2f}x, "
-        f"CPU-time bound {r['cpu_bound_speedup']:.2f}x; "
+        f"CPU-time bound {r['cpu_bound_speedup']:.2f}x, after the imports {r['speedup_after_imports']:.2f}x; "
         f"1-min load before the runs {r['load_1min_before_runs']} on {r['machine']}"
     )
     print(

@@ -2,7 +2,6 @@
 
 import numpy as np
 import openmdao.api as om
-from scipy.signal import periodogram
 
 from fowt_mdao.adapters.rainflow import rainflow_cycles
 from fowt_mdao.adapters.spectral_fatigue import spectral_damage
@@ -11,6 +10,13 @@ from fowt_mdao.physics.stresses import TubeSection, chain_stress, corroded_chain
 
 LOCATIONS = ("tower_base", "fairlead")
 SPECTRAL = ("dirlik", "tovo_benasciutti", "narrow_band")
+
+
+def _periodogram(*args, **kwargs):
+    """``scipy.signal.periodogram``, imported on first use (0.6 s that ``run`` does not need)."""
+    from scipy.signal import periodogram
+
+    return periodogram(*args, **kwargs)
 
 
 class FatigueDamage(om.ExplicitComponent):
@@ -68,7 +74,7 @@ class FatigueDamage(om.ExplicitComponent):
             curve: SNCurve = o["curves"][loc]
             ranges, counts = rainflow_cycles(stress[loc], o["half_cycles"])
             outputs[f"damage_1h_{loc}"] = miner_damage(ranges, counts, curve) * o["r_mu"]
-            freq, psd = periodogram(stress[loc], fs=1.0 / o["dt"], detrend="constant")
+            freq, psd = _periodogram(stress[loc], fs=1.0 / o["dt"], detrend="constant")
             spectral = spectral_damage(freq, psd, curve, duration)
             for method in SPECTRAL:
                 outputs[f"damage_1h_{loc}_{method}"] = spectral[method] * o["r_mu"]

@@ -43,6 +43,41 @@ def shape_coverage(scalars: np.ndarray) -> list[float]:
     return [float(lo), float(hi)]
 
 
+#: the support check: distance to the k-th nearest training sample, bounded by this percentile of
+#: the samples' own k-th-nearest distances (line scalars scaled to the DOE box)
+SUPPORT_K, SUPPORT_PERCENTILE = 5, 99.0
+
+
+def _unit(scalars: np.ndarray, box: dict[str, list[float]]) -> np.ndarray:
+    lo = np.array([box[n][0] for n in SCALAR_NAMES])
+    hi = np.array([box[n][1] for n in SCALAR_NAMES])
+    return (np.atleast_2d(np.asarray(scalars, float)) - lo) / (hi - lo)
+
+
+def sample_support(scalars: np.ndarray, box: dict[str, list[float]]) -> dict:
+    """The training samples' line scalars in the unit DOE box, and the radius of the support check.
+
+    The box and line-shape checks leave corners of the DOE where few samples lie (d, L and R near
+    their minima together: nearly taut lines); a query counts as supported when its k-th nearest
+    sample is no farther than that of 99 % of the samples themselves.
+    """
+    pts = _unit(scalars, box)
+    dist = np.linalg.norm(pts[:, None, :] - pts[None, :, :], axis=-1)
+    np.fill_diagonal(dist, np.inf)
+    kth = np.sort(dist, axis=1)[:, SUPPORT_K - 1]
+    return {
+        "points": np.round(pts, 6).tolist(),
+        "k": SUPPORT_K,
+        "radius": float(np.percentile(kth, SUPPORT_PERCENTILE)),
+    }
+
+
+def support_distance(scalars: np.ndarray, box: dict[str, list[float]], support: dict) -> float:
+    """Distance (unit DOE box) from the line scalars to their k-th nearest training sample."""
+    gaps = np.linalg.norm(np.asarray(support["points"]) - _unit(scalars, box)[0], axis=1)
+    return float(np.sort(gaps)[int(support["k"]) - 1])
+
+
 @dataclass(frozen=True)
 class MooringSurrogate:
     """Network, scalers and metadata (window half-width, sampling step, training domain, metrics)."""
@@ -62,7 +97,7 @@ class MooringSurrogate:
         save_network(path, self.model, self.x_scaler, self.y_scaler, self.metadata)
 
     def check_domain(self, scalars: np.ndarray) -> None:
-        """Raise :class:`SurrogateDomainError` when a line scalar lies outside the training DOE's box."""
+        """Raise :class:`SurrogateDomainError` outside the DOE box, the covered line shapes or the support."""
         box = self.metadata.get("domain")
         if box is None:
             raise SurrogateDomainError("mooring surrogate: the model file has no training domain")
@@ -76,6 +111,15 @@ class MooringSurrogate:
             lo, hi = box["alpha_moor"]
             if not lo <= alpha <= hi:
                 bad.append(f"line shape alpha_moor {alpha:.4f} outside the trained [{lo:.4f}, {hi:.4f}]")
+        support = self.metadata.get("support")
+        if support is not None and not bad:
+            gap = support_distance(scalars, box, support)
+            if gap > support["radius"]:
+                bad.append(
+                    f"line scalars {np.round(np.asarray(scalars, float), 3).tolist()} lie {gap:.3f} from their "
+                    f"{support['k']}th-nearest training sample (DOE box scaled to 1), beyond the support radius "
+                    f"{support['radius']:.3f}"
+                )
         if bad:
             raise SurrogateDomainError("mooring surrogate: " + "; ".join(bad))
 

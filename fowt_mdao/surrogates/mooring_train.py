@@ -9,7 +9,7 @@ import numpy as np
 from fowt_mdao.surrogates.bem_train import grid_from
 from fowt_mdao.surrogates.metrics import metrics
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES
-from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate, shape_coverage
+from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate, sample_support, shape_coverage
 from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features
 from fowt_mdao.surrogates.training import search, select
 
@@ -114,6 +114,7 @@ def train_mooring_surrogate(
         "test_metrics": table15,
         "training_time_s": time.perf_counter() - t0,
         "domain": domain | {"alpha_moor": shape_coverage(scalars)},
+        "support": sample_support(scalars[np.isin(np.arange(scalars.shape[0]), test, invert=True)], domain),
     }
     MooringSurrogate(sur.model, sur.x_scaler, sur.y_scaler, meta).save(out)
     echo(

@@ -54,24 +54,21 @@ class World:
         return MPI.COMM_SELF
 
 
+def _announced(names: Sequence[str], default: int, environ: Mapping[str, str] | None) -> int:
+    """The first of the environment variables ``names`` that holds a whole number, else ``default``."""
+    env = os.environ if environ is None else environ
+    values = [env.get(name, "") for name in names]
+    return next((int(v) for v in values if v.isdigit()), default)
+
+
 def launched_size(environ: Mapping[str, str] | None = None) -> int:
     """Number of ranks that ``mpiexec`` announced in the environment (1 without ``mpiexec``)."""
-    env = os.environ if environ is None else environ
-    for name in _SIZE_VARIABLES:
-        value = env.get(name, "")
-        if value.isdigit():
-            return int(value)
-    return 1
+    return _announced(_SIZE_VARIABLES, 1, environ)
 
 
 def launched_rank(environ: Mapping[str, str] | None = None) -> int:
     """The process's rank as ``mpiexec`` announced it in the environment (0 without ``mpiexec``)."""
-    env = os.environ if environ is None else environ
-    for name in _RANK_VARIABLES:
-        value = env.get(name, "")
-        if value.isdigit():
-            return int(value)
-    return 0
+    return _announced(_RANK_VARIABLES, 0, environ)
 
 
 def serial_only(environ: dict[str, str] | None = None) -> bool:

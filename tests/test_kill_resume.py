@@ -18,7 +18,7 @@ def _cmd(args: list[str], cache_dir) -> list[str]:
 
 
 def _kill_after_first_file(cmd: list[str], out: Path, timeout: float = 240.0) -> None:
-    """Start ``cmd`` and SIGKILL it as soon as its first output file appears (mid-run)."""
+    """Start ``cmd`` and SIGKILL it as soon as its first output file appears (mid-run); assert it was killed."""
     proc = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     t0 = time.monotonic()
     while proc.poll() is None and time.monotonic() - t0 < timeout:
@@ -26,7 +26,7 @@ def _kill_after_first_file(cmd: list[str], out: Path, timeout: float = 240.0) ->
             os.kill(proc.pid, signal.SIGKILL)
             break
         time.sleep(0.05)
-    proc.wait(timeout=30)
+    assert proc.wait(timeout=30) == -signal.SIGKILL  # killed mid-run, not finished before the kill
 
 
 def _complete_json_or_absent(path: Path) -> None:

@@ -1,5 +1,7 @@
 """Training utilities: split by design, selection rule, numpy predictor equal to the torch network."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from openmdao.utils.assert_utils import assert_near_equal
@@ -7,6 +9,7 @@ from openmdao.utils.assert_utils import assert_near_equal
 from fowt_mdao.surrogates.metrics import metrics
 from fowt_mdao.surrogates.mlp import Mlp, Scaler
 
+ROOT = Path(__file__).resolve().parents[2]
 torch = pytest.importorskip("torch")
 from fowt_mdao.surrogates.training import Hyper, Trial, search, select, split_by_group  # noqa: E402
 
@@ -75,6 +78,23 @@ def test_plateaus_halve_the_learning_rate_and_parallel_search_equals_serial():
     assert constant.final_lr == 0.05 and 1e-5 <= halved.final_lr <= 0.05 / 2
     for a, b in zip(serial.trials, parallel.trials, strict=True):
         assert a.val_mse == b.val_mse and all(np.array_equal(u, v) for u, v in zip(a.model.weights, b.model.weights))
+
+
+@pytest.mark.parametrize(("edit", "key"), [({"depth": None}, "depth"), ({"dropout": 0.1}, "dropout")])
+def test_training_config_errors_name_the_file_and_key(tmp_path, edit, key):
+    import yaml
+
+    from fowt_mdao.config import InputError
+    from fowt_mdao.surrogates.bem_train import load_training_config
+
+    cfg = yaml.safe_load((ROOT / "datasets" / "bem_training_quick.yaml").read_text()) | edit
+    cfg = {k: v for k, v in cfg.items() if v is not None}
+    path = tmp_path / "train.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(InputError, match=key) as err:
+        load_training_config(path)
+    assert str(path) in str(err.value)
+    assert load_training_config(ROOT / "datasets" / "bem_training_quick.yaml")["lr_patience"] == 10
 
 
 def test_metrics_by_hand():

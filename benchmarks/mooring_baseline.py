@@ -10,6 +10,7 @@ network's: R² and MAPE of the per-sample mean and standard deviation, as in Tab
 
 import argparse
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -62,7 +63,8 @@ def main() -> None:
         for key, fx in series.items():
             stats[key].append((fx.mean() / 1e3, fx.std() / 1e3))
     ref = np.array(stats["moordyn"])
-    result = {"n_test_samples": len(ref), "model": args.model, "data": args.data}
+    shown = {k: os.path.relpath(Path(getattr(args, k)).resolve(), ROOT) for k in ("model", "data")}
+    result = {"n_test_samples": len(ref), **shown}
     for key in ("quasi_static", "network"):
         pred = np.array(stats[key])
         result[key] = {

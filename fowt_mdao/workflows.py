@@ -72,15 +72,10 @@ def run_problem(prob: om.Problem, timer: "Timer") -> None:
     """final_setup, then run with the timer measuring from the start of the run."""
     prob.final_setup()  # vectors and transfers; not part of the design step's time
     timer.restart()
-    _run(prob)
+    run_model_named(prob)
 
 
 def run_model_named(prob: om.Problem) -> None:
-    """Run the model; re-raise the named physics error behind a failure, else EquilibriumError."""
-    _run(prob)
-
-
-def _run(prob: om.Problem) -> None:
     """Run the model; re-raise the named physics error behind a failure, else EquilibriumError."""
     try:
         prob.run_model()
@@ -175,7 +170,7 @@ def run_cases(
 
 def prime_bem(design, model: str | None, cache_dir, comm=None) -> None:
     """Run the design step alone, which fills the BEM cache (rank 0, before the others build their cases)."""
-    _run(build_design_problem(design, model=model, cache_dir=cache_dir, comm=comm))
+    run_model_named(build_design_problem(design, model=model, cache_dir=cache_dir, comm=comm))
 
 
 def _getter(prob: om.Problem, cid: str) -> Callable[[str], np.ndarray]:
@@ -235,7 +230,7 @@ def hydro_report(design_path: str, solver: str | None = None, cache_dir=None) ->
     if solver:
         design = design.model_copy(update={"hydro": design.hydro.model_copy(update={"solver": solver})})
     prob = build_hydro_problem(design, cache_dir=cache_dir)
-    _run(prob)
+    run_model_named(prob)
     v = lambda name: np.asarray(prob.get_val(name))  # noqa: E731
     bem_comp = prob.model.design.bem
     return {

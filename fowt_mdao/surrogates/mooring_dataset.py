@@ -20,8 +20,8 @@ from fowt_mdao.config import InputError, load_design
 from fowt_mdao.config.mooring_dataset_schema import Levels, MooringDatasetConfig
 from fowt_mdao.config.schema import CasesFile
 from fowt_mdao.parallel import World
-from fowt_mdao.physics.errors import PhysicsError
-from fowt_mdao.physics.mooring import upwind_fairlead_motion
+from fowt_mdao.physics.errors import MooringGeometryError, PhysicsError
+from fowt_mdao.physics.mooring import check_line_reach, upwind_fairlead_motion
 from fowt_mdao.physics.mooring_design import shape_parameter
 from fowt_mdao.surrogates.mooring_surrogate import scalar_domain
 
@@ -86,7 +86,9 @@ def feasible(values: dict, alpha_range: tuple[float, float] = (0.0, 1.0)) -> boo
     """
     h = values["anchor_radius_m"] - values["fairlead_radius_m"]
     v = values["fairlead_z_m"] - values["anchor_z_m"]
-    if not float(np.hypot(h, v)) < values["line_length_m"] < h + v:
+    try:
+        check_line_reach(values["line_length_m"], h, v)
+    except MooringGeometryError:
         return False
     return alpha_range[0] <= shape_parameter(values["line_length_m"], h, v) <= alpha_range[1]
 

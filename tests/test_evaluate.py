@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from dlc_subset import small_dlc
 from openmdao.utils.assert_utils import assert_near_equal
 
 from fowt_mdao.cli import main
@@ -14,27 +15,11 @@ ROOT = Path(__file__).resolve().parents[1]
 DESIGN = str(ROOT / "inputs" / "oc3_reference.yaml")
 
 
-def _dlc(**edits) -> dict:
-    data = yaml.safe_load((ROOT / "cases" / "design_load_cases.yaml").read_text())
-    keep = {"F03": 0.6, "F05": 0.4}
-    data["cases"] = {
-        cid: c | ({"probability": keep[cid]} if cid in keep else {})
-        for cid, c in data["cases"].items()
-        if cid in keep or c["kind"] == "ultimate"
-    }
-    for dotted, value in edits.items():
-        node, keys = data, dotted.split(".")
-        for k in keys[:-1]:
-            node = node[k]
-        node[keys[-1]] = value
-    return data
-
-
 @pytest.fixture(scope="module")
 def evaluation(tmp_path_factory, cache_dir):
     tmp = tmp_path_factory.mktemp("evaluate")
     path = tmp / "dlc.yaml"
-    path.write_text(yaml.safe_dump(_dlc()))
+    path.write_text(yaml.safe_dump(small_dlc()))
     out = tmp / "out"
     assert (
         main(
@@ -90,7 +75,7 @@ def test_lifetime_damage_is_eq18_of_the_per_case_damage(evaluation):
         by_hand = hours * sum(c["probability"] * c["damage_1h"] for c in f["per_case"].values())
         assert_near_equal(f["damage_lifetime"], by_hand, 1e-12)
         # R_mu of the rose in the file, Eq. (1), applied to every case
-        rose = _dlc()["wave_rose"]
+        rose = small_dlc()["wave_rose"]
         r_mu = sum(p * abs(np.cos(np.deg2rad(d))) ** 3 for d, p in zip(rose["directions_deg"], rose["probabilities"]))
         assert_near_equal(f["per_case"]["F03"]["r_mu"], r_mu, 1e-12)
 
@@ -126,7 +111,7 @@ def test_ultimate_and_serviceability_are_maxima_of_the_series(evaluation):
 )
 def test_bad_load_cases_give_exit_2(tmp_path, capsys, edits, key, hint):
     path = tmp_path / "dlc.yaml"
-    path.write_text(yaml.safe_dump(_dlc(**edits)))
+    path.write_text(yaml.safe_dump(small_dlc(**edits)))
     assert main(["evaluate", DESIGN, "--dlc", str(path), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert key in err and hint in err and "Traceback" not in err

@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from dlc_subset import small_dlc
 
 from fowt_mdao.cli import main
 from fowt_mdao.parallel import World, distribute, launched_size, merge_cases, serial_only, share
@@ -136,15 +137,8 @@ def test_run_under_mpiexec_matches_serial(tmp_path, cache_dir, mpiexec):
 
 
 def test_evaluate_under_mpiexec_matches_serial(tmp_path, cache_dir, mpiexec):
-    data = yaml.safe_load((ROOT / "cases" / "design_load_cases.yaml").read_text())
-    keep = {"F03": 0.6, "F05": 0.4}
-    data["cases"] = {
-        cid: c | ({"probability": keep[cid]} if cid in keep else {})
-        for cid, c in data["cases"].items()
-        if cid in keep or c["kind"] == "ultimate"
-    }
     path = tmp_path / "dlc.yaml"
-    path.write_text(yaml.safe_dump(data))
+    path.write_text(yaml.safe_dump(small_dlc()))
     serial, parallel = tmp_path / "serial", tmp_path / "mpi"
     args = ["--cache-dir", str(cache_dir), "evaluate", DESIGN, "--dlc", str(path), "--save-timeseries", "--out"]
     assert main([*args, str(serial)]) == 0

@@ -37,6 +37,7 @@ from fowt_mdao.config import load_cases, load_design  # noqa: E402
 from fowt_mdao.model import build_problem, mooring_layout  # noqa: E402
 from fowt_mdao.mooring_tension import SURROGATE_PATH, _surrogate_loads  # noqa: E402
 from fowt_mdao.physics.mooring import fairlead_positions, upwind_fairlead_motion  # noqa: E402
+from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads  # noqa: E402
 from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate  # noqa: E402
 from fowt_mdao.surrogates.mooring_windows import layout_scalars, window_features  # noqa: E402
 
@@ -73,14 +74,14 @@ def case_motion() -> dict[str, np.ndarray]:
     }
 
 
-def surrogate_inputs(layout, motion: dict) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Line scalars and fairlead x_F, z_F as ``mooring_tension._surrogate_loads`` builds them."""
-    x_f, z_f = upwind_fairlead_motion(layout, motion["surge"], motion["heave"], motion["pitch"])
-    return layout_scalars(layout), x_f, z_f
+def surrogate_inputs(layout, motion: dict) -> tuple[np.ndarray, np.ndarray]:
+    """Fairlead x_F, z_F as ``mooring_tension._surrogate_loads`` builds them."""
+    return upwind_fairlead_motion(layout, motion["surge"], motion["heave"], motion["pitch"])
 
 
-def profile_predict(sur: MooringSurrogate, scalars, x_f, z_f, dt: float, repeat: int) -> dict:
+def profile_predict(sur: MooringSurrogate, layout, x_f, z_f, dt: float, repeat: int) -> dict:
     """Median time of each stage of ``MooringSurrogate.predict`` (same operations, timed one by one)."""
+    scalars = layout_scalars(layout)
     stages: dict[str, list[float]] = {}
 
     def tick(name: str, t0: float) -> float:
@@ -109,7 +110,11 @@ def profile_predict(sur: MooringSurrogate, scalars, x_f, z_f, dt: float, repeat:
         y = sur.y_scaler.inverse(z) * 1e3
         t = tick("output unscaling", t)
         np.interp(tt, grid, y[:, 0]), np.interp(tt, grid, y[:, 1])
-        tick("interpolate back to the record", t)
+        t = tick("interpolate back to the record", t)
+        if sur.target == "residual":
+            physics = BaselinePhysics.from_dict(sur.metadata["baseline"])
+            quasi_static_loads(layout, x_f, z_f, physics.rho, physics.g)
+            tick("quasi-static baseline (MoorPy table on the fairlead path)", t)
     med = {k: statistics.median(v) for k, v in stages.items()}
     total = sum(med.values())
     return {
@@ -174,11 +179,12 @@ def main() -> None:
 
     # surrogate: predict alone, and the whole mooring-tension path after reading the CSV
     sur = MooringSurrogate.load(SURROGATE_PATH)
-    scalars, x_f, z_f = surrogate_inputs(layout, motion)
-    sur.predict(scalars, x_f, z_f, dt)  # warm-up
-    t_pred, (fx, fz) = timed(lambda: sur.predict(scalars, x_f, z_f, dt), args.repeat)
+    x_f, z_f = surrogate_inputs(layout, motion)
+    sur.predict(layout, x_f, z_f, dt)  # warm-up
+    t_pred, (fx, fz) = timed(lambda: sur.predict(layout, x_f, z_f, dt), args.repeat)
     mt_motion = {"time_s": motion["time"], "surge_m": motion["surge"], "heave_m": motion["heave"]}
-    t_path, loads = timed(lambda: _surrogate_loads(layout, mt_motion, motion["pitch"]), args.repeat)
+    qs_args = (layout, env.water_depth_m, env.rho_water_kg_m3, env.gravity_m_s2)
+    t_path, loads = timed(lambda: _surrogate_loads(qs_args, mt_motion, motion["pitch"]), args.repeat)
     meta = sur.metadata
     result["surrogate"] = {
         "model": str(SURROGATE_PATH.relative_to(ROOT)),
@@ -188,6 +194,7 @@ def main() -> None:
             "n_parameters": sur.model.n_parameters,
             "half_width": int(meta["half_width"]),
             "sample_dt_s": float(meta["sample_dt_s"]),
+            "target": sur.target,
         },
         "predict": summary(t_pred),
         "mooring_tension_path": summary(t_path),
@@ -195,7 +202,7 @@ def main() -> None:
         "tension_mean_kN": float(np.hypot(fx, fz).mean() / 1e3),
         "tension_std_kN": float(np.hypot(fx, fz).std() / 1e3),
         "meets_target": min(t_pred) <= TARGET_S,
-        "profile": profile_predict(sur, scalars, x_f, z_f, dt, args.repeat),
+        "profile": profile_predict(sur, layout, x_f, z_f, dt, args.repeat),
     }
     surrogate_s = min(t_pred)
 

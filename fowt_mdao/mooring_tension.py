@@ -42,9 +42,7 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
     pitch = np.deg2rad(motion["pitch_deg"])
     args = (layout, env.water_depth_m, env.rho_water_kg_m3, env.gravity_m_s2)
     if method == "quasi-static":
-        loads = MooringTable.for_motions(*args, motion["surge_m"], motion["heave_m"], pitch)(
-            motion["surge_m"], motion["heave_m"], pitch
-        )
+        loads = _quasi_static_loads(args, motion, pitch)
     elif method == "moordyn":
         from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads
 
@@ -57,7 +55,7 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
             chain=design.mooring.chain.model_dump(),
         )
     else:
-        loads = _surrogate_loads(layout, motion, pitch)
+        loads = _surrogate_loads(args, motion, pitch)
     columns = {
         "time_s": motion["time_s"],
         "fx_kN": loads.fx / 1e3,
@@ -68,11 +66,16 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
     return columns
 
 
-def _surrogate_loads(layout, motion: dict, pitch: np.ndarray) -> FairleadLoads:
-    """The windowed network of the mooring surrogate applied to the upwind fairlead's motion."""
+def _quasi_static_loads(args: tuple, motion: dict, pitch: np.ndarray) -> FairleadLoads:
+    """Tabulated MoorPy along the record; ``args`` = (layout, water depth, rho, g)."""
+    surge, heave = motion["surge_m"], motion["heave_m"]
+    return MooringTable.for_motions(*args, surge, heave, pitch)(surge, heave, pitch)
+
+
+def _surrogate_loads(args: tuple, motion: dict, pitch: np.ndarray) -> FairleadLoads:
+    """The mooring surrogate on the upwind fairlead's motion (a residual model on the quasi-static loads)."""
     from fowt_mdao.physics.mooring import upwind_fairlead_motion
     from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
-    from fowt_mdao.surrogates.mooring_windows import layout_scalars
 
     path = SURROGATE_PATH
     if not path.is_file():
@@ -83,7 +86,12 @@ def _surrogate_loads(layout, motion: dict, pitch: np.ndarray) -> FairleadLoads:
             f"no trained mooring surrogate at {path}; run `fowt-mdao mooring-train` (issue 6)",
         )
     sur = MooringSurrogate.load(path)
+    layout = args[0]
     x_f, z_f = upwind_fairlead_motion(layout, motion["surge_m"], motion["heave_m"], pitch)
     dt = float(motion["time_s"][1] - motion["time_s"][0])
-    fx, fz = sur.predict(layout_scalars(layout), x_f, z_f, dt)
+    baseline = None
+    if sur.target == "residual":
+        qs = _quasi_static_loads(args, motion, pitch)
+        baseline = (qs.fx, qs.fz)
+    fx, fz = sur.predict(layout, x_f, z_f, dt, baseline)
     return FairleadLoads(tension=np.hypot(fx, fz), fx=fx, fz=fz)

@@ -17,7 +17,8 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
 
     The upwind fairlead's motion x_F(t), z_F(t) and the line scalars (d, l, z, R) go through the
     trained network, which returns F_x(t), F_z(t) with the line's dynamics (drag, inertia) that the
-    quasi-static table lacks. Line geometry outside the training DOE is an ``AnalysisError``, or with
+    quasi-static table lacks; a residual model's output is added to this component's quasi-static
+    loads. Line geometry outside the training DOE is an ``AnalysisError``, or with
     ``fallback='quasi-static'`` a warning and the quasi-static loads.
     """
 
@@ -47,8 +48,12 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             warnings.warn(f"{exc}; falling back to the quasi-static mooring loads", stacklevel=2)
             super().compute(inputs, outputs)
             return
+        baseline = None
+        if self._surrogate.target == "residual":
+            super().compute(inputs, outputs)  # the quasi-static loads the network's residual is added to
+            baseline = (outputs["fairlead_fx_ts"].copy(), outputs["fairlead_fz_ts"].copy())
         x_f, z_f = upwind_fairlead_motion(layout, *motions)
-        fx, fz = self._surrogate.predict(scalars, x_f, z_f, self.options["dt"])
+        fx, fz = self._surrogate.predict(layout, x_f, z_f, self.options["dt"], baseline)
         outputs["fairlead_fx_ts"] = fx
         outputs["fairlead_fz_ts"] = fz
         outputs["fairlead_tension_ts"] = np.hypot(fx, fz)

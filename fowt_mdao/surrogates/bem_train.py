@@ -106,8 +106,12 @@ def train_bem_surrogate(
     return meta
 
 
-def load_training_config(path: Path) -> dict:
-    """The training configuration (YAML): grid, epochs, batch size, patience, seed, tolerance, LR halving."""
+def load_training_config(path: Path, required_extra: tuple[str, ...] = (), choices: dict | None = None) -> dict:
+    """The training configuration (YAML): grid, epochs, batch size, patience, seed, tolerance, LR halving.
+
+    ``required_extra`` are further required keys and ``choices`` optional keys with their allowed
+    values (the mooring surrogate's window widths, row stride and target).
+    """
     import yaml
 
     cfg = yaml.safe_load(Path(path).read_text())
@@ -121,8 +125,10 @@ def load_training_config(path: Path) -> dict:
         "patience",
         "seed",
         "tolerance",
+        *required_extra,
     )
-    optional = ("lr_patience", "min_lr")
+    choices = choices or {}
+    optional = ("lr_patience", "min_lr", *choices)
     if not isinstance(cfg, dict):
         raise InputError(path, "(document)", cfg, "must be a mapping of training settings")
     for key in required:
@@ -131,6 +137,9 @@ def load_training_config(path: Path) -> dict:
     for key in cfg:
         if key not in required + optional:
             raise InputError(path, key, cfg[key], f"unknown key; allowed: {', '.join(required + optional)}")
+    for key, allowed in choices.items():
+        if key in cfg and cfg[key] not in allowed:
+            raise InputError(path, key, cfg[key], f"allowed: {', '.join(allowed)}")
     return cfg
 
 

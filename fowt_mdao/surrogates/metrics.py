@@ -42,3 +42,21 @@ def metrics_by_mode(y_true: np.ndarray, y_pred: np.ndarray, names: tuple[str, ..
         idx = [names.index(c) for c in cols if c in names]
         out[mode] = metrics(y_true[:, idx], y_pred[:, idx])
     return out
+
+
+#: per-sample statistics of the mooring surrogate's Table 15, in this column order
+LOAD_STATISTICS = ("fx_mean", "fx_std", "fz_mean", "fz_std")
+
+
+def load_statistics(fx: np.ndarray, fz: np.ndarray) -> list[float]:
+    """Mean and standard deviation of one record's F_x and F_z, in :data:`LOAD_STATISTICS` order."""
+    return [float(fx.mean()), float(fx.std()), float(fz.mean()), float(fz.std())]
+
+
+def table15(truth: np.ndarray, pred: np.ndarray) -> dict[str, dict]:
+    """Table 15: :func:`metrics` plus MAPE of each per-sample statistic; rows of :func:`load_statistics`."""
+    truth, pred = np.asarray(truth, float), np.asarray(pred, float)
+    return {
+        name: metrics(truth[:, j], pred[:, j]) | {"MAPE": float(np.mean(np.abs(pred[:, j] / truth[:, j] - 1)))}
+        for j, name in enumerate(LOAD_STATISTICS)
+    }

@@ -5,10 +5,12 @@ from pathlib import Path
 
 import numpy as np
 
+from fowt_mdao.physics.mooring import MooringLayout
 from fowt_mdao.physics.mooring_design import shape_parameter
 from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
-from fowt_mdao.surrogates.mooring_windows import SCALAR_NAMES, window_features
+from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads
+from fowt_mdao.surrogates.mooring_windows import SCALAR_NAMES, layout_scalars, window_features
 
 
 def scalar_domain(levels: dict[str, tuple[float, float]]) -> dict[str, list[float]]:
@@ -80,7 +82,7 @@ def support_distance(scalars: np.ndarray, box: dict[str, list[float]], support: 
 
 @dataclass(frozen=True)
 class MooringSurrogate:
-    """Network, scalers and metadata (window half-width, sampling step, training domain, metrics)."""
+    """Network, scalers and metadata (window half-width, sampling step, target, training domain, metrics)."""
 
     model: Mlp
     x_scaler: Scaler
@@ -123,8 +125,39 @@ class MooringSurrogate:
         if bad:
             raise SurrogateDomainError("mooring surrogate: " + "; ".join(bad))
 
-    def predict(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, dt: float) -> tuple[np.ndarray, ...]:
-        """F_x(t), F_z(t) [N] for fairlead motion sampled at ``dt`` (resampled to the training step)."""
+    @property
+    def target(self) -> str:
+        """What the network learned: ``moordyn`` loads, or their ``residual`` over quasi-static MoorPy."""
+        return self.metadata.get("target", "moordyn")
+
+    def predict(
+        self,
+        layout: MooringLayout,
+        x_f: np.ndarray,
+        z_f: np.ndarray,
+        dt: float,
+        baseline: tuple[np.ndarray, np.ndarray] | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Upwind-line F_x(t), F_z(t) [N] for fairlead motion x_F, z_F [m] sampled at ``dt`` [s].
+
+        A residual model adds its network's output to the quasi-static loads ``baseline`` (F_x, F_z
+        at the same samples), computed with :func:`quasi_static_loads` when not given.
+        """
+        fx, fz = self.network_loads(layout_scalars(layout), x_f, z_f, dt)
+        if self.target == "moordyn":
+            return fx, fz
+        if baseline is None:
+            physics = BaselinePhysics.from_dict(self.metadata["baseline"])
+            baseline = quasi_static_loads(layout, x_f, z_f, physics.rho, physics.g)
+        return fx + baseline[0], fz + baseline[1]
+
+    def network_loads(
+        self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, dt: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The network's own output [N] (loads, or their residual) for motion sampled at ``dt``.
+
+        The motion is resampled to the training step and the output interpolated back.
+        """
         step = self.metadata["sample_dt_s"]
         t = np.arange(x_f.size) * dt
         grid = np.arange(0.0, t[-1] + 1e-9, step)

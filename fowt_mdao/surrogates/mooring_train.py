@@ -6,8 +6,10 @@ from pathlib import Path
 
 import numpy as np
 
+from fowt_mdao.physics.mooring import ChainProperties, MooringLayout
 from fowt_mdao.surrogates.bem_train import grid_from
-from fowt_mdao.surrogates.metrics import metrics
+from fowt_mdao.surrogates.metrics import load_statistics, table15
+from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads, sample_layout
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES
 from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate, sample_support, shape_coverage
 from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features
@@ -51,6 +53,24 @@ def record_scalars(variables: np.ndarray) -> np.ndarray:
     ).T
 
 
+def record_layouts(variables: np.ndarray, chain: ChainProperties) -> list[MooringLayout]:
+    """One-line layout of every sample (the chain coefficients of the dataset's design)."""
+    return [sample_layout(dict(zip(VARIABLES, row, strict=True)), chain) for row in variables]
+
+
+def record_baselines(
+    recs: dict, layouts: list[MooringLayout], physics: BaselinePhysics, echo: Callable[[str], None] = print
+) -> tuple[np.ndarray, np.ndarray]:
+    """Quasi-static F_x, F_z [N] of every record on its own fairlead path, shape (n, n_t) each."""
+    fx, fz = np.empty(recs["fx"].shape), np.empty(recs["fz"].shape)
+    t0, n = time.perf_counter(), len(layouts)
+    for k, layout in enumerate(layouts):
+        fx[k], fz[k] = quasi_static_loads(layout, recs["x_f"][k], recs["z_f"][k], physics.rho, physics.g)
+        if (k + 1) % 100 == 0 or k + 1 == n:
+            echo(f"  quasi-static baseline: {k + 1}/{n} records ({time.perf_counter() - t0:.0f} s)")
+    return fx, fz
+
+
 def _rows(recs: dict, scalars: np.ndarray, half: int, stride: int) -> tuple[np.ndarray, ...]:
     xs, ys, groups = [], [], []
     for k in range(recs["x_f"].shape[0]):
@@ -67,51 +87,50 @@ def train_mooring_surrogate(
     sample_dt: float,
     out: Path,
     domain: dict[str, list[float]],
+    physics: BaselinePhysics,
     echo: Callable[[str], None] = print,
     workers: int = 1,
 ) -> dict:
     """Search Delta x architecture; test metrics of per-sample mean and std (Table 15); write the model.
 
     ``domain`` is the line-scalar box of the dataset's DOE (:func:`scalar_domain`), stored with the
-    model together with the line shapes the samples cover (:func:`shape_coverage`).
+    model together with the line shapes the samples cover (:func:`shape_coverage`). ``physics`` are
+    the dataset design's chain and environment constants. With ``target: residual`` in ``train_cfg``
+    the network learns MoorDyn's loads minus quasi-static MoorPy's (:mod:`mooring_baseline`).
     """
     t0 = time.perf_counter()
     recs = load_records(data_dir)
     scalars = record_scalars(recs["variables"])
+    layouts = record_layouts(recs["variables"], physics.chain)
+    target = train_cfg.get("target", "moordyn")
+    baselines = record_baselines(recs, layouts, physics, echo) if target == "residual" else None
+    learned = recs if baselines is None else recs | {"fx": recs["fx"] - baselines[0], "fz": recs["fz"] - baselines[1]}
     grid = grid_from(train_cfg)
     best = []
     for delta in train_cfg["delta_s"]:
         half = int(round(delta / sample_dt))
-        x, y, groups = _rows(recs, scalars, half, train_cfg["row_stride"])
+        x, y, groups = _rows(learned, scalars, half, train_cfg["row_stride"])
         res = search(x, y, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"], workers=workers)
         echo(f"  Delta {delta:g} s: best val MSE {min(t.val_mse for t in res.trials):.3e}")
         best.append((delta, half, res))
     chosen_trial = select([r.chosen for _, _, r in best], train_cfg["tolerance"])
     delta, half, res = next(b for b in best if b[2].chosen is chosen_trial)
     test = np.unique(_rows(recs, scalars, half, train_cfg["row_stride"])[2][res.split[2]])
-    sur = MooringSurrogate(
-        res.chosen.model, res.x_scaler, res.y_scaler, {"half_width": half, "delta_s": delta, "sample_dt_s": sample_dt}
-    )
-    stats = {k: [] for k in ("fx_mean", "fx_std", "fz_mean", "fz_std")}
-    truth = {k: [] for k in stats}
+    first = {"half_width": half, "delta_s": delta, "sample_dt_s": sample_dt, "target": target}
+    sur = MooringSurrogate(res.chosen.model, res.x_scaler, res.y_scaler, first | {"baseline": physics.to_dict()})
+    stats, truth = [], []
     for k in test:
-        fx, fz = sur.predict(scalars[k], recs["x_f"][k], recs["z_f"][k], sample_dt)
-        for name, pred, ref in (("fx", fx, recs["fx"][k]), ("fz", fz, recs["fz"][k])):
-            stats[f"{name}_mean"].append(pred.mean() / 1e3)
-            stats[f"{name}_std"].append(pred.std() / 1e3)
-            truth[f"{name}_mean"].append(ref.mean() / 1e3)
-            truth[f"{name}_std"].append(ref.std() / 1e3)
-    table15 = {}
-    for key in stats:
-        m = metrics(np.array(truth[key]), np.array(stats[key]))
-        m["MAPE"] = float(np.mean(np.abs(np.array(stats[key]) / np.array(truth[key]) - 1)))
-        table15[key] = m
+        given = None if baselines is None else (baselines[0][k], baselines[1][k])
+        fx, fz = sur.predict(layouts[k], recs["x_f"][k], recs["z_f"][k], sample_dt, given)
+        stats.append(load_statistics(fx, fz))
+        truth.append(load_statistics(recs["fx"][k], recs["fz"][k]))
+    table = table15(np.array(truth) / 1e3, np.array(stats) / 1e3)
     meta = sur.metadata | {
         "n_samples": int(recs["x_f"].shape[0]),
         "n_test_samples": int(test.size),
         "test_sample_ids": [int(recs["sample_id"][k]) for k in test],
         "chosen": res.table()[res.trials.index(res.chosen)],
-        "test_metrics": table15,
+        "test_metrics": table,
         "training_time_s": time.perf_counter() - t0,
         "domain": domain | {"alpha_moor": shape_coverage(scalars)},
         "support": sample_support(scalars[np.isin(np.arange(scalars.shape[0]), test, invert=True)], domain),
@@ -119,6 +138,6 @@ def train_mooring_surrogate(
     MooringSurrogate(sur.model, sur.x_scaler, sur.y_scaler, meta).save(out)
     echo(
         f"chosen Delta {delta:g} s, {meta['chosen']}; test R2 of per-sample std: Fx "
-        f"{table15['fx_std']['R2']:.3f}, Fz {table15['fz_std']['R2']:.3f}; written {out}"
+        f"{table['fx_std']['R2']:.3f}, Fz {table['fz_std']['R2']:.3f}; written {out}"
     )
     return meta

@@ -1,0 +1,19 @@
+# Residual mooring surrogate (the shipped model): the network learns MoorDyn's fairlead loads minus
+# quasi-static MoorPy's on the same fairlead motion, i.e. only the line's dynamics; predictions add
+# the quasi-static loads back (fowt_mdao/surrogates/mooring_baseline.py). On both datasets:
+# `fowt-mdao mooring-train --data datasets/mooring --data datasets/mooring_taut --config THIS --workers 2`.
+# Delta {0.5, 1, 2} s x width {64, 128}, 2 layers, ReLU, learning rate halved on plateaus.
+target: residual
+delta_s: [0.5, 1.0, 2.0]
+depth: [2]
+width: [64, 128]
+activation: [relu]
+learning_rate: [0.002]
+max_epochs: 500
+batch_size: 512
+patience: 30
+lr_patience: 8
+min_lr: 1.0e-5
+seed: 1
+tolerance: 0.05
+row_stride: 20

@@ -242,13 +242,16 @@ def _cmd_mooring_train(args) -> int:
     from fowt_mdao.surrogates.mooring_baseline import TARGETS, BaselinePhysics
     from fowt_mdao.surrogates.mooring_dataset import training_domain
     from fowt_mdao.surrogates.mooring_train import train_mooring_surrogate
+    from fowt_mdao.surrogates.mooring_windows import WINDOW_FORMS
 
     dataset = load_mooring_dataset_config(args.dataset_config)
     design = load_design((Path(args.dataset_config).parent / dataset.design).resolve())
     env = design.environment
     train_mooring_surrogate(
         [Path(d) for d in args.data or ["datasets/mooring"]],
-        load_training_config(Path(args.config), ("delta_s", "row_stride"), {"target": TARGETS}),
+        load_training_config(
+            Path(args.config), ("delta_s", "row_stride"), {"target": TARGETS, "window_form": WINDOW_FORMS}
+        ),
         dataset.sample_dt_s,
         Path(args.out),
         training_domain(dataset),

@@ -1,4 +1,4 @@
-"""Verification reports: ``fowt-mdao bem-report`` (Tables 7-8, Figs 23-27) and ``mooring-report`` (Table 15, Figs 35-36)."""
+"""Verification reports: ``bem-report`` (Tables 7-8, Figs 23-27) and ``mooring-report`` (Table 15, Figs 35-36)."""
 
 from pathlib import Path
 

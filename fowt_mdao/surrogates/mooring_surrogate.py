@@ -162,6 +162,7 @@ class MooringSurrogate:
         t = np.arange(x_f.size) * dt
         grid = np.arange(0.0, t[-1] + 1e-9, step)
         xs, zs = np.interp(grid, t, x_f), np.interp(grid, t, z_f)
-        feats = window_features(np.asarray(scalars, float), xs, zs, int(self.metadata["half_width"]))
+        form = self.metadata.get("window_form", "absolute")
+        feats = window_features(np.asarray(scalars, float), xs, zs, int(self.metadata["half_width"]), form=form)
         y = self.y_scaler.inverse(self.model(self.x_scaler.transform(feats))) * 1e3  # kN -> N
         return np.interp(t, grid, y[:, 0]), np.interp(t, grid, y[:, 1])

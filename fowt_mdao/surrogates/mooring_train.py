@@ -71,11 +71,11 @@ def record_baselines(
     return fx, fz
 
 
-def _rows(recs: dict, scalars: np.ndarray, half: int, stride: int) -> tuple[np.ndarray, ...]:
+def _rows(recs: dict, scalars: np.ndarray, half: int, stride: int, form: str) -> tuple[np.ndarray, ...]:
     xs, ys, groups = [], [], []
     for k in range(recs["x_f"].shape[0]):
         rows = np.arange(0, recs["x_f"].shape[1], stride)
-        xs.append(window_features(scalars[k], recs["x_f"][k], recs["z_f"][k], half, rows))
+        xs.append(window_features(scalars[k], recs["x_f"][k], recs["z_f"][k], half, rows, form))
         ys.append(np.column_stack([recs["fx"][k, rows], recs["fz"][k, rows]]) / 1e3)
         groups.append(np.full(rows.size, k))
     return np.concatenate(xs), np.concatenate(ys), np.concatenate(groups)
@@ -96,27 +96,28 @@ def train_mooring_surrogate(
     ``domain`` is the line-scalar box of the dataset's DOE (:func:`scalar_domain`), stored with the
     model together with the line shapes the samples cover (:func:`shape_coverage`). ``physics`` are
     the dataset design's chain and environment constants. With ``target: residual`` in ``train_cfg``
-    the network learns MoorDyn's loads minus quasi-static MoorPy's (:mod:`mooring_baseline`).
+    the network learns MoorDyn's loads minus quasi-static MoorPy's (:mod:`mooring_baseline`);
+    ``window_form: relative`` gives it each window relative to its centre (:func:`window_features`).
     """
     t0 = time.perf_counter()
     recs = load_records(data_dir)
     scalars = record_scalars(recs["variables"])
     layouts = record_layouts(recs["variables"], physics.chain)
-    target = train_cfg.get("target", "moordyn")
+    target, form = train_cfg.get("target", "moordyn"), train_cfg.get("window_form", "absolute")
     baselines = record_baselines(recs, layouts, physics, echo) if target == "residual" else None
     learned = recs if baselines is None else recs | {"fx": recs["fx"] - baselines[0], "fz": recs["fz"] - baselines[1]}
     grid = grid_from(train_cfg)
     best = []
     for delta in train_cfg["delta_s"]:
         half = int(round(delta / sample_dt))
-        x, y, groups = _rows(learned, scalars, half, train_cfg["row_stride"])
+        x, y, groups = _rows(learned, scalars, half, train_cfg["row_stride"], form)
         res = search(x, y, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"], workers=workers)
         echo(f"  Delta {delta:g} s: best val MSE {min(t.val_mse for t in res.trials):.3e}")
         best.append((delta, half, res))
     chosen_trial = select([r.chosen for _, _, r in best], train_cfg["tolerance"])
     delta, half, res = next(b for b in best if b[2].chosen is chosen_trial)
-    test = np.unique(_rows(recs, scalars, half, train_cfg["row_stride"])[2][res.split[2]])
-    first = {"half_width": half, "delta_s": delta, "sample_dt_s": sample_dt, "target": target}
+    test = np.unique(_rows(recs, scalars, half, train_cfg["row_stride"], form)[2][res.split[2]])
+    first = {"half_width": half, "delta_s": delta, "sample_dt_s": sample_dt, "target": target, "window_form": form}
     sur = MooringSurrogate(res.chosen.model, res.x_scaler, res.y_scaler, first | {"baseline": physics.to_dict()})
     stats, truth = [], []
     for k in test:

@@ -17,13 +17,33 @@ def padded_windows(series: np.ndarray, half_width: int) -> np.ndarray:
     return sliding_window_view(padded, 2 * half_width + 1)
 
 
+#: how a window enters the features: its values, or its centre value and the others' offsets from it
+WINDOW_FORMS = ("absolute", "relative")
+
+
 def window_features(
-    scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, half_width: int, rows: np.ndarray | None = None
+    scalars: np.ndarray,
+    x_f: np.ndarray,
+    z_f: np.ndarray,
+    half_width: int,
+    rows: np.ndarray | None = None,
+    form: str = "absolute",
 ) -> np.ndarray:
-    """Feature rows [d, l, z, R, x_F window, z_F window] of one record at the time indices ``rows``."""
-    wx, wz = padded_windows(x_f, half_width), padded_windows(z_f, half_width)
+    """Feature rows [d, l, z, R, x_F window, z_F window] of one record at the time indices ``rows``.
+
+    With ``form="relative"`` each window is its centre value followed by the other samples minus
+    the centre: the same information, but after per-column scaling the wave-frequency motion of a
+    few centimetres per step is no longer swamped by the mean offset of tens of metres.
+    """
     rows = np.arange(x_f.size) if rows is None else rows
-    return np.column_stack([np.tile(scalars, (rows.size, 1)), wx[rows], wz[rows]])
+    parts = [np.tile(scalars, (rows.size, 1))]
+    for series in (x_f, z_f):
+        w = padded_windows(series, half_width)[rows]
+        if form == "relative":
+            centre = w[:, half_width : half_width + 1]
+            w = np.column_stack([centre, np.delete(w, half_width, axis=1) - centre])
+        parts.append(w)
+    return np.column_stack(parts)
 
 
 def line_scalars(

@@ -40,3 +40,18 @@ def test_a_windowed_network_learns_a_lagged_dynamic_response():
     te = res.split[2]
     pred = res.y_scaler.inverse(res.chosen.model(res.x_scaler.transform(x[te])))
     assert metrics(y[te, 0], pred[:, 0])["R2"] > 0.98  # the lag and the rate are inside the +-1 s window
+
+
+def test_relative_windows_hold_the_same_information():
+    """Relative form: centre value, then the other samples minus the centre (absolute is recoverable)."""
+    x, z = np.array([0.0, 1.0, 3.0, 6.0, 10.0]), np.array([-70.0, -70.5, -71.0, -70.5, -70.0])
+    rows = np.array([0, 2, 4])
+    rel = window_features(np.array([1.0, 2, 3, 4]), x, z, 1, rows, form="relative")
+    np.testing.assert_array_equal(rel[1], [1, 2, 3, 4, 3.0, -2.0, 3.0, -71.0, 0.5, 0.5])
+    np.testing.assert_array_equal(rel[0, 4:7], [0.0, 0.0, 1.0])  # the padded edge repeats the first sample
+    absolute = window_features(np.array([1.0, 2, 3, 4]), x, z, 1, rows)
+    for j, centre in ((4, 4), (7, 7)):  # x then z: rebuild [before, centre, after]
+        rebuilt = np.column_stack(
+            [rel[:, centre + 1] + rel[:, centre], rel[:, centre], rel[:, centre + 2] + rel[:, centre]]
+        )
+        np.testing.assert_allclose(rebuilt, absolute[:, j : j + 3])

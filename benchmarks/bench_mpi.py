@@ -6,8 +6,11 @@ serial and MPI runs alternate so that a changing background load hits both alike
 reports its own wall time, CPU time, peak memory (``resource.getrusage``) and the time of the
 command after its imports (each process pays about 2.5 s of imports, OpenMDAO's 1.9 s the largest,
 which no parallel split can share). The MPI summary
-is checked against the serial one (largest relative difference). Results are printed and written
-to ``benchmarks/results_mpi.json``. Not a test.
+is checked against the serial one (largest relative difference). A contention probe then runs
+each rank's share of the cases as an independent serial command, alone and side by side: the
+slowdown side by side is the machine's, and serial / slowest side-by-side command bounds the
+speed-up any split could reach. Results are printed and written to
+``benchmarks/results_mpi.json``. Not a test.
 """
 
 import os
@@ -55,6 +58,52 @@ def worker(report: Path, cli_args: list[str]) -> int:
     return code
 
 
+def _concurrent(jobs: list[tuple[Path, list[str]]]) -> list[dict]:
+    """Serial commands started together (one process each); each worker's own report."""
+    procs = [
+        subprocess.Popen(
+            [sys.executable, __file__, "--worker", str(report), "--", *cli_args],
+            cwd=ROOT,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.PIPE,
+            stdin=subprocess.DEVNULL,
+            text=True,
+        )
+        for report, cli_args in jobs
+    ]
+    for proc in procs:
+        _, err = proc.communicate()
+        if proc.returncode != 0:
+            raise RuntimeError(f"{proc.args} failed ({proc.returncode}):\n{err[-3000:]}")
+    return [json.loads(report.read_text())["ranks"][0] for report, _ in jobs]
+
+
+def contention_probe(tmp: Path, cases: str, args, shares: list[list[str]]) -> dict:
+    """The machine's own limit: each rank's share of the cases as an independent serial run, alone and side by side.
+
+    No MPI and nothing shared, so the side-by-side slowdown is the cores' mutual interference
+    (caches, memory bandwidth, the hypervisor), and serial / slowest side-by-side run bounds what
+    any split over the ranks could reach here.
+    """
+    import yaml
+
+    doc = yaml.safe_load(Path(cases).read_text())
+    files = []
+    for r, ids in enumerate(shares):
+        part = tmp / f"share{r}.yaml"
+        part.write_text(yaml.safe_dump(doc | {"cases": {cid: doc["cases"][cid] for cid in ids}}))
+        files.append(str(part))
+    alone = [_concurrent([(tmp / f"a{r}.json", args(tmp / f"alone{r}", f))])[0] for r, f in enumerate(files)]
+    together = _concurrent([(tmp / f"t{r}.json", args(tmp / f"together{r}", f)) for r, f in enumerate(files)])
+    return {
+        "alone_command_s": [a["command_s"] for a in alone],
+        "side_by_side_command_s": [t["command_s"] for t in together],
+        "alone_cpu_s": [a["cpu_s"] for a in alone],
+        "side_by_side_cpu_s": [t["cpu_s"] for t in together],
+        "slowdown_side_by_side": [t["cpu_s"] / a["cpu_s"] for a, t in zip(alone, together, strict=True)],
+    }
+
+
 def _launch(ranks: int, report: Path, cli_args: list[str]) -> dict:
     """One command in fresh processes: outside wall time, load average, the workers' reports."""
     cmd = [sys.executable, __file__, "--worker", str(report), "--", *cli_args]
@@ -89,12 +138,13 @@ def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
     runs: dict[str, list[dict]] = {"serial": [], "mpi": []}
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        args = lambda out: ["--cache-dir", str(tmp / "cache"), "run", cases, "--design", design, "--out", str(out)]  # noqa: E731
+        args = lambda out, c=cases: ["--cache-dir", str(tmp / "cache"), "run", c, "--design", design, "--out", str(out)]  # noqa: E731
         _launch(1, tmp / "warm.json", args(tmp / "warm"))  # BEM solve, Capytaine and matplotlib caches
         for i in range(repeats):
             runs["serial"].append(_launch(1, tmp / f"s{i}.json", args(tmp / f"serial{i}")))
             runs["mpi"].append(_launch(ranks, tmp / f"m{i}.json", args(tmp / f"mpi{i}")))
         serial, mpi = (json.loads((tmp / f"{k}0" / "summary.json").read_text()) for k in ("serial", "mpi"))
+        probe = contention_probe(tmp, cases, args, mpi["parallel"]["cases_per_rank"])
     if mpi.get("parallel", {}).get("ranks") != ranks:
         raise RuntimeError(f"the MPI run did not share the cases over {ranks} ranks: {mpi.get('parallel')}")
     med = {k: statistics.median(r["wall_s"] for r in v) for k, v in runs.items()}
@@ -136,6 +186,8 @@ def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
         },
         "mpi_ranks": per_rank,
         "max_relative_difference": max_relative_difference(serial["cases"], mpi["cases"]),
+        "contention_probe": probe,
+        "split_bound_speedup": command["serial_median"] / max(probe["side_by_side_command_s"]),
         "load_1min_before_runs": [round(r["load_1min_before"], 2) for v in runs.values() for r in v],
         "runs": runs,
     }
@@ -168,6 +220,15 @@ def main() -> int:
         + ", ".join(f"rank {p['rank']} {p['max_rss_mb']:.0f} MB ({len(p['cases'])} cases)" for p in r["mpi_ranks"])
     )
     print(f"largest relative difference serial vs MPI: {r['max_relative_difference']:.3g}")
+    c = r["contention_probe"]
+    print(
+        "each rank's share as its own serial run: alone "
+        + ", ".join(f"{v:.1f}" for v in c["alone_command_s"])
+        + " s, side by side "
+        + ", ".join(f"{v:.1f}" for v in c["side_by_side_command_s"])
+        + f" s (CPU slowdown {', '.join(f'{v:.2f}' for v in c['slowdown_side_by_side'])}); "
+        f"bound on any split: {r['split_bound_speedup']:.2f}x"
+    )
     return 0
 
 

@@ -49,6 +49,12 @@ def _shards(path, n=30, n_t=400, dt=0.1):
     _write(path, variables, x_f, z_f, fx, 0.8 * fx)
 
 
+def _config(**over) -> dict:
+    """A small training configuration (keys as in datasets/mooring_training*.yaml)."""
+    base = dict(depth=[1], activation=["relu"], learning_rate=[0.005], batch_size=256, seed=0, tolerance=0.05)
+    return base | over
+
+
 DOMAIN = {
     "chain_diameter_m": [0.06, 0.08],
     "line_length_m": [880.0, 920.0],
@@ -59,19 +65,7 @@ DOMAIN = {
 
 def test_train_and_predict(tmp_path):
     _shards(tmp_path / "data")
-    cfg = dict(
-        delta_s=[0.1, 4.0],
-        depth=[1],
-        width=[32],
-        activation=["relu"],
-        learning_rate=[0.005],
-        max_epochs=80,
-        batch_size=256,
-        patience=15,
-        seed=0,
-        tolerance=0.05,
-        row_stride=2,
-    )
+    cfg = _config(delta_s=[0.1, 4.0], width=[32], max_epochs=80, patience=15, row_stride=2)
     meta = train_mooring_surrogate(
         tmp_path / "data", cfg, 0.1, tmp_path / "m.npz", DOMAIN, PHYSICS, echo=lambda _: None
     )
@@ -97,19 +91,7 @@ def test_report(tmp_path):
     from fowt_mdao.reports import mooring_report
 
     _shards(tmp_path / "data")
-    cfg = dict(
-        delta_s=[1.0],
-        depth=[1],
-        width=[16],
-        activation=["relu"],
-        learning_rate=[0.005],
-        max_epochs=10,
-        batch_size=256,
-        patience=5,
-        seed=0,
-        tolerance=0.05,
-        row_stride=4,
-    )
+    cfg = _config(delta_s=[1.0], width=[16], max_epochs=10, patience=5, row_stride=4)
     train_mooring_surrogate(tmp_path / "data", cfg, 0.1, tmp_path / "m.npz", DOMAIN, PHYSICS, echo=lambda _: None)
     metrics = mooring_report(tmp_path / "m.npz", tmp_path / "data", tmp_path / "r.md", tmp_path / "fig", n_examples=1)
     assert "| MAPE |" in (tmp_path / "r.md").read_text() and set(metrics) == {"fx_mean", "fx_std", "fz_mean", "fz_std"}
@@ -130,20 +112,8 @@ def test_residual_target_learns_only_the_dynamics(tmp_path):
     fx = np.array([q[0] for q in qs]) + drag
     fz = np.array([q[1] for q in qs]) + 0.3 * drag
     _write(tmp_path / "data", variables, x_f, z_f, fx, fz)
-    cfg = dict(
-        delta_s=[0.5],
-        depth=[2],
-        width=[32],
-        activation=["relu"],
-        learning_rate=[0.005],
-        max_epochs=150,
-        batch_size=128,
-        patience=20,
-        seed=0,
-        tolerance=0.05,
-        row_stride=1,
-        target="residual",
-    )
+    over = dict(delta_s=[0.5], depth=[2], width=[32], max_epochs=150, batch_size=128, patience=20, row_stride=1)
+    cfg = _config(**over, target="residual")
     domain = DOMAIN | {"line_length_m": [900.0, 935.0]}
     meta = train_mooring_surrogate(tmp_path / "data", cfg, dt, tmp_path / "m.npz", domain, PHYSICS, echo=lambda _: None)
     assert meta["target"] == "residual"

@@ -99,15 +99,14 @@ def profile_predict(sur: MooringSurrogate, layout, x_f, z_f, dt: float, repeat: 
         form = sur.metadata.get("window_form", "absolute")
         feats = window_features(np.asarray(scalars, float), xs, zs, int(sur.metadata["half_width"]), form=form)
         t = tick("feature windows", t)
-        z = sur.x_scaler.transform(feats)
-        t = tick("input scaling", t)
-        n_layers = len(sur.model.weights)
-        for k, (w, b) in enumerate(zip(sur.model.weights, sur.model.biases, strict=True)):
+        z, net = feats, sur.unscaled_model  # the input scaling is folded into the first layer
+        n_layers = len(net.weights)
+        for k, (w, b) in enumerate(zip(net.weights, net.biases, strict=True)):
             z = z @ w.T + b
             t = tick(f"layer {k + 1} matmul + bias {w.shape[1]}->{w.shape[0]}", t)
             if k < n_layers - 1:
-                z = np.maximum(z, 0.0) if sur.model.activation == "relu" else 1.0 / (1.0 + np.exp(-z))
-                t = tick(f"layer {k + 1} {sur.model.activation}", t)
+                z = np.maximum(z, 0.0) if net.activation == "relu" else 1.0 / (1.0 + np.exp(-z))
+                t = tick(f"layer {k + 1} {net.activation}", t)
         y = sur.y_scaler.inverse(z) * 1e3
         t = tick("output unscaling", t)
         np.interp(tt, grid, y[:, 0]), np.interp(tt, grid, y[:, 1])

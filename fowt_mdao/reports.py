@@ -23,7 +23,8 @@ _ROWS = ("MSE", "RMSE", "MAE", "R2", "NRMSE_range", "NRMSE_mean")
 def _table(by: dict[str, dict], heads: list[str], rows: tuple[str, ...] = _ROWS) -> list[str]:
     lines = ["| metric | " + " | ".join(heads) + " |", "|---" * (len(heads) + 1) + "|"]
     for row in rows:
-        lines.append(f"| {row} | " + " | ".join(f"{by[h][row]:.3g}" for h in heads) + " |")
+        fmt = ".5f" if row == "R2" else ".3g"  # R² close to 1 needs its decimals
+        lines.append(f"| {row} | " + " | ".join(f"{by[h][row]:{fmt}}" for h in heads) + " |")
     return lines
 
 

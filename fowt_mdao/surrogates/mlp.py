@@ -51,6 +51,12 @@ class Mlp:
                 z = act(z)
         return z
 
+    def with_input_scaling(self, scaler: Scaler) -> "Mlp":
+        """The same network on unscaled inputs: the scaler folded into the first layer's weights and bias."""
+        w = self.weights[0] / scaler.std
+        b = self.biases[0] - w @ scaler.mean
+        return Mlp([w, *self.weights[1:]], [b, *self.biases[1:]], self.activation)
+
     @property
     def n_parameters(self) -> int:
         """Number of weights and biases."""

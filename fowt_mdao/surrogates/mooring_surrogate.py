@@ -1,6 +1,7 @@
 """The mooring-load surrogate: windowed network from fairlead motion to upwind-line F_x(t), F_z(t)."""
 
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -98,6 +99,11 @@ class MooringSurrogate:
         """Write the model file."""
         save_network(path, self.model, self.x_scaler, self.y_scaler, self.metadata)
 
+    @cached_property
+    def unscaled_model(self) -> Mlp:
+        """The network on unscaled features (the input scaler folded into its first layer)."""
+        return self.model.with_input_scaling(self.x_scaler)
+
     def check_domain(self, scalars: np.ndarray) -> None:
         """Raise :class:`SurrogateDomainError` outside the DOE box, the covered line shapes or the support."""
         box = self.metadata.get("domain")
@@ -164,5 +170,5 @@ class MooringSurrogate:
         xs, zs = np.interp(grid, t, x_f), np.interp(grid, t, z_f)
         form = self.metadata.get("window_form", "absolute")
         feats = window_features(np.asarray(scalars, float), xs, zs, int(self.metadata["half_width"]), form=form)
-        y = self.y_scaler.inverse(self.model(self.x_scaler.transform(feats))) * 1e3  # kN -> N
+        y = self.y_scaler.inverse(self.unscaled_model(feats)) * 1e3  # kN -> N
         return np.interp(t, grid, y[:, 0]), np.interp(t, grid, y[:, 1])

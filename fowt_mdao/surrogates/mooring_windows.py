@@ -6,15 +6,8 @@ first and last samples, so every time step of a record gets a prediction.
 """
 
 import numpy as np
-from numpy.lib.stride_tricks import sliding_window_view
 
 SCALAR_NAMES = ("chain_diameter_m", "line_length_m", "height_m", "span_m")
-
-
-def padded_windows(series: np.ndarray, half_width: int) -> np.ndarray:
-    """(n, 2 half_width + 1) windows centred on every sample, edges padded with the end values."""
-    padded = np.pad(np.asarray(series, float), half_width, mode="edge")
-    return sliding_window_view(padded, 2 * half_width + 1)
 
 
 #: how a window enters the features: its values, or its centre value and the others' offsets from it
@@ -33,17 +26,30 @@ def window_features(
 
     With ``form="relative"`` each window is its centre value followed by the other samples minus
     the centre: the same information, but after per-column scaling the wave-frequency motion of a
-    few centimetres per step is no longer swamped by the mean offset of tens of metres.
+    few centimetres per step is no longer swamped by the mean offset of tens of metres. The rows
+    are filled column by column into one array (a 1 h record at 10 Hz and Delta = 8 s is 36,000
+    rows of 326 features).
     """
-    rows = np.arange(x_f.size) if rows is None else rows
-    parts = [np.tile(scalars, (rows.size, 1))]
-    for series in (x_f, z_f):
-        w = padded_windows(series, half_width)[rows]
-        if form == "relative":
-            centre = w[:, half_width : half_width + 1]
-            w = np.column_stack([centre, np.delete(w, half_width, axis=1) - centre])
-        parts.append(w)
-    return np.column_stack(parts)
+    n = x_f.size if rows is None else len(rows)
+    width = 2 * half_width + 1
+    out = np.empty((n, len(scalars) + 2 * width), order="F")
+    out[:, : len(scalars)] = scalars
+    order = list(range(width))
+    if form == "relative":
+        order = [half_width, *(j for j in order if j != half_width)]
+    for k, series in enumerate((x_f, z_f)):
+        padded = np.pad(np.asarray(series, float), half_width, mode="edge")
+        centre = _shifted(padded, half_width, n, rows)
+        first = len(scalars) + k * width
+        for c, j in enumerate(order):
+            col = _shifted(padded, j, n, rows)
+            out[:, first + c] = col if form == "absolute" or c == 0 else col - centre
+    return out
+
+
+def _shifted(padded: np.ndarray, j: int, n: int, rows: np.ndarray | None) -> np.ndarray:
+    """Window column ``j`` (sample t - half_width + j) of every row."""
+    return padded[j : j + n] if rows is None else padded[np.asarray(rows) + j]
 
 
 def line_scalars(

@@ -57,7 +57,7 @@ def test_contract_matches_quasi_static(design):
 
 
 def test_slow_motion_is_quasi_static(design):
-    """At a 200 s period the line is quasi-static: the surrogate agrees with MoorPy (measured 0.05 %, 1.2 %)."""
+    """At a 200 s period the line is quasi-static: the surrogate agrees with MoorPy (measured -0.05 %, -1.3 %)."""
     rec = harmonic(200.0, 3.0)
     qs_mean, qs_std = stats(run(design, MooringTensionQuasiStatic, rec))
     su_mean, su_std = stats(run(design, MooringTensionSurrogate, rec))
@@ -68,7 +68,8 @@ def test_slow_motion_is_quasi_static(design):
 def test_wave_frequency_dynamics_follow_moordyn(design):
     """At a 10 s period drag and inertia multiply the tension std ~4x over quasi-static; the surrogate has it.
 
-    Measured: quasi-static 10.9 kN, MoorDyn 41.7 kN, surrogate 45.8 kN (10 %).
+    Measured: quasi-static 10.9 kN, MoorDyn 41.7 kN, surrogate 46.2 kN (+11 %; the residual network adds
+    the dynamics to the quasi-static loads).
     """
     pytest.importorskip("moordyn")
     from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads

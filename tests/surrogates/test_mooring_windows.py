@@ -3,11 +3,11 @@
 import numpy as np
 import pytest
 
-from fowt_mdao.surrogates.mooring_windows import line_scalars, padded_windows, window_features
+from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features
 
 
 def test_windows_are_centred_and_edge_padded():
-    w = padded_windows(np.arange(5.0), 2)
+    w = window_features(np.zeros(4), np.arange(5.0), np.zeros(5), 2)[:, 4:9]
     assert w.shape == (5, 5)
     assert np.array_equal(w[2], [0, 1, 2, 3, 4]) and np.array_equal(w[0], [0, 0, 0, 1, 2])
     f = window_features(np.array([1.0, 2, 3, 4]), np.arange(5.0), -np.arange(5.0), 1, rows=np.array([1, 4]))

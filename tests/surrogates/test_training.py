@@ -102,3 +102,12 @@ def test_metrics_by_hand():
     assert_near_equal([m["MSE"], m["MAE"], m["R2"]], [1 / 3, 1 / 3, 1 - 1 / 2], 1e-12)
     assert_near_equal(m["NRMSE_range"], np.sqrt(1 / 3) / 2, 1e-12)
     assert_near_equal(Scaler.fit(np.array([[1.0], [3.0]])).transform(np.array([[3.0]])), [[1.0]], 1e-12)
+
+
+def test_input_scaling_folds_into_the_first_layer():
+    """Mlp(scaler(x)) == Mlp.with_input_scaling(scaler)(x) for a random network and scaler."""
+    rng = np.random.default_rng(3)
+    net = Mlp([rng.normal(size=(5, 3)), rng.normal(size=(2, 5))], [rng.normal(size=5), rng.normal(size=2)], "sigmoid")
+    x = rng.normal(10.0, 4.0, size=(7, 3))
+    scaler = Scaler.fit(x)
+    np.testing.assert_allclose(net.with_input_scaling(scaler)(x), net(scaler.transform(x)), rtol=1e-12, atol=1e-12)

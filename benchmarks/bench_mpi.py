@@ -8,8 +8,7 @@ command after its imports (each process pays about 2.5 s of imports, OpenMDAO's 
 which no parallel split can share). The MPI summary
 is checked against the serial one (largest relative difference). A contention probe then runs
 each rank's share of the cases as an independent serial command, alone and side by side: the
-slowdown side by side is the machine's, and serial / slowest side-by-side command bounds the
-speed-up any split could reach. Results are printed and written to
+CPU-time slowdown side by side is the machine's own, whatever the code does. Results are printed and written to
 ``benchmarks/results_mpi.json``. Not a test.
 """
 
@@ -81,9 +80,10 @@ def _concurrent(jobs: list[tuple[Path, list[str]]]) -> list[dict]:
 def contention_probe(tmp: Path, cases: str, args, shares: list[list[str]]) -> dict:
     """The machine's own limit: each rank's share of the cases as an independent serial run, alone and side by side.
 
-    No MPI and nothing shared, so the side-by-side slowdown is the cores' mutual interference
-    (caches, memory bandwidth, the hypervisor), and serial / slowest side-by-side run bounds what
-    any split over the ranks could reach here.
+    No MPI and nothing shared, so the CPU-time slowdown side by side is the cores' mutual
+    interference (caches, memory bandwidth, the hypervisor), and serial / the slower half side by
+    side is what an embarrassingly parallel split with no communication reaches here (each half
+    also pays its own design step, RAO plot and summary, which the MPI run does once).
     """
     import yaml
 
@@ -187,7 +187,7 @@ def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
         "mpi_ranks": per_rank,
         "max_relative_difference": max_relative_difference(serial["cases"], mpi["cases"]),
         "contention_probe": probe,
-        "split_bound_speedup": command["serial_median"] / max(probe["side_by_side_command_s"]),
+        "independent_halves_speedup": command["serial_median"] / max(probe["side_by_side_command_s"]),
         "load_1min_before_runs": [round(r["load_1min_before"], 2) for v in runs.values() for r in v],
         "runs": runs,
     }
@@ -227,7 +227,7 @@ def main() -> int:
         + " s, side by side "
         + ", ".join(f"{v:.1f}" for v in c["side_by_side_command_s"])
         + f" s (CPU slowdown {', '.join(f'{v:.2f}' for v in c['slowdown_side_by_side'])}); "
-        f"bound on any split: {r['split_bound_speedup']:.2f}x"
+        f"serial / slower half side by side: {r['independent_halves_speedup']:.2f}x"
     )
     return 0
 

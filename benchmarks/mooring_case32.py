@@ -1,4 +1,4 @@
-"""Paper Fig. 37 on the reference design: upwind fairlead tension by three methods, cases 3.2 and 1.2.
+"""Paper Fig. 37 on the reference design: upwind fairlead tension by three methods, cases 3.2 and 1.2 (+ wave-only).
 
 The 1 h C1 platform motion of each case (``inputs/oc3_reference.yaml``, ``cases/verification.yaml``)
 is written as a motion CSV (the columns ``fowt-mdao run`` writes, full precision) and passed to
@@ -7,7 +7,8 @@ surrogate. Statistics, rainflow DELs (m = 3, 3,600 reference cycles, half cycles
 stress damage (studless-chain S-N curve, corroded diameter, no R_mu) go to
 ``benchmarks/results_mooring_case32.json``; figures to ``docs/figures/mooring_case32_*.png``.
 
-Run ``.venv/bin/python benchmarks/mooring_case32.py`` (about 20 s on one core). Not a test.
+The other wave-only cases (1.1, 1.3-1.5) are run the same way for their statistics, without figures.
+Run ``.venv/bin/python benchmarks/mooring_case32.py`` (about 45 s on one core). Not a test.
 """
 
 import os
@@ -42,7 +43,8 @@ ROOT = Path(__file__).resolve().parents[1]
 DESIGN = ROOT / "inputs" / "oc3_reference.yaml"
 CASES = ROOT / "cases" / "verification.yaml"
 DLC = ROOT / "cases" / "design_load_cases.yaml"
-CASE_IDS = ("3.2", "1.2")
+CASE_IDS = ("3.2", "1.2")  # plotted
+OTHER_WAVE_ONLY = ("1.1", "1.3", "1.4", "1.5")  # statistics only: the wave-only target is for every such case
 WELCH_SEGMENT = 2**14  # 819 s at 0.05 s: resolves the 0.007 Hz surge resonance
 
 
@@ -151,7 +153,7 @@ def main() -> None:
     design, dlc = load_design(DESIGN), load_dlc(DLC)
     fat = fatigue_options(design, dlc)["case"]
     d_corr = corroded_chain_diameter(design.mooring.chain.nominal_diameter_m, fat["corrosion_allowance"], 1.0)
-    motions, c1_s = c1_motions(CASE_IDS)
+    motions, c1_s = c1_motions(CASE_IDS + OTHER_WAVE_ONLY)
     result = {
         "machine": platform.processor() or platform.machine(),
         "python": platform.python_version(),
@@ -177,9 +179,11 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(args.work) if args.work else Path(tmp)
         work.mkdir(parents=True, exist_ok=True)
-        for cid in CASE_IDS:
+        for cid in CASE_IDS + OTHER_WAVE_ONLY:
             block, tensions, curves = run_case(cid, motions[cid], work, fat, d_corr)
             result["cases"][cid] = block
+            if cid not in CASE_IDS:
+                continue
             time_s = motions[cid]["time"]
             fs = 1.0 / (time_s[1] - time_s[0])
             psd = {m: welch(t, fs=fs, nperseg=WELCH_SEGMENT, detrend="constant")[1] for m, t in tensions.items()}

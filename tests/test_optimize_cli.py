@@ -1,5 +1,6 @@
 """``fowt-mdao optimize``: a short C2 run writes optimization.json and the history plot; bad files exit 2."""
 
+import copy
 import json
 from pathlib import Path
 
@@ -46,18 +47,39 @@ def test_short_c2_run(tmp_path, cache_dir):
     assert (out / "history_C2.png").stat().st_size > 10_000
 
 
+def _narrowed_surrogate_design(tmp_path, lower_d: float) -> Path:
+    """The nine-radius design with a copy of the shipped mooring surrogate whose domain starts at ``lower_d``."""
+    from fowt_mdao.mooring_tension import SURROGATE_PATH
+    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+
+    sur = MooringSurrogate.load(SURROGATE_PATH)
+    meta = copy.deepcopy(sur.metadata)
+    meta["domain"]["chain_diameter_m"][0] = lower_d
+    MooringSurrogate(sur.model, sur.x_scaler, sur.y_scaler, meta).save(tmp_path / "narrow.npz")
+    doc = yaml.safe_load((ROOT / "inputs" / "oc3_9radii.yaml").read_text())
+    doc["mooring_loads"] = {"method": "surrogate", "surrogate_model": str(tmp_path / "narrow.npz")}
+    doc["turbine"]["rotor_file"] = str(ROOT / "inputs" / doc["turbine"]["rotor_file"])
+    path = tmp_path / "design.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    return path
+
+
 def test_failed_evaluations_are_flagged_and_the_optimiser_goes_on(tmp_path, cache_dir):
-    """Below d = 0.056 m the mooring surrogate's domain ends: IPOPT steps there, backs off and continues."""
-    cfg = _config(tmp_path, design_variables__chain_diameter_m={"lower": 0.03, "upper": 0.084}, driver__max_iter=3)
+    """The C2 optimum's chain (63 mm) lies below a surrogate domain cut at 66 mm: IPOPT steps there,
+    every such evaluation fails with a flagged domain error, IPOPT backs off and continues."""
+    cfg = _config(tmp_path, driver__max_iter=3)
+    doc = yaml.safe_load(cfg.read_text())
+    doc["design"] = str(_narrowed_surrogate_design(tmp_path, 0.066))
+    cfg.write_text(yaml.safe_dump(doc))
     out = tmp_path / "out"
     assert main(["--cache-dir", str(cache_dir), "optimize", str(cfg), "--model", "C2", "--out", str(out)]) == 0
     r = json.loads((out / "optimization.json").read_text())
     assert r["failed_evaluations"] == len(r["failures"]) > 0 and r["iterations"] == 3
     for failure in r["failures"]:
-        assert failure["design_variables"]["chain_diameter_m"] < 0.056 and "chain_diameter_m" in failure["error"]
+        assert failure["design_variables"]["chain_diameter_m"] < 0.066 and "chain_diameter_m" in failure["error"]
         assert all(np.isfinite(v) for v in failure["design_variables"].values())
     final = r["final"]
-    assert 0.056 <= final["design_variables"]["chain_diameter_m"] and final["cost_usd"] < r["initial"]["cost_usd"]
+    assert 0.066 <= final["design_variables"]["chain_diameter_m"] and final["cost_usd"] < r["initial"]["cost_usd"]
     assert all(np.isfinite(c["value"]) and c["margin"] > -0.01 * c["limit"] for c in final["constraints"].values())
 
 

@@ -236,28 +236,10 @@ def _cmd_mooring_dataset(args) -> int:
 
 
 def _cmd_mooring_train(args) -> int:
-    from fowt_mdao.config import load_design, load_mooring_dataset_config
-    from fowt_mdao.model import mooring_layout
-    from fowt_mdao.surrogates.bem_train import load_training_config
-    from fowt_mdao.surrogates.mooring_baseline import TARGETS, BaselinePhysics
-    from fowt_mdao.surrogates.mooring_dataset import training_domain
-    from fowt_mdao.surrogates.mooring_train import train_mooring_surrogate
-    from fowt_mdao.surrogates.mooring_windows import WINDOW_FORMS
+    from fowt_mdao.surrogates.mooring_train import train_from_files
 
-    dataset = load_mooring_dataset_config(args.dataset_config)
-    design = load_design((Path(args.dataset_config).parent / dataset.design).resolve())
-    env = design.environment
-    train_mooring_surrogate(
-        [Path(d) for d in args.data or ["datasets/mooring"]],
-        load_training_config(
-            Path(args.config), ("delta_s", "row_stride"), {"target": TARGETS, "window_form": WINDOW_FORMS}
-        ),
-        dataset.sample_dt_s,
-        Path(args.out),
-        training_domain(dataset),
-        BaselinePhysics(mooring_layout(design).chain, env.rho_water_kg_m3, env.gravity_m_s2),
-        workers=args.workers,
-    )
+    data = [Path(d) for d in args.data or ["datasets/mooring"]]
+    train_from_files(data, Path(args.dataset_config), Path(args.config), Path(args.out), args.workers)
     return 0
 
 

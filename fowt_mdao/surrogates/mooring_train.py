@@ -142,3 +142,25 @@ def train_mooring_surrogate(
         f"{table['fx_std']['R2']:.3f}, Fz {table['fz_std']['R2']:.3f}; written {out}"
     )
     return meta
+
+
+def train_from_files(
+    data_dirs: list[Path], dataset_config: Path, train_config: Path, out: Path, workers: int = 1
+) -> dict:
+    """``mooring-train``: the dataset config gives the sampling step, the DOE box and the design's physics."""
+    from fowt_mdao.config import load_design, load_mooring_dataset_config
+    from fowt_mdao.model import mooring_layout
+    from fowt_mdao.surrogates.bem_train import load_training_config
+    from fowt_mdao.surrogates.mooring_baseline import TARGETS
+    from fowt_mdao.surrogates.mooring_dataset import training_domain
+    from fowt_mdao.surrogates.mooring_windows import WINDOW_FORMS
+
+    dataset = load_mooring_dataset_config(dataset_config)
+    design = load_design((dataset_config.parent / dataset.design).resolve())
+    env = design.environment
+    physics = BaselinePhysics(mooring_layout(design).chain, env.rho_water_kg_m3, env.gravity_m_s2)
+    choices = {"target": TARGETS, "window_form": WINDOW_FORMS}
+    cfg = load_training_config(train_config, ("delta_s", "row_stride"), choices)
+    return train_mooring_surrogate(
+        data_dirs, cfg, dataset.sample_dt_s, out, training_domain(dataset), physics, workers=workers
+    )

@@ -1,5 +1,7 @@
 """mooring-train on synthetic shards: Delta search, per-sample Table 15 metrics, the model predicts series."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from openmdao.utils.assert_utils import assert_near_equal
@@ -129,3 +131,25 @@ def test_residual_target_learns_only_the_dynamics(tmp_path):
     fx_rest, _ = sur.predict(layouts[k], *rest, dt)
     fx_static, _ = quasi_static_loads(layouts[k], *rest, PHYSICS.rho, PHYSICS.g)
     assert_near_equal(fx_rest.mean(), fx_static.mean(), 0.02)  # residual ~0 at rest: the catenary's pretension
+
+
+@pytest.mark.parametrize(
+    ("change", "hint"),
+    [({"target": "loads"}, "allowed: moordyn, residual"), ({"window": 3}, "unknown key"), ({"delta_s": None}, "")],
+)
+def test_bad_training_config_is_an_input_error(tmp_path, capsys, change, hint):
+    """mooring-train names the file and key of a bad training config (exit 2) before reading any data."""
+    import yaml
+
+    from fowt_mdao.cli import main
+
+    root = Path(__file__).resolve().parents[2]
+    cfg = yaml.safe_load((root / "datasets" / "mooring_training_residual.yaml").read_text())
+    cfg = {k: v for k, v in (cfg | change).items() if v is not None}
+    path = tmp_path / "train.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    args = ["mooring-train", "--data", str(tmp_path / "none"), "--config", str(path), "--out", str(tmp_path / "m.npz")]
+    assert main([*args, "--dataset-config", str(root / "datasets" / "mooring_dataset.yaml")]) == 2
+    err = capsys.readouterr().err
+    assert str(path) in err and next(iter(change)) in err and hint in err
+    assert not (tmp_path / "m.npz").exists()

@@ -1,4 +1,4 @@
-"""The mooring-load surrogate: windowed network from fairlead motion to upwind-line F_x(t), F_z(t)."""
+"""The mooring-load surrogate: windowed network from fairlead motion to upwind F_x(t), F_z(t) or their residual."""
 
 from dataclasses import dataclass
 from functools import cached_property

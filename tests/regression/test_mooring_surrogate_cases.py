@@ -1,0 +1,64 @@
+"""The shipped mooring surrogate on the reference design's own 1 h C1 motions, against MoorDyn (issue 6 targets).
+
+Measured by ``benchmarks/mooring_case32.py`` (``benchmarks/results_mooring_case32.json``): upwind
+fairlead tension std, quasi-static / MoorDyn / surrogate, case 3.2 102.54 / 102.65 / 102.18 kN
+(DEL 61.9 / 71.4 / 71.2 kN), wave-only case 1.2 1.13 / 6.57 / 5.98 kN. The runs are deterministic.
+Held here: in case 1.2 quasi-static misses most of MoorDyn's std and the surrogate is within the
+issue's 20 %; in case 3.2 the surrogate's std and DEL are within 3 % of MoorDyn's.
+"""
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from openmdao.utils.assert_utils import assert_near_equal
+
+from fowt_mdao.adapters.rainflow import rainflow_cycles
+from fowt_mdao.io.files import write_csv
+from fowt_mdao.model import build_problem
+from fowt_mdao.mooring_tension import METHODS, mooring_tension
+from fowt_mdao.physics.fatigue import damage_equivalent_load
+
+DESIGN = Path(__file__).resolve().parents[2] / "inputs" / "oc3_reference.yaml"
+
+pytest.importorskip("moordyn")
+
+
+@pytest.fixture(scope="module")
+def tensions(design, cases, cache_dir, tmp_path_factory) -> dict[str, dict[str, np.ndarray]]:
+    """Upwind fairlead tension [kN] of cases 1.2 and 3.2 by each method, from C1's 1 h motion."""
+    prob = build_problem(design, cases, ["1.2", "3.2"], cache_dir=cache_dir)
+    prob.run_model()
+    work = tmp_path_factory.mktemp("mooring_cases")
+    out = {}
+    for cid in ("1.2", "3.2"):
+        get = lambda n, c=cid: np.asarray(prob.get_val(f"cases.case_{c.replace('.', '_')}.{n}"))  # noqa: E731
+        motion = write_csv(
+            work / f"motion_{cid}.csv",
+            {
+                "time_s": get("time"),
+                "surge_m": get("surge_ts"),
+                "heave_m": get("heave_ts"),
+                "pitch_deg": np.rad2deg(get("pitch_ts")),
+            },
+            fmt="%.12g",
+        )
+        out[cid] = {
+            m: np.asarray(mooring_tension(str(motion), str(DESIGN), m, str(work / f"t_{cid}_{m}.csv"))["tension_kN"])
+            for m in METHODS
+        }
+    return out
+
+
+def test_wave_only_dynamics(tensions):
+    t = tensions["1.2"]
+    assert t["quasi-static"].std() < 0.3 * t["moordyn"].std()  # quasi-static misses most of it
+    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.2)
+
+
+def test_rated_case_std_and_del(tensions):
+    t = tensions["3.2"]
+    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.03)
+    dels = {m: damage_equivalent_load(*rainflow_cycles(v, "half"), 3.0, 3600.0) for m, v in t.items()}
+    assert_near_equal(dels["surrogate"], dels["moordyn"], 0.03)
+    assert dels["quasi-static"] < 0.9 * dels["moordyn"]  # quasi-static misses the wave-frequency cycles

@@ -88,9 +88,9 @@ def mooring_report(
 ) -> dict:
     """Table 15 of the shipped mooring surrogate and time series / PSDs of a few test samples (Figs 35-36)."""
     from fowt_mdao.io.surrogate_plots import plot_series_and_psd
-    from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads
+    from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics
     from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
-    from fowt_mdao.surrogates.mooring_train import load_records, record_layouts
+    from fowt_mdao.surrogates.mooring_train import load_records, record_baselines, record_layouts
 
     sur = MooringSurrogate.load(model_path)
     recs = load_records(data_dir)
@@ -99,10 +99,12 @@ def mooring_report(
     dt = sur.metadata["sample_dt_s"]
     figures.mkdir(parents=True, exist_ok=True)
     test = [int(np.flatnonzero(recs["sample_id"] == s)[0]) for s in sur.metadata["test_sample_ids"]]
+    sub = {key: recs[key][test] for key in ("x_f", "z_f", "fx", "fz")}
+    qs_fx, qs_fz = record_baselines(sub, [layouts[k] for k in test], physics, echo=lambda _: None)
     qs_stats, truth = [], []
     for n, k in enumerate(test):
         args = (recs["x_f"][k], recs["z_f"][k])
-        qs = quasi_static_loads(layouts[k], *args, physics.rho, physics.g)
+        qs = (qs_fx[n], qs_fz[n])
         qs_stats.append(load_statistics(*qs))
         truth.append(load_statistics(recs["fx"][k], recs["fz"][k]))
         if n >= n_examples:

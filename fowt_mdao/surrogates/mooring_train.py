@@ -116,7 +116,7 @@ def train_mooring_surrogate(
         best.append((delta, half, res))
     chosen_trial = select([r.chosen for _, _, r in best], train_cfg["tolerance"])
     delta, half, res = next(b for b in best if b[2].chosen is chosen_trial)
-    test = np.unique(_rows(recs, scalars, half, train_cfg["row_stride"], form)[2][res.split[2]])
+    test = np.unique(groups[res.split[2]])  # the rows' records are the same for every Delta
     first = {"half_width": half, "delta_s": delta, "sample_dt_s": sample_dt, "target": target, "window_form": form}
     sur = MooringSurrogate(res.chosen.model, res.x_scaler, res.y_scaler, first | {"baseline": physics.to_dict()})
     stats, truth = [], []

@@ -1,6 +1,7 @@
 """``fowt-mdao aero-precompute``: the aero table from CCBlade and pyconturb turbulence (paper Sec. 3.2).
 
-For each mean wind speed: the steady operating point (CCBlade schedule), one turbulence box
+For each mean wind speed: the steady operating point (the rotor file's control look-up table, or
+the CCBlade schedule; see :func:`operating_point_of`), one turbulence box
 (IEC Kaimal + coherence, pyconturb, one seed for all speeds), the rotor-effective wind, and for
 each rotor inclination the quasi-steady thrust T(U_eff(t)) at the fixed operating point. Only the
 turbulence standard deviation depends on TI, so each box is generated once at a reference TI and
@@ -21,7 +22,12 @@ from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.io.aero_table_file import write_aero_table
 from fowt_mdao.io.files import atomic_write
 from fowt_mdao.physics.aero import AeroTable, fourier_amplitudes
-from fowt_mdao.physics.operating_schedule import ScheduleLimits, operating_point
+from fowt_mdao.physics.operating_schedule import (
+    OperatingPoint,
+    ScheduleLimits,
+    operating_point,
+    table_operating_point,
+)
 
 DEFAULT_WIND = (3, 4, 5, 6, 7, 8, 9, 10, 11, 11.4, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25)
 DEFAULT_TI = (0.12, 0.14, 0.16)
@@ -45,9 +51,22 @@ def schedule_limits(rotor: Rotor) -> ScheduleLimits:
     )
 
 
+def operating_point_of(rotor: CCBladeRotor, lim: ScheduleLimits, u: float, choice: str) -> tuple[OperatingPoint, str]:
+    """Operating point at ``u`` and its source: ``table`` (the rotor file's table) or ``solved``.
+
+    ``choice`` ``table`` falls back to the solved schedule outside the table's wind-speed range.
+    """
+    ops = rotor.rotor.operating_points
+    if choice == "table":
+        op = table_operating_point(u, ops.wind_speed_m_s, ops.rotor_speed_rpm, ops.pitch_deg)
+        if op is not None:
+            return op, "table"
+    return operating_point(u, lambda uu, w, p: rotor.loads(uu, w, p).power, lim), "solved"
+
+
 def _shard(rotor: CCBladeRotor, lim: ScheduleLimits, u: float, tis, incls, settings: dict) -> dict:
     """All table entries of one mean wind speed."""
-    op = operating_point(u, lambda uu, w, p: rotor.loads(uu, w, p).power, lim)
+    op, source = operating_point_of(rotor, lim, u, settings["operating_point"])
     ti_ref = max(tis)
     box = rotor_turbulence(
         u,
@@ -85,6 +104,7 @@ def _shard(rotor: CCBladeRotor, lim: ScheduleLimits, u: float, tis, incls, setti
     return {
         "rotor_speed_rpm": op.rotor_speed_rpm,
         "pitch_deg": op.pitch_deg,
+        "operating_point_source": source,
         "thrust_fft": fft,
         **{k: np.array(v) for k, v in out.items()},
     }
@@ -104,9 +124,18 @@ def precompute(
     n_grid: int = 7,
     f_max: float = 0.5,
     progress: bool = True,
+    operating_point: str | None = None,
 ) -> AeroTable:
-    """Build (or resume) the aero table and write it to ``out``."""
+    """Build (or resume) the aero table and write it to ``out``.
+
+    ``operating_point`` (``table`` or ``solved``) overrides the rotor file's ``control.operating_point``;
+    the provenance records the choice and, per wind speed, the source used.
+    """
+    choice = operating_point or rotor_cfg.control.operating_point
+    if choice not in ("table", "solved"):
+        raise ValueError(f"operating_point must be 'table' or 'solved', got {choice!r}")
     settings = dict(
+        operating_point=choice,
         hub_height=hub_height,
         duration=duration,
         dt=dt,
@@ -136,8 +165,10 @@ def precompute(
     prov = dict(
         settings,
         rotor=rotor_cfg.name,
-        method="CCBlade steady schedule; pyconturb IEC Kaimal + coherence; "
-        "disk-averaged rotor-effective wind; quasi-steady thrust at the fixed operating point",
+        operating_point_source=[str(s["operating_point_source"]) for s in shards],
+        method="operating point from the control look-up table or the CCBlade steady schedule; "
+        "pyconturb IEC Kaimal + coherence; disk-averaged rotor-effective wind; "
+        "quasi-steady thrust at the fixed operating point",
         versions=versions,
         fowt_mdao=importlib.metadata.version("fowt_mdao"),
     )

@@ -22,6 +22,10 @@ control:
   min_rotor_speed_rpm: 6.9
   max_rotor_speed_rpm: 12.1
   design_tip_speed_ratio: 7.55
+  # table: rotor speed and pitch interpolated in operating_points by the mean wind speed, as the
+  # reference verification sets them from the control look-up table; the solved CCBlade schedule
+  # where a wind speed lies outside the table (here 25 m/s). solved: the CCBlade schedule throughout.
+  operating_point: table
 blade:
   # r from the rotor centre [m], chord [m], twist [deg]
   stations_r_chord_twist:
@@ -982,8 +986,10 @@ airfoils:
       - [170, -0.67017, 0.09473, -0.37708]
       - [175, -0.45166, 0.03599, -0.18791]
       - [180, -0.0013, 0.018, -0]
-# Operating-point table of the reference file (no controller in the paper: set from this table)
+# Operating-point table of the reference file (no controller in the paper: set from this table),
+# with the rated point of the NREL 5 MW definition added: 11.4 m/s, 12.1 rpm, pitch 0 deg (Jonkman et al.
+# 2009: rated wind speed and rotor speed; the blades stay at 0 deg pitch up to rated)
 operating_points:
-  wind_speed_m_s: [3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0, 15.0, 16.0, 17.0, 18.0, 19.0, 20.0, 21.0, 22.0, 23.0, 24.0]
-  pitch_deg: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.75, 6.58, 8.61, 10.46, 12.06, 13.48, 14.91, 16.17, 17.43, 18.7, 19.96, 21.12, 22.29]
-  rotor_speed_rpm: [7.02, 7.25, 7.52, 8.0, 8.51, 9.19, 10.35, 11.46, 11.93, 12.11, 12.1, 12.1, 12.1, 12.09, 12.1, 12.1, 12.1, 12.11, 12.1, 12.1, 12.1, 12.1]
+  wind_speed_m_s: [3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 11.4, 12.0, 13.0, 14.0, 15.0, 16.0, 17.0, 18.0, 19.0, 20.0, 21.0, 22.0, 23.0, 24.0]
+  pitch_deg: [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 3.75, 6.58, 8.61, 10.46, 12.06, 13.48, 14.91, 16.17, 17.43, 18.7, 19.96, 21.12, 22.29]
+  rotor_speed_rpm: [7.02, 7.25, 7.52, 8.0, 8.51, 9.19, 10.35, 11.46, 11.93, 12.1, 12.11, 12.1, 12.1, 12.1, 12.09, 12.1, 12.1, 12.1, 12.11, 12.1, 12.1, 12.1, 12.1]

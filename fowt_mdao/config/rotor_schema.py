@@ -1,5 +1,7 @@
 """Schema of the rotor file (blade, airfoil polars, control limits, operating-point table)."""
 
+from typing import Literal
+
 from pydantic import Field
 
 from fowt_mdao.config.base import StrictModel
@@ -16,6 +18,12 @@ class Control(StrictModel):
     min_rotor_speed_rpm: float = Field(gt=0)
     max_rotor_speed_rpm: float = Field(gt=0)
     design_tip_speed_ratio: float = Field(gt=0)
+    operating_point: Literal["table", "solved"] = Field(
+        "table",
+        description="rotor speed and pitch per wind speed: table = interpolated in operating_points "
+        "(the solved schedule outside its wind-speed range); solved = the CCBlade schedule "
+        "(TSR tracking, then the pitch for rated mechanical power)",
+    )
 
     @property
     def rated_mechanical_power(self) -> float:

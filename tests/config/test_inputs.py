@@ -75,3 +75,15 @@ def test_not_yaml_and_missing_file(tmp_path, capsys):
     assert "not valid YAML" in capsys.readouterr().err
     assert main(["hydro", str(tmp_path / "nope.yaml"), "--out", str(tmp_path / "h.json")]) == 2
     assert "cannot read" in capsys.readouterr().err
+
+
+def test_bad_rotor_operating_point_gives_exit_2(tmp_path, capsys):
+    data = yaml.safe_load((ROOT / "inputs" / "nrel5mw_rotor.yaml").read_text())
+    data["control"]["operating_point"] = "bogus"
+    path = _write(tmp_path, "rotor.yaml", data)
+    out = tmp_path / "aero.npz"
+    assert main(["aero-precompute", "--rotor", str(path), "--out", str(out), "--work", str(tmp_path / "w")]) == 2
+    err = capsys.readouterr().err
+    assert str(path) in err and "control.operating_point" in err and "'table'" in err and "'solved'" in err
+    assert "Traceback" not in err and err.count("\n") == 1
+    assert not out.exists()

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
-from fowt_mdao.aero_precompute import schedule_limits
+from fowt_mdao.aero_precompute import operating_point_of, schedule_limits
 from fowt_mdao.config import load_rotor
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -63,3 +63,13 @@ def test_rotor_inclination_reduces_thrust_as_cosine_squared(rotor):
     t0 = rotor.loads(10.0, 11.0, 0.0, 0.0).thrust
     t10 = rotor.loads(10.0, 11.0, 0.0, 10.0).thrust
     assert 0.93 < t10 / t0 < 1.0
+
+
+def test_operating_point_of_uses_the_table_and_the_solved_schedule_outside_it(rotor):
+    lim = schedule_limits(rotor.rotor)
+    op, source = operating_point_of(rotor, lim, 15.0, "table")
+    assert source == "table" and (op.rotor_speed_rpm, op.pitch_deg) == (12.1, 10.46)
+    solved = operating_point(25.0, power(rotor), lim)
+    assert operating_point_of(rotor, lim, 25.0, "table") == (solved, "solved")  # the table stops at 24 m/s
+    op, source = operating_point_of(rotor, lim, 15.0, "solved")
+    assert source == "solved" and op == operating_point(15.0, power(rotor), lim)

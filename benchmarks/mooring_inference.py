@@ -36,7 +36,7 @@ from fowt_mdao.adapters.mooring_table import MooringTable  # noqa: E402
 from fowt_mdao.config import load_cases, load_design  # noqa: E402
 from fowt_mdao.model import build_problem, mooring_layout  # noqa: E402
 from fowt_mdao.mooring_tension import SURROGATE_PATH, _surrogate_loads  # noqa: E402
-from fowt_mdao.physics.mooring import fairlead_positions, upwind_fairlead_motion  # noqa: E402
+from fowt_mdao.physics.mooring import fairlead_positions, line_fairlead_motion  # noqa: E402
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads  # noqa: E402
 from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate  # noqa: E402
 from fowt_mdao.surrogates.mooring_windows import layout_scalars, window_features  # noqa: E402
@@ -76,7 +76,7 @@ def case_motion() -> dict[str, np.ndarray]:
 
 def surrogate_inputs(layout, motion: dict) -> tuple[np.ndarray, np.ndarray]:
     """Fairlead x_F, z_F as ``mooring_tension._surrogate_loads`` builds them."""
-    return upwind_fairlead_motion(layout, motion["surge"], motion["heave"], motion["pitch"])
+    return line_fairlead_motion(layout, motion["surge"], motion["heave"], motion["pitch"], layout.upwind_line)
 
 
 def profile_predict(sur: MooringSurrogate, layout, x_f, z_f, dt: float, repeat: int) -> dict:

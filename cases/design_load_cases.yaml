@@ -9,7 +9,7 @@ analysis:
   duration_s: 3600.0
   time_step_s: 0.05
   seed: 1
-  omega_min_rad_s: 0.01
+  # omega_min_rad_s unset: the response band starts at the record's fundamental 2 pi / duration_s
   omega_max_rad_s: 2.5
   viscous_rtol: 1.0e-4
 fatigue:

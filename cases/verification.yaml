@@ -5,7 +5,8 @@ analysis:
   duration_s: 3600.0        # 1 h records
   time_step_s: 0.05
   seed: 1                   # random wave phases; a case may override
-  omega_min_rad_s: 0.01     # response band solved in the frequency domain
+  # response band solved in the frequency domain: from the record's fundamental (omega_min_rad_s unset,
+  # 2 pi / duration_s) so that the turbulent thrust keeps its lowest-frequency energy, up to:
   omega_max_rad_s: 2.5
   viscous_rtol: 1.0e-4      # Borgman drag linearisation tolerance (relative change of B_v)
 cases:

@@ -206,7 +206,10 @@ def _cmd_mooring_tension(args) -> int:
 
     cols = mooring_tension(args.motion, args.design, args.method, args.out)
     t = cols["tension_kN"]
-    print(f"{args.method}: upwind fairlead tension mean {t.mean():.1f} kN, std {t.std():.2f} kN; written {args.out}")
+    print(
+        f"{args.method}: most loaded fairlead (line {cols['line'] + 1}) tension mean {t.mean():.1f} kN, "
+        f"std {t.std():.2f} kN; written {args.out}"
+    )
     return 0
 
 
@@ -255,6 +258,7 @@ def _cmd_mooring_report(args) -> int:
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
+    from fowt_mdao.io.aero_table_file import provenance
 
     rotor = load_rotor(args.rotor)
     wind = tuple(float(v) for v in args.wind.split(",")) if args.wind else None
@@ -268,12 +272,17 @@ def _cmd_aero_precompute(args) -> int:
         dt=args.dt,
         seed=args.seed,
         n_grid=args.n_grid,
+        operating_point=args.operating_point,
         **extra,
     )
     print(
         f"written {args.out}: {table.wind_speed.size} wind speeds x {table.turbulence_intensity.size} TI x "
         f"{table.inclination_deg.size} inclinations, {table.thrust_fft.shape[-1]} Fourier bins"
     )
+    prov = provenance(table)
+    solved = [f"{u:g}" for u, s in zip(table.wind_speed, prov["operating_point_source"]) if s == "solved"]
+    if prov["operating_point"] == "table" and solved:
+        print(f"operating point: solved CCBlade schedule at {', '.join(solved)} m/s (outside the rotor file's table)")
     return 0
 
 
@@ -336,7 +345,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", default="docs/bem_surrogate.md")
     r.add_argument("--figures", default="docs/figures")
     r.set_defaults(func=_cmd_bem_report)
-    m = sub.add_parser("mooring-tension", help="upwind fairlead loads for a motion record (CSV)")
+    m = sub.add_parser("mooring-tension", help="most loaded line's fairlead loads for a motion record (CSV)")
     m.add_argument("motion", help="CSV with time_s, surge_m, heave_m, pitch_deg")
     m.add_argument("--design", default="inputs/oc3_reference.yaml")
     m.add_argument("--method", default="quasi-static", choices=["quasi-static", "moordyn", "surrogate"])
@@ -369,6 +378,8 @@ def build_parser() -> argparse.ArgumentParser:
     a.add_argument("--dt", type=float, default=0.25)
     a.add_argument("--seed", type=int, default=1)
     a.add_argument("--n-grid", type=int, default=7)
+    op_help = "rotor speed and pitch: the rotor file's table or the solved CCBlade schedule (default: the file's)"
+    a.add_argument("--operating-point", choices=["table", "solved"], default=None, help=op_help)
     a.set_defaults(func=_cmd_aero_precompute)
     return p
 

@@ -1,5 +1,7 @@
 """Model factory: validated config objects -> a set-up ``om.Problem`` with the design's values."""
 
+import warnings
+
 import numpy as np
 import openmdao.api as om
 
@@ -7,11 +9,11 @@ from fowt_mdao.config import InputError, load_rotor
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
-from fowt_mdao.groups.c1 import C1Group, C2Group, DesignGroup, HydroGroup, case_group_name, mooring_options
+from fowt_mdao.groups.c1 import C1Group, C2Group, DesignGroup, HydroGroup, case_group_name
 from fowt_mdao.io.aero_table_file import provenance, read_aero_table
-from fowt_mdao.physics.aero import AeroTable
+from fowt_mdao.physics.aero import AeroTable, band_dropped_variance, lookup
 from fowt_mdao.physics.fatigue import SNCurve, directionality_factor
-from fowt_mdao.physics.mooring import MooringLayout
+from fowt_mdao.physics.time_series import FftGrid, fft_grid
 from fowt_mdao.registry import disciplines
 
 MODELS = {"C1": C1Group, "C2": C2Group}
@@ -28,8 +30,9 @@ def design_values(d: Design) -> dict[str, tuple[object, str]]:
         "platform_mass": (plat.mass_kg, "kg"),
         "platform_cg_z": (plat.cg_z_m, "m"),
         "platform_pitch_inertia": (plat.pitch_inertia_cg_kg_m2, "kg*m**2"),
-        "rna_mass": (tur.rna.mass_kg, "kg"),
-        "rna_cg_z": (tur.rna.cg_z_m, "m"),
+        "rna_mass": (tur.rna.total_mass, "kg"),
+        "rna_cg_x": (tur.rna.cg_x, "m"),
+        "rna_cg_z": (tur.rna.cg_z, "m"),
         "rna_pitch_inertia": (tur.rna.pitch_inertia_cg_kg_m2, "kg*m**2"),
         "tower_stations_z": (tur.tower.stations_z_m, "m"),
         "tower_outer_diameter": (tur.tower.outer_diameter_m, "m"),
@@ -44,22 +47,6 @@ def design_values(d: Design) -> dict[str, tuple[object, str]]:
         "additional_damping_heave": (damp.heave_N_s_m, "N*s/m"),
         "additional_damping_pitch": (damp.pitch_N_m_s_rad, "N*m*s/rad"),
     }
-
-
-def mooring_layout(design: Design) -> MooringLayout:
-    """The physics mooring layout of a design."""
-    m = design.mooring
-    opts = mooring_options(design)
-    return MooringLayout(
-        headings_deg=opts["headings_deg"],
-        fairlead_radius=m.fairlead_radius_m,
-        fairlead_z=m.fairlead_z_m,
-        anchor_radius=m.anchor_radius_m,
-        anchor_z=m.anchor_z_m,
-        unstretched_length=m.unstretched_length_m,
-        nominal_diameter=m.chain.nominal_diameter_m,
-        chain=opts["chain"],
-    )
 
 
 def supported_cases(cases: CasesFile | DesignLoadCases) -> tuple[dict, dict]:
@@ -88,19 +75,43 @@ def load_aero(design: Design, cases: dict, analysis, cases_path: str = "<cases>"
             analysis.duration_s,
             f"must equal the aero table's record length {table.duration:g} s",
         )
+    grid = fft_grid(analysis.duration_s, analysis.time_step_s, analysis.omega_min_rad_s, analysis.omega_max_rad_s)
     for cid, case in cases.items():
-        for key, value, grid in (
+        for key, value, axis in (
             ("wind_speed_m_s", case.wind_speed_m_s, table.wind_speed),
             ("turbulence_intensity", case.turbulence_intensity, table.turbulence_intensity),
         ):
-            if value is None or not grid[0] <= value <= grid[-1]:
+            if value is None or not axis[0] <= value <= axis[-1]:
                 raise InputError(
                     cases_path,
                     f"cases.{cid}.{key}",
                     value,
-                    f"must lie within the aero table range [{grid[0]:g}, {grid[-1]:g}]",
+                    f"must lie within the aero table range [{axis[0]:g}, {axis[-1]:g}]",
                 )
+        warn_band(table, grid, cid, case, cases_path)
     return rotor, table
+
+
+BAND_WARNING_FRACTION = 0.01  # share of the turbulent-thrust variance a band may drop silently
+
+
+class BandWarning(UserWarning):
+    """The response band leaves out part of a wind case's turbulent-thrust energy."""
+
+
+def warn_band(table: AeroTable, grid: FftGrid, cid: str, case, cases_path: str) -> None:
+    """Warn when the response band drops more than 1 % of a wind case's turbulent-thrust variance."""
+    pt = lookup(table, case.wind_speed_m_s, case.turbulence_intensity, 0.0)
+    dropped = band_dropped_variance(pt.thrust_fft, grid.k_lo, grid.k_hi)
+    if dropped > BAND_WARNING_FRACTION:
+        lo, hi = grid.k_lo * grid.d_omega, (grid.k_hi - 1) * grid.d_omega
+        warnings.warn(
+            f"{cases_path}: case {cid}: the response band {lo:.4g}-{hi:.4g} rad/s leaves out "
+            f"{dropped:.1%} of the turbulent-thrust variance (unset analysis.omega_min_rad_s to start "
+            "at the record's fundamental)",
+            BandWarning,
+            stacklevel=2,
+        )
 
 
 _DYNAMICS_ONLY = {"additional_damping_surge", "additional_damping_heave", "additional_damping_pitch"}

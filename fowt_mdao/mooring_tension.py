@@ -1,4 +1,4 @@
-"""``fowt-mdao mooring-tension``: upwind-line fairlead loads for any platform motion record."""
+"""``fowt-mdao mooring-tension``: fairlead loads of the most loaded line for any platform motion record."""
 
 from pathlib import Path
 
@@ -7,7 +7,8 @@ import numpy as np
 from fowt_mdao.adapters.mooring_table import FairleadLoads, MooringTable
 from fowt_mdao.config import InputError, load_design
 from fowt_mdao.io.files import write_csv
-from fowt_mdao.model import mooring_layout
+from fowt_mdao.options import mooring_layout
+from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 
 COLUMNS = ("time_s", "surge_m", "heave_m", "pitch_deg")
 METHODS = ("quasi-static", "moordyn", "surrogate")
@@ -33,16 +34,28 @@ def read_motion(path: Path) -> dict[str, np.ndarray]:
     return data
 
 
+def record_loaded_line(args: tuple, motion: dict, pitch: np.ndarray) -> int:
+    """Zero-based most loaded line at the record's mean position; ``args`` = (layout, water depth, rho, g)."""
+    from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
+
+    mean = np.array([motion["surge_m"].mean(), motion["heave_m"].mean(), pitch.mean()])
+    return most_loaded_line(MoorPyMooring(*args).state(mean).fairlead_tension, args[0].headings_deg)
+
+
 def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -> dict[str, np.ndarray]:
-    """Fairlead loads of the upwind line (N) for the motion record; writes time_s, fx_kN, fz_kN, tension_kN."""
+    """Fairlead loads of the most loaded line (N) for the motion record; writes time_s, fx_kN, fz_kN, tension_kN.
+
+    The line is the one with the largest fairlead tension at the record's mean position.
+    """
     design = load_design(design_path)
     motion = read_motion(Path(motion_path))
     layout = mooring_layout(design)
     env = design.environment
     pitch = np.deg2rad(motion["pitch_deg"])
     args = (layout, env.water_depth_m, env.rho_water_kg_m3, env.gravity_m_s2)
+    line = record_loaded_line(args, motion, pitch)
     if method == "quasi-static":
-        loads = _quasi_static_loads(args, motion, pitch)
+        loads = _quasi_static_loads(args, motion, pitch, line)
     elif method == "moordyn":
         from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads
 
@@ -53,9 +66,10 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
             motion["heave_m"],
             pitch,
             chain=design.mooring.chain.model_dump(),
+            line=line,
         )
     else:
-        loads = _surrogate_loads(args, motion, pitch)
+        loads = _surrogate_loads(args, motion, pitch, line)
     columns = {
         "time_s": motion["time_s"],
         "fx_kN": loads.fx / 1e3,
@@ -63,18 +77,17 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
         "tension_kN": loads.tension / 1e3,
     }
     write_csv(Path(out), columns)
-    return columns
+    return columns | {"line": line}
 
 
-def _quasi_static_loads(args: tuple, motion: dict, pitch: np.ndarray) -> FairleadLoads:
-    """Tabulated MoorPy along the record; ``args`` = (layout, water depth, rho, g)."""
+def _quasi_static_loads(args: tuple, motion: dict, pitch: np.ndarray, line: int) -> FairleadLoads:
+    """Tabulated MoorPy of line ``line`` along the record; ``args`` = (layout, water depth, rho, g)."""
     surge, heave = motion["surge_m"], motion["heave_m"]
-    return MooringTable.for_motions(*args, surge, heave, pitch)(surge, heave, pitch)
+    return MooringTable.for_motions(*args, surge, heave, pitch, line=line)(surge, heave, pitch)
 
 
-def _surrogate_loads(args: tuple, motion: dict, pitch: np.ndarray) -> FairleadLoads:
-    """The mooring surrogate on the upwind fairlead's motion (a residual model on the quasi-static loads)."""
-    from fowt_mdao.physics.mooring import upwind_fairlead_motion
+def _surrogate_loads(args: tuple, motion: dict, pitch: np.ndarray, line: int) -> FairleadLoads:
+    """The mooring surrogate on line ``line``'s fairlead motion (a residual model on the quasi-static loads)."""
     from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
 
     path = SURROGATE_PATH
@@ -83,15 +96,15 @@ def _surrogate_loads(args: tuple, motion: dict, pitch: np.ndarray) -> FairleadLo
             "--method",
             "method",
             "surrogate",
-            f"no trained mooring surrogate at {path}; run `fowt-mdao mooring-train` (issue 6)",
+            f"no trained mooring surrogate at {path}; run `fowt-mdao mooring-train`",
         )
     sur = MooringSurrogate.load(path)
     layout = args[0]
-    x_f, z_f = upwind_fairlead_motion(layout, motion["surge_m"], motion["heave_m"], pitch)
+    x_f, z_f = line_fairlead_motion(layout, motion["surge_m"], motion["heave_m"], pitch, line)
     dt = float(motion["time_s"][1] - motion["time_s"][0])
     baseline = None
     if sur.target == "residual":
-        qs = _quasi_static_loads(args, motion, pitch)
+        qs = _quasi_static_loads(args, motion, pitch, line)
         baseline = (qs.fx, qs.fz)
     fx, fz = sur.predict(layout, x_f, z_f, dt, baseline)
     return FairleadLoads(tension=np.hypot(fx, fz), fx=fx, fz=fz)

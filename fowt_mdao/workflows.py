@@ -14,6 +14,7 @@ from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.io.plots import plot_psd, plot_raos, plot_time_series
 from fowt_mdao.model import build_design_problem, build_hydro_problem, build_problem, supported_cases
 from fowt_mdao.physics.errors import EquilibriumError, PhysicsError
+from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.registry import disciplines
 
 _TS = {  # summary key -> (time-series output, scale to the key's unit)
@@ -30,7 +31,7 @@ _LABELS = {
     "heave_m": "heave [m]",
     "pitch_deg": "pitch [deg]",
     "nacelle_acc_ms2": "nacelle acc. [m/s²]",
-    "fairlead_tension_kN": "upwind fairlead\ntension [kN]",
+    "fairlead_tension_kN": "most loaded fairlead\ntension [kN]",
     "tower_base_my_MNm": "tower-base My [MN m]",
     "aero_thrust_kN": "thrust [kN]",
 }
@@ -178,6 +179,14 @@ def _getter(prob: om.Problem, cid: str) -> Callable[[str], np.ndarray]:
     return lambda name: np.asarray(prob.get_val(base + name))
 
 
+def loaded_line(prob: om.Problem, cid: str) -> dict:
+    """The most loaded line of a case (1-based number and anchor heading), whose loads the case reports."""
+    mooring = prob.model.options["design"].mooring
+    headings = tuple(mooring.line_headings_deg)
+    k = most_loaded_line(prob.get_val(f"cases.{case_group_name(cid)}.fairlead_tension"), headings)
+    return {"number": k + 1, "heading_deg": float(mooring.line_headings_deg[k])}
+
+
 def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
     """Statistics of one case; writes its CSV and plots."""
     get = _getter(prob, cid)
@@ -198,8 +207,9 @@ def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
             "surge_m": float(get("mean_surge")[0]),
             "heave_m": float(get("mean_heave")[0]),
             "pitch_deg": float(np.rad2deg(get("mean_pitch")[0])),
-            "upwind_fairlead_tension_kN": float(get("upwind_fairlead_tension")[0] / 1e3),
+            "fairlead_tension_kN": float(get("loaded_fairlead_tension")[0] / 1e3),
         },
+        "loaded_line": loaded_line(prob, cid),
         "viscous_iterations": int(get("viscous_iterations")[0]),
     }
     if case.has_wind:

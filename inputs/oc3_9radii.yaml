@@ -33,8 +33,13 @@ turbine:
   rotor_file: nrel5mw_rotor.yaml     # NREL 5 MW blade, polars, schedule limits (CCBlade)
   aero_table: aero_nrel5mw           # fowt_mdao/data/aero_nrel5mw.npz from `fowt-mdao aero-precompute`
   rna:
-    mass_kg: 3.5e5                   # Table 2
-    cg_z_m: 90.0                     # taken at hub height (RAFT OC3: xCG_RNA = 0, hHub = 90)
+    # NREL 5 MW definition (Jonkman et al. 2009, Tables 1-1 and 3-1): the rotor (3 blades of 17,740 kg
+    # and the 56,780 kg hub) at the hub centre, 5.0191 m upwind of the tower axis at 90 m, and the
+    # 240,000 kg nacelle at its CG 1.9 m downwind of the tower axis and 1.75 m above the 87.6 m tower
+    # top. Together 350,000 kg (Table 2) with the CG 0.27 m upwind of the tower axis at 89.55 m.
+    parts:
+      - {name: rotor, mass_kg: 110000.0, x_m: -5.0191, z_m: 90.0}
+      - {name: nacelle, mass_kg: 240000.0, x_m: 1.9, z_m: 89.35}
     pitch_inertia_cg_kg_m2: 26159984.0   # RAFT OC3 IrRNA
   tower:                             # RAFT OC3 tower; 8500 kg/m^3 includes paint, bolts, flanges
     stations_z_m: [10.0, 17.76, 25.52, 33.28, 41.04, 48.8, 56.56, 64.32, 72.08, 79.84, 87.6]
@@ -43,11 +48,12 @@ turbine:
     material_density_kg_m3: 8500.0
 
 mooring:                             # Table 1
-  # Anchor headings: line 1 directly upwind (anchor on -x), so the most loaded line lies in the plane
-  # of the 3-DOF motion, as the paper's in-plane upwind-line tension and mooring surrogate assume.
-  # (OC3's own layout, 0/120/240 deg, puts two lines at 60 deg to the wind: 1,189 kN mean upwind
-  # tension in case 3.2 instead of 1,392 kN; the paper's OpenFAST value, Table 17, is 1,660 kN.)
-  line_headings_deg: [180.0, 300.0, 60.0]
+  # OC3 Hywind's own anchor headings (Jonkman 2010): wind and waves travel towards +x, so lines 2 and
+  # 3 pull upwind at +-60 deg to the wind and share the largest mean tension. Every line load of a case
+  # (summary tension, fatigue, limits, MoorDyn replay, the mooring surrogate) is taken on the most
+  # loaded line at the case's mean offsets, in that line's own vertical plane; of lines with equal
+  # tension (still water) the one anchored farthest upwind, line 2. An in-plane layout with a line directly upwind, e.g. [180, 300, 60], is also supported.
+  line_headings_deg: [0.0, 120.0, 240.0]
   fairlead_radius_m: 5.2
   fairlead_z_m: -70.0
   anchor_radius_m: 845.2
@@ -59,7 +65,14 @@ mooring:                             # Table 1
     mass_per_d2_kg_m3: 2.0e4         # m = m2 d^2 (Eq. 25)
     ea_per_d2_N_m2: 85.6e9           # EA = EA2 d^2 + EA3 d^3 (Eq. 26)
     ea_per_d3_N_m3: -3.93e7
-    volumetric_diameter_ratio: 1.8   # MoorPy/MoorDyn studless-chain convention (buoyancy, drag)
+    # Volume-equivalent (buoyancy and drag) diameter / nominal diameter. Table 11 gives none. 1.0 is
+    # the paper's verified system: at the paper's reported mean offsets it makes the mooring's
+    # horizontal force match the reported mean thrust and the line tension match the reported tension
+    # within ~1 % in the three wind-and-wave cases, where MoorPy's studless-chain convention 1.8 falls
+    # ~8 % and ~9 % short. Its cost: the still-water pretension is 942 kN (1.8 gives 857 kN; Table 1:
+    # 859 kN) and the heavier wet chain deepens the mean heave (still water -0.81 m against -0.33 m).
+    # Set 1.8 for MoorPy's convention.
+    volumetric_diameter_ratio: 1.0
     normal_drag_coefficient: 1.333
     axial_drag_coefficient: 0.639
     normal_added_mass_coefficient: 1.0

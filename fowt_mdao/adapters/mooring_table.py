@@ -26,7 +26,7 @@ from scipy.interpolate import RectBivariateSpline
 
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.physics.errors import MooringError
-from fowt_mdao.physics.mooring import MooringLayout
+from fowt_mdao.physics.mooring import MooringLayout, fairlead_span_height
 
 _MIN_POINTS = 5  # per axis; a bicubic spline needs 4, one more keeps the end intervals honest
 
@@ -42,38 +42,6 @@ class FairleadLoads:
     tension: np.ndarray
     fx: np.ndarray  # horizontal, positive from the fairlead towards the anchor
     fz: np.ndarray  # vertical, positive downward
-
-
-def fairlead_coordinates(
-    layout: MooringLayout, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray, line: int | None = None
-) -> tuple[np.ndarray, np.ndarray]:
-    """Horizontal fairlead-anchor span and fairlead height [m] of a line for platform motions.
-
-    Parameters
-    ----------
-    layout : MooringLayout
-        Mooring geometry (the fairleads move rigidly with the platform).
-    surge, heave : np.ndarray
-        Platform translations at the origin [m].
-    pitch : np.ndarray
-        Platform pitch [rad], positive moving points above the origin towards +x (MoorPy's rotation).
-    line : int, optional
-        Zero-based line index; the layout's upwind line by default.
-
-    Returns
-    -------
-    span, z : np.ndarray
-        Horizontal distance from the fairlead to the anchor and fairlead z (up) [m].
-
-    """
-    psi = layout.headings[layout.upwind_line if line is None else line]
-    c, s = math.cos(psi), math.sin(psi)
-    x0, y0, z0 = layout.fairlead_radius * c, layout.fairlead_radius * s, layout.fairlead_z
-    pitch = np.asarray(pitch, float)
-    cp, sp = np.cos(pitch), np.sin(pitch)
-    x = np.asarray(surge, float) + x0 * cp + z0 * sp
-    z = np.asarray(heave, float) - x0 * sp + z0 * cp
-    return np.hypot(layout.anchor_radius * c - x, layout.anchor_radius * s - y0), z
 
 
 @dataclass(frozen=True)
@@ -191,7 +159,7 @@ class MooringTable:
         line: int | None = None,
     ) -> LineBox:
         """The lattice-aligned :class:`LineBox` that :meth:`for_motions` would tabulate."""
-        span, z = fairlead_coordinates(layout, surge, heave, pitch, line)
+        span, z = fairlead_span_height(layout, surge, heave, pitch, line)
         return LineBox.around(span, z, margin, spacing)
 
     @property
@@ -201,7 +169,7 @@ class MooringTable:
 
     def covers(self, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray) -> bool:
         """Whether every motion maps inside the tabulated box."""
-        return self.box.contains(*fairlead_coordinates(self.layout, surge, heave, pitch, self.line))
+        return self.box.contains(*fairlead_span_height(self.layout, surge, heave, pitch, self.line))
 
     def at_coordinates(self, span: np.ndarray, z: np.ndarray) -> FairleadLoads:
         """Loads at horizontal spans and fairlead heights [m].
@@ -232,7 +200,7 @@ class MooringTable:
             If any motion maps outside the table's box.
 
         """
-        return self.at_coordinates(*fairlead_coordinates(self.layout, surge, heave, pitch, self.line))
+        return self.at_coordinates(*fairlead_span_height(self.layout, surge, heave, pitch, self.line))
 
 
 def _tabulate(

@@ -38,6 +38,12 @@ class FrequencyDomainDynamics(om.ExplicitComponent):
         self.options.declare("viscous_rtol", types=float, default=1e-4, desc="Borgman iteration tolerance")
         self.options.declare("waves", types=bool, default=True, desc="include the wave channel")
         self.options.declare("wind", types=bool, default=False, desc="include the turbulent-thrust channel")
+        self.options.declare(
+            "borgman_velocity",
+            default="total",
+            values=("total", "wave"),
+            desc="motion whose velocity std linearises the drag: all channels, or the waves' alone (Eq. 6)",
+        )
 
     def setup(self):
         o = self.options
@@ -120,6 +126,7 @@ class FrequencyDomainDynamics(om.ExplicitComponent):
                 channels,
                 strips,
                 rtol=o["viscous_rtol"],
+                drag_channels=None if o["borgman_velocity"] == "total" else ((0,) if o["waves"] else ()),
             )
         except PhysicsError as exc:
             raise om.AnalysisError(f"{type(exc).__name__}: {exc}") from exc

@@ -8,6 +8,7 @@ _DOFS = (("surge", "m", "N"), ("heave", "m", "N"), ("pitch", "rad", "N*m"))
 class StaticEquilibrium(om.ExplicitComponent):
     """Residual R = F0 + F_moor(eta) + F_aero - C eta of Eq. (2) (C: hydrostatic + gravitational).
 
+    F0 holds the net buoyancy (heave) and the moment of an RNA weight off the tower axis (pitch).
     Surge has no hydrostatic restoring; the mooring supplies it through F_moor(eta).
     """
 
@@ -18,6 +19,7 @@ class StaticEquilibrium(om.ExplicitComponent):
         self.add_input("c33", 0.0, units="N/m", desc="hydrostatic heave stiffness")
         self.add_input("c55_total", 0.0, units="N*m/rad", desc="hydrostatic + gravitational pitch stiffness")
         self.add_input("net_buoyancy", 0.0, units="N", desc="buoyancy minus weight at the undisplaced position")
+        self.add_input("weight_moment_pitch", 0.0, units="N*m", desc="pitch moment of an off-axis RNA weight")
         self.add_input("mooring_force_surge", 0.0, units="N", desc="mooring force, surge")
         self.add_input("mooring_force_heave", 0.0, units="N", desc="mooring force, heave")
         self.add_input("mooring_moment_pitch", 0.0, units="N*m", desc="mooring moment, pitch")
@@ -29,7 +31,9 @@ class StaticEquilibrium(om.ExplicitComponent):
         self.declare_partials("residual_surge", ["mooring_force_surge", "aero_force_surge"], val=1.0)
         self.declare_partials("residual_heave", ["net_buoyancy", "mooring_force_heave", "aero_force_heave"], val=1.0)
         self.declare_partials("residual_heave", ["mean_heave", "c33"])
-        self.declare_partials("residual_pitch", ["mooring_moment_pitch", "aero_moment_pitch"], val=1.0)
+        self.declare_partials(
+            "residual_pitch", ["weight_moment_pitch", "mooring_moment_pitch", "aero_moment_pitch"], val=1.0
+        )
         self.declare_partials("residual_pitch", ["mean_pitch", "c55_total"])
 
     def compute(self, inputs, outputs):
@@ -41,7 +45,10 @@ class StaticEquilibrium(om.ExplicitComponent):
             - inputs["c33"] * inputs["mean_heave"]
         )
         outputs["residual_pitch"] = (
-            inputs["mooring_moment_pitch"] + inputs["aero_moment_pitch"] - inputs["c55_total"] * inputs["mean_pitch"]
+            inputs["weight_moment_pitch"]
+            + inputs["mooring_moment_pitch"]
+            + inputs["aero_moment_pitch"]
+            - inputs["c55_total"] * inputs["mean_pitch"]
         )
 
     def compute_partials(self, inputs, partials):

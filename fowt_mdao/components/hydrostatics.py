@@ -33,6 +33,7 @@ class SparHydrostatics(om.ExplicitComponent):
         self.add_input("platform_cg_z", 0.0, units="m", desc="platform centre of gravity height")
         self.add_input("platform_pitch_inertia", 0.0, units="kg*m**2", desc="platform pitch inertia about its CG")
         self.add_input("rna_mass", 0.0, units="kg", desc="rotor-nacelle assembly mass")
+        self.add_input("rna_cg_x", 0.0, units="m", desc="RNA centre of gravity downwind of the tower axis")
         self.add_input("rna_cg_z", 0.0, units="m", desc="RNA centre of gravity height")
         self.add_input("rna_pitch_inertia", 0.0, units="kg*m**2", desc="RNA pitch inertia about its CG")
         self.add_input("tower_stations_z", np.linspace(0, 1, nt), units="m", desc="tower station heights")
@@ -68,6 +69,12 @@ class SparHydrostatics(om.ExplicitComponent):
         self.add_output("m33", 0.0, units="kg", desc="system mass matrix, heave-heave")
         self.add_output("m55", 0.0, units="kg*m**2", desc="system pitch inertia about the origin")
         self.add_output("net_buoyancy", 0.0, units="N", desc="buoyancy minus weight at the undisplaced position")
+        self.add_output(
+            "weight_moment_pitch",
+            0.0,
+            units="N*m",
+            desc="pitch moment of the RNA weight about the origin, g m_RNA x_RNA (CG off the tower axis)",
+        )
 
     def compute(self, inputs, outputs):
         rho, g = self.options["rho"], self.options["g"]
@@ -99,3 +106,4 @@ class SparHydrostatics(om.ExplicitComponent):
         outputs["tower_cg_z"] = tower.cg_z
         outputs["m11"], outputs["m15"], outputs["m33"], outputs["m55"] = m[0, 0], m[0, 2], m[1, 1], m[2, 2]
         outputs["net_buoyancy"] = net_buoyancy(hs, items, rho, g)[1]
+        outputs["weight_moment_pitch"] = g * rna.mass * inputs["rna_cg_x"].item()

@@ -6,7 +6,7 @@ import openmdao.api as om
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.components._dof import ALL_PAIRS, add_stiffness_vars, entry_name
 from fowt_mdao.physics.errors import MooringError
-from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, check_line_reach, line_spans
+from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, check_line_reach, line_spans, most_loaded_line
 
 MOORING_GEOMETRY = ["chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"]
 
@@ -26,7 +26,11 @@ def layout_from_inputs(options, inputs) -> MooringLayout:
 
 
 class MooringStatics(om.ExplicitComponent):
-    """Mean mooring force on the platform and 3x3 linear stiffness at (surge, heave, pitch)."""
+    """Mean mooring force on the platform, 3x3 linear stiffness and fairlead tensions at (surge, heave, pitch).
+
+    The most loaded line at this position (:func:`~fowt_mdao.physics.mooring.most_loaded_line` of
+    ``fairlead_tension``) is the line whose time-domain loads, fatigue and limits the case reports.
+    """
 
     def initialize(self):
         self.options.declare("headings_deg", types=tuple, desc="anchor headings [deg]")
@@ -52,7 +56,7 @@ class MooringStatics(om.ExplicitComponent):
         )
         add_stiffness_vars(self.add_output, "k_moor", "linearised mooring stiffness -dF/d(eta)")
         self.add_output("fairlead_tension", np.zeros(n), units="N", desc="tension at each fairlead")
-        self.add_output("upwind_fairlead_tension", 0.0, units="N", desc="tension at the upwind line's fairlead")
+        self.add_output("loaded_fairlead_tension", 0.0, units="N", desc="tension at the most loaded line's fairlead")
         self._model: MoorPyMooring | None = None
         self._geometry: tuple | None = None
 
@@ -97,4 +101,5 @@ class MooringStatics(om.ExplicitComponent):
         for i, j in ALL_PAIRS:
             outputs[entry_name("k_moor", i, j)] = state.stiffness[i, j]
         outputs["fairlead_tension"] = state.fairlead_tension
-        outputs["upwind_fairlead_tension"] = state.fairlead_tension[layout.upwind_line]
+        loaded = most_loaded_line(state.fairlead_tension, layout.headings_deg)
+        outputs["loaded_fairlead_tension"] = state.fairlead_tension[loaded]

@@ -6,7 +6,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
-from fowt_mdao.physics.mooring import upwind_fairlead_motion
+from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
 from fowt_mdao.surrogates.mooring_windows import layout_scalars
@@ -15,11 +15,11 @@ from fowt_mdao.surrogates.mooring_windows import layout_scalars
 class MooringTensionSurrogate(MooringTensionQuasiStatic):
     """Same inputs and outputs as :class:`MooringTensionQuasiStatic`, predicted by the mooring surrogate.
 
-    The upwind fairlead's motion x_F(t), z_F(t) and the line scalars (d, l, z, R) go through the
-    trained network, which returns F_x(t), F_z(t) with the line's dynamics (drag, inertia) that the
-    quasi-static table lacks; a residual model's output is added to this component's quasi-static
-    loads. Line geometry outside the training DOE is an ``AnalysisError``, or with
-    ``fallback='quasi-static'`` a warning and the quasi-static loads.
+    The most loaded line's fairlead motion x_F(t), z_F(t) in its own vertical plane and the line
+    scalars (d, l, z, R) go through the trained network, which returns F_x(t), F_z(t) with the
+    line's dynamics (drag, inertia) that the quasi-static table lacks; a residual model's output is
+    added to this component's quasi-static loads. Line geometry outside the training DOE is an
+    ``AnalysisError``, or with ``fallback='quasi-static'`` a warning and the quasi-static loads.
     """
 
     def initialize(self):
@@ -50,9 +50,10 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             return
         baseline = None
         if self._surrogate.target == "residual":
-            super().compute(inputs, outputs)  # the quasi-static loads the network's residual is added to
+            super().compute(inputs, outputs)  # quasi-static loads: the residual's baseline
             baseline = (outputs["fairlead_fx_ts"].copy(), outputs["fairlead_fz_ts"].copy())
-        x_f, z_f = upwind_fairlead_motion(layout, *motions)
+        line = most_loaded_line(inputs["fairlead_tension"], layout.headings_deg)
+        x_f, z_f = line_fairlead_motion(layout, *motions, line)
         fx, fz = self._surrogate.predict(layout, x_f, z_f, self.options["dt"], baseline)
         outputs["fairlead_fx_ts"] = fx
         outputs["fairlead_fz_ts"] = fz

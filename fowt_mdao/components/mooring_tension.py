@@ -1,4 +1,4 @@
-"""MooringTensionQuasiStatic: upwind-line fairlead tension and force time series from tabulated MoorPy."""
+"""MooringTensionQuasiStatic: most-loaded-line fairlead tension and force time series from tabulated MoorPy."""
 
 import numpy as np
 import openmdao.api as om
@@ -6,13 +6,17 @@ import openmdao.api as om
 from fowt_mdao.adapters.mooring_table import MooringTable
 from fowt_mdao.components.mooring_statics import layout_from_inputs
 from fowt_mdao.physics.errors import MooringError
-from fowt_mdao.physics.mooring import ChainProperties, MooringLayout
+from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, most_loaded_line
 
 _MOTIONS = {"surge_ts": "m", "heave_ts": "m", "pitch_ts": "rad"}
 
 
 class MooringTensionQuasiStatic(om.ExplicitComponent):
-    """Quasi-static fairlead loads of the upwind line at every time step of a motion record (Sec. 3.3).
+    """Quasi-static fairlead loads of the most loaded line at every time step of a motion record (Sec. 3.3).
+
+    The line is the most loaded one at the mean offsets (the largest of the input ``fairlead_tension``,
+    :func:`~fowt_mdao.physics.mooring.most_loaded_line`); its fairlead moves exactly in the line's
+    own vertical plane.
 
     MoorPy is tabulated over the record's range of fairlead span and height and interpolated
     (:class:`~fowt_mdao.adapters.mooring_table.MooringTable`, error ~1e-6 of the tension). The table
@@ -42,15 +46,24 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         self.add_input("line_length", 900.0, units="m", desc="unstretched line length")
         for name, units in _MOTIONS.items():
             self.add_input(name, np.zeros(nt), units=units, desc=f"platform {name[:-3]} time series")
-        self.add_output("fairlead_tension_ts", np.zeros(nt), units="N", desc="upwind-line fairlead tension")
+        self.add_input(
+            "fairlead_tension",
+            np.ones(len(self.options["headings_deg"])),
+            units="N",
+            desc="each line's fairlead tension at the mean offsets (the largest picks the line)",
+        )
+        self.add_output("fairlead_tension_ts", np.zeros(nt), units="N", desc="most loaded line's fairlead tension")
         self.add_output(
             "fairlead_fx_ts",
             np.zeros(nt),
             units="N",
-            desc="upwind-line force on the fairlead, horizontal, positive towards its anchor",
+            desc="most loaded line's force on the fairlead, horizontal, positive towards its anchor",
         )
         self.add_output(
-            "fairlead_fz_ts", np.zeros(nt), units="N", desc="upwind-line force on the fairlead, vertical, positive down"
+            "fairlead_fz_ts",
+            np.zeros(nt),
+            units="N",
+            desc="most loaded line's force on the fairlead, vertical, positive down",
         )
         self._table: MooringTable | None = None
 
@@ -60,15 +73,15 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
 
     def compute(self, inputs, outputs):
         o = self.options
-        layout = self.layout(inputs)
+        layout, line = self.layout(inputs), most_loaded_line(inputs["fairlead_tension"], o["headings_deg"])
         motions = [inputs[name] for name in _MOTIONS]
         if not all(np.all(np.isfinite(m)) for m in motions):
             raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
         try:
-            candidate = MooringTable.box_for_motions(layout, *motions, margin=o["margin"], spacing=o["spacing"])
+            candidate = MooringTable.box_for_motions(layout, *motions, o["margin"], o["spacing"], line)
             table = self._table
-            if table is None or table.layout != layout or table.box != candidate:
-                table = MooringTable(layout, o["water_depth"], o["rho"], o["g"], candidate, o["spacing"])
+            if table is None or table.layout != layout or table.line != line or table.box != candidate:
+                table = MooringTable(layout, o["water_depth"], o["rho"], o["g"], candidate, o["spacing"], line)
                 self._table = table
             loads = table(*motions)
         except MooringError as exc:

@@ -35,6 +35,7 @@ class TowerBaseLoads(om.ExplicitComponent):
         self.add_input("tower_wall_thickness", np.full(ntw, 0.01), units="m", desc="tower wall thickness")
         self.add_input("tower_density", 7850.0, units="kg/m**3", desc="tower material density")
         self.add_input("rna_mass", 0.0, units="kg", desc="RNA mass")
+        self.add_input("rna_cg_x", 0.0, units="m", desc="RNA CG downwind of the tower axis")
         self.add_input("rna_cg_z", 0.0, units="m", desc="RNA CG height")
         self.add_input("rna_pitch_inertia", 0.0, units="kg*m**2", desc="RNA pitch inertia about its CG")
         self.add_output("tower_base_my_ts", np.zeros(nt), units="N*m", desc="tower-base fore-aft bending moment")
@@ -58,6 +59,7 @@ class TowerBaseLoads(om.ExplicitComponent):
             inputs["aero_hub_moment"].item(),
             strips,
             inputs["rna_mass"].item(),
+            inputs["rna_cg_x"].item(),
             inputs["rna_cg_z"].item(),
             inputs["rna_pitch_inertia"].item(),
             z[0],

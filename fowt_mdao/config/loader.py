@@ -193,8 +193,11 @@ def _check_cases(path: Path, c: CasesFile) -> None:
     a = c.analysis
     if a.time_step_s >= a.duration_s / 10:
         raise InputError(path, "analysis.time_step_s", a.time_step_s, "must be much smaller than duration_s")
-    if a.omega_max_rad_s <= a.omega_min_rad_s:
-        raise InputError(path, "analysis.omega_max_rad_s", a.omega_max_rad_s, "must exceed omega_min_rad_s")
+    lowest = a.omega_min_rad_s if a.omega_min_rad_s is not None else 2.0 * np.pi / a.duration_s
+    if a.omega_max_rad_s <= lowest:
+        raise InputError(
+            path, "analysis.omega_max_rad_s", a.omega_max_rad_s, f"must exceed the band's lower end {lowest:.4g} rad/s"
+        )
     if a.omega_max_rad_s >= np.pi / a.time_step_s:
         raise InputError(
             path,

@@ -2,7 +2,7 @@
 
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from fowt_mdao.config.base import StrictModel
 
@@ -43,12 +43,51 @@ class Platform(StrictModel):
     additional_damping: AdditionalDamping = AdditionalDamping()
 
 
-class Rna(StrictModel):
-    """Rotor-nacelle assembly as a point mass with rotary inertia."""
+class RnaPart(StrictModel):
+    """One mass of the rotor-nacelle assembly at its centre of gravity."""
 
+    name: str
     mass_kg: float = Field(gt=0)
-    cg_z_m: float
+    x_m: float = Field(description="CG downwind of the tower axis [m]")
+    z_m: float = Field(description="CG height above the still waterline [m]")
+
+
+class Rna(StrictModel):
+    """Rotor-nacelle assembly: its parts' masses and CGs, or one point mass, with rotary inertia."""
+
+    parts: list[RnaPart] | None = Field(None, min_length=1, description="masses and CGs; else mass_kg and cg_z_m")
+    mass_kg: float | None = Field(None, gt=0)
+    cg_x_m: float | None = Field(None, description="CG downwind of the tower axis [m] (without parts; default 0)")
+    cg_z_m: float | None = None
     pitch_inertia_cg_kg_m2: float = Field(0.0, ge=0)
+
+    @model_validator(mode="after")
+    def _one_description(self) -> "Rna":
+        lumped = (self.mass_kg, self.cg_x_m, self.cg_z_m)
+        if self.parts is not None and any(v is not None for v in lumped):
+            raise ValueError("give either parts or mass_kg/cg_x_m/cg_z_m, not both")
+        if self.parts is None and (self.mass_kg is None or self.cg_z_m is None):
+            raise ValueError("needs parts, or mass_kg and cg_z_m")
+        return self
+
+    @property
+    def total_mass(self) -> float:
+        """RNA mass [kg]."""
+        return sum(p.mass_kg for p in self.parts) if self.parts else self.mass_kg
+
+    @property
+    def cg_x(self) -> float:
+        """RNA CG downwind of the tower axis [m]."""
+        if self.parts:
+            return sum(p.mass_kg * p.x_m for p in self.parts) / self.total_mass
+        return self.cg_x_m or 0.0
+
+    @property
+    def cg_z(self) -> float:
+        """RNA CG height [m]."""
+        if self.parts:
+            return sum(p.mass_kg * p.z_m for p in self.parts) / self.total_mass
+        return self.cg_z_m
 
 
 class Tower(StrictModel):
@@ -139,9 +178,18 @@ class Analysis(StrictModel):
     duration_s: float = Field(3600.0, gt=0)
     time_step_s: float = Field(0.05, gt=0)
     seed: int = Field(1, ge=0)
-    omega_min_rad_s: float = Field(0.01, gt=0)
+    omega_min_rad_s: float | None = Field(
+        None,
+        gt=0,
+        description="lower end of the response band [rad/s]; unset: the record's fundamental 2 pi / duration_s",
+    )
     omega_max_rad_s: float = Field(2.5, gt=0)
     viscous_rtol: float = Field(1e-4, gt=0, lt=0.1)
+    borgman_velocity: Literal["total", "wave"] = Field(
+        "total",
+        description="velocity std of the Borgman drag linearisation: of the total motion (waves and wind), "
+        "or of the wave-driven motion alone as the paper's Eq. 6",
+    )
 
 
 class Case(StrictModel):

@@ -10,7 +10,8 @@ from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.natural_frequencies import NaturalFrequencies
 from fowt_mdao.groups.case import CaseGroup
 from fowt_mdao.groups.statics import StaticsGroup
-from fowt_mdao.physics.mooring import ChainProperties
+from fowt_mdao.options import chain_properties, mooring_layout
+from fowt_mdao.physics.mooring import taut_surge_limits
 from fowt_mdao.physics.time_series import fft_grid
 from fowt_mdao.registry import disciplines, hydro_component
 
@@ -33,6 +34,7 @@ TOWER_DESIGN_INPUTS = [
     "tower_wall_thickness",
     "tower_density",
     "rna_mass",
+    "rna_cg_x",
     "rna_cg_z",
     "rna_pitch_inertia",
 ]
@@ -95,17 +97,14 @@ class HydroGroup(om.Group):
 
 
 def statics_bounds(d, max_strain: float = 0.02) -> dict:
-    """Bounds on the mean offsets: surge within the upwind line's taut limit at ``max_strain``.
+    """Bounds on the mean offsets: surge within every line's taut limit at ``max_strain``.
 
-    At that surge the line, stretched by ``max_strain`` (MoorPyMooring's limit), would be straight
-    from anchor to fairlead; beyond it MoorPy fails, so Broyden's steps are kept inside.
+    At those surges a line, stretched by ``max_strain`` (MoorPyMooring's limit), would be straight
+    from anchor to fairlead (:func:`~fowt_mdao.physics.mooring.taut_surge_limits`); beyond them
+    MoorPy fails, so Broyden's steps are kept inside.
     """
-    m = d.mooring
-    h = m.fairlead_z_m - m.anchor_z_m
-    stretched = (1.0 + max_strain) * m.unstretched_length_m
-    taut = float(np.sqrt(max(stretched**2 - h**2, 0.0)) - (m.anchor_radius_m - m.fairlead_radius_m))
     return {
-        "surge": (-taut, taut),
+        "surge": taut_surge_limits(mooring_layout(d), max_strain),
         "heave": (-0.25 * d.platform.hull.draft_m, 0.25 * d.platform.hull.draft_m),
         "pitch": (-0.3, 0.3),
     }
@@ -113,15 +112,13 @@ def statics_bounds(d, max_strain: float = 0.02) -> dict:
 
 def mooring_options(d) -> dict:
     """MooringStatics options of a design."""
-    env, chain = d.environment, d.mooring.chain
+    env = d.environment
     return dict(
         headings_deg=tuple(d.mooring.line_headings_deg),
         water_depth=env.water_depth_m,
         rho=env.rho_water_kg_m3,
         g=env.gravity_m_s2,
-        chain=ChainProperties(
-            chain.mass_per_d2_kg_m3, chain.ea_per_d2_N_m2, chain.ea_per_d3_N_m3, chain.volumetric_diameter_ratio
-        ),
+        chain=chain_properties(d),
     )
 
 
@@ -178,7 +175,8 @@ class C1Group(om.Group):
             g=d.environment.gravity_m_s2,
             **rotor_geo,
         )
-        shared = MOORING_GEOMETRY + DYNAMICS_DESIGN_INPUTS + TOWER_DESIGN_INPUTS + ["net_buoyancy"]
+        shared = MOORING_GEOMETRY + DYNAMICS_DESIGN_INPUTS + TOWER_DESIGN_INPUTS
+        shared += ["net_buoyancy", "weight_moment_pitch"]
         shared += [name for name, *_ in bem_variables(n_bem)]
         cases = self.add_subsystem("cases", om.ParallelGroup())
         for cid, case in self.options["cases"].items():
@@ -192,6 +190,7 @@ class C1Group(om.Group):
                 drag_coefficient=d.platform.drag_coefficient,
                 gamma=case.gamma,
                 viscous_rtol=a.viscous_rtol,
+                borgman_velocity=a.borgman_velocity,
                 **rotor_geo,
                 **flags,
             )

@@ -106,7 +106,7 @@ def optimize(
     path: str, out: str, model: str | None = None, cache_dir=None, echo: Callable[[str], None] = print
 ) -> dict:
     """Run the optimisation of ``path`` with ``model`` (default: the file's); returns the JSON content."""
-    from fowt_mdao.model import mooring_layout
+    from fowt_mdao.options import mooring_layout
 
     t_start = time.perf_counter()
     opt, design, cases = load_optimization(path)

@@ -12,7 +12,9 @@ import numpy as np
 from fowt_mdao.config.optimization import load_optimization
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import atomic_write, write_json
-from fowt_mdao.model import build_problem, mooring_layout
+from fowt_mdao.model import build_problem
+from fowt_mdao.options import mooring_layout
+from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.physics.mooring_design import chain_mass, cost_rate
 from fowt_mdao.workflows import run_model_named
 
@@ -44,6 +46,7 @@ def evaluate_point(design, cases, case_id: str, cost_per_kg: float, cache_dir=No
     get = lambda n: np.asarray(prob.get_val(f"cases.{case_group_name(case_id)}.{n}"))  # noqa: E731
     surge, heave, pitch, t = get("surge_ts"), get("heave_ts"), get("pitch_ts"), get("time")
     env, m = design.environment, design.mooring
+    line = most_loaded_line(get("fairlead_tension"), tuple(m.line_headings_deg))
     md = simulate_fairlead_loads(
         mooring_layout(design),
         env.water_depth_m,
@@ -54,11 +57,13 @@ def evaluate_point(design, cases, case_id: str, cost_per_kg: float, cache_dir=No
         heave,
         pitch,
         chain=m.chain.model_dump(),
+        line=line,
     )
     qs = get("fairlead_tension_ts")
     mass = chain_mass(m.chain.nominal_diameter_m, m.unstretched_length_m, m.chain.mass_per_d2_kg_m3)
     return {
         "cost_usd": mass * cost_per_kg,
+        "loaded_line": line + 1,
         "max_offset_m": float(get("mean_surge").item() + surge.std()),
         "tension_mean_kN": {"quasi_static": qs.mean() / 1e3, "moordyn": md.tension.mean() / 1e3},
         "tension_std_kN": {"quasi_static": qs.std() / 1e3, "moordyn": md.tension.std() / 1e3},

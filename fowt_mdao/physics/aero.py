@@ -95,6 +95,20 @@ def lookup(table: AeroTable, wind_speed: float, ti: float, inclination_deg: floa
     )
 
 
+def band_dropped_variance(thrust_fft: np.ndarray, k_lo: int, k_hi: int) -> float:
+    """Fraction of the fluctuating-thrust variance outside the FFT bins [k_lo, k_hi) of a response band.
+
+    ``thrust_fft`` holds the amplitudes a_k for k = 1..nk (:func:`fourier_amplitudes`); each bin's
+    variance is |a_k|^2 / 2.
+    """
+    power = np.abs(np.asarray(thrust_fft)) ** 2
+    total = power.sum()
+    if total <= 0.0:
+        return 0.0
+    k = np.arange(1, power.size + 1)
+    return float(power[(k < k_lo) | (k >= k_hi)].sum() / total)
+
+
 def fourier_amplitudes(x: np.ndarray, n_keep: int) -> np.ndarray:
     """Complex amplitudes a_k (k = 1..n_keep) with x(t) - mean = Re sum a_k exp(i omega_k t)."""
     spec = np.fft.rfft(np.asarray(x, float) - np.mean(x))

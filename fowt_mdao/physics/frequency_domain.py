@@ -84,8 +84,12 @@ def solve_linearised(
     strips: DragStrips,
     rtol: float = 1e-4,
     max_iter: int = 50,
+    drag_channels: tuple[int, ...] | None = None,
 ) -> MotionSolution:
     """Iterate motion response and Borgman viscous damping to a relative tolerance ``rtol``.
+
+    ``drag_channels`` picks the excitations whose response sets the velocity std of Eq. (5) (default
+    all: the wind-driven motion too, a deliberate deviation from the paper's wave-only Eq. 6).
 
     Raises
     ------
@@ -97,7 +101,8 @@ def solve_linearised(
     for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned
         zmat = impedance(omega, m, a, b + b_visc[None], c)
         raos = [solve_motion(zmat, ex.force) for ex in excitations]
-        sigma = strip_velocity_std(strips, omega, raos, [ex.psd for ex in excitations])
+        picked = range(len(excitations)) if drag_channels is None else drag_channels
+        sigma = strip_velocity_std(strips, omega, [raos[k] for k in picked], [excitations[k].psd for k in picked])
         b_new = borgman_damping(strips, sigma)
         scale = max(np.abs(b_new).max(), 1e-30)
         change = np.abs(b_new - b_visc).max() / scale

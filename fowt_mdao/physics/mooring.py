@@ -34,8 +34,10 @@ class ChainProperties:
 class MooringLayout:
     """Catenary system of identical lines at given anchor headings (0 deg = anchor on +x).
 
-    Wind and waves travel towards +x, so the upwind (most loaded) line is the one whose
-    anchor lies closest to the -x axis; with OC3's headings (0, 120, 240 deg) that is line 2.
+    Wind and waves travel towards +x. The loads of a case are taken on its most loaded line
+    (:func:`most_loaded_line`, from the mean fairlead tensions); :attr:`upwind_line` is only the
+    geometric default where no mean tensions are known. With OC3's headings (0, 120, 240 deg)
+    lines 2 and 3 pull upwind at +-60 deg to the wind and share the largest tension.
     """
 
     headings_deg: tuple[float, ...]
@@ -54,8 +56,44 @@ class MooringLayout:
 
     @property
     def upwind_line(self) -> int:
-        """Zero-based index of the upwind line (anchor heading closest to 180 deg; first on ties)."""
+        """Zero-based index of the line anchored farthest upwind (heading closest to 180 deg; first on ties)."""
         return int(np.argmin(np.round(np.cos(self.headings) + 1.0, 9)))
+
+
+def most_loaded_line(tensions: np.ndarray, headings_deg: tuple[float, ...], rtol: float = 1e-6) -> int:
+    """Zero-based index of the line with the largest fairlead tension.
+
+    Lines within ``rtol`` of the largest tension count as equal (mirror-symmetric lines differ
+    only by the catenary solver's tolerance); of those, the line anchored farthest upwind (anchor
+    heading closest to 180 deg, wind and waves towards +x) is returned, the first on ties. So with
+    OC3's headings (0, 120, 240 deg) and no mean offset it is line 2, as under a mean thrust.
+    """
+    t = np.asarray(tensions, float)
+    if t.size == 0 or t.size != len(headings_deg) or not np.all(np.isfinite(t)):
+        raise ValueError(f"need one finite fairlead tension per line ({len(headings_deg)}), got {t}")
+    loaded = np.flatnonzero(t >= t.max() * (1.0 - rtol))
+    upwind = np.round(np.cos(np.deg2rad(np.asarray(headings_deg, float)[loaded])), 9)
+    return int(loaded[np.argmin(upwind)])
+
+
+def taut_surge_limits(layout: MooringLayout, max_strain: float) -> tuple[float, float]:
+    """Mean-surge range [m] within which no line is straight from anchor to fairlead at ``max_strain``.
+
+    A line stretched by ``max_strain`` reaches its anchor in a straight chord; with the platform
+    surged by s its fairlead-anchor horizontal span is hypot((R - r) cos(psi) - s, (R - r) sin(psi)).
+    Lines pulling against positive surge (cos psi < 0) bound it from above, the others from below.
+    """
+    h = layout.fairlead_z - layout.anchor_z
+    stretched = (1.0 + max_strain) * layout.unstretched_length
+    reach = math.sqrt(max(stretched**2 - h**2, 0.0))
+    base = layout.anchor_radius - layout.fairlead_radius
+    lower, upper = -math.inf, math.inf
+    for psi in layout.headings:
+        across = base * math.sin(psi)
+        along = math.sqrt(max(reach**2 - across**2, 0.0))
+        upper = min(upper, base * math.cos(psi) + along)
+        lower = max(lower, base * math.cos(psi) - along)
+    return lower, upper
 
 
 def line_spans(layout: MooringLayout) -> tuple[float, float]:
@@ -98,15 +136,43 @@ def fairlead_positions(
     return np.stack([x, np.full_like(x, y0), z], axis=-1)
 
 
-def upwind_fairlead_motion(
-    layout: MooringLayout, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray
+def fairlead_span_height(
+    layout: MooringLayout, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray, line: int | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Surrogate inputs x_F(t), z_F(t) [m] of the upwind fairlead (Table 13).
+    """Horizontal fairlead-anchor span and fairlead height [m] of a line, exactly, for 3-DOF motions.
 
-    x_F is the horizontal displacement away from the line's anchor in its vertical plane (0 at
-    rest, > 0 stretches the line); z_F is the fairlead's height.
+    Parameters
+    ----------
+    layout : MooringLayout
+        Mooring geometry (the fairleads move rigidly with the platform).
+    surge, heave : np.ndarray
+        Platform translations at the origin [m].
+    pitch : np.ndarray
+        Platform pitch [rad], positive moving points above the origin towards +x.
+    line : int, optional
+        Zero-based line index; the layout's upwind line by default.
+
+    Returns
+    -------
+    span, z : np.ndarray
+        Horizontal distance from the fairlead to its anchor and fairlead z (up) [m]: the fairlead's
+        position in the line's own vertical plane, which is all a catenary on a flat seabed feels.
+
     """
-    pos = fairlead_positions(layout, surge, heave, pitch)
-    psi = layout.headings[layout.upwind_line]
-    x_f = layout.fairlead_radius - (pos[:, 0] * np.cos(psi) + pos[:, 1] * np.sin(psi))
-    return x_f, pos[:, 2]
+    k = layout.upwind_line if line is None else line
+    psi = layout.headings[k]
+    pos = fairlead_positions(layout, surge, heave, pitch, k)
+    anchor_x, anchor_y = layout.anchor_radius * math.cos(psi), layout.anchor_radius * math.sin(psi)
+    return np.hypot(anchor_x - pos[..., 0], anchor_y - pos[..., 1]), pos[..., 2]
+
+
+def line_fairlead_motion(
+    layout: MooringLayout, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray, line: int | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Surrogate inputs x_F(t), z_F(t) [m] of a line's fairlead (Table 13), in the line's vertical plane.
+
+    x_F is the change of the horizontal fairlead-anchor span from rest (> 0 stretches the line),
+    z_F the fairlead's height (:func:`fairlead_span_height`).
+    """
+    span, z = fairlead_span_height(layout, surge, heave, pitch, line)
+    return span - (layout.anchor_radius - layout.fairlead_radius), z

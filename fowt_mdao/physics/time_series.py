@@ -30,12 +30,15 @@ class FftGrid:
         return np.arange(self.n_time) * self.dt
 
 
-def fft_grid(duration: float, dt: float, omega_min: float, omega_max: float) -> FftGrid:
-    """Band of the FFT grid of a record of ``duration`` at ``dt`` between omega_min and omega_max."""
+def fft_grid(duration: float, dt: float, omega_min: float | None, omega_max: float) -> FftGrid:
+    """Band of the FFT grid of a record of ``duration`` at ``dt`` between omega_min and omega_max.
+
+    ``omega_min`` None starts the band at the record's fundamental 2 pi / duration (k = 1).
+    """
     n = int(round(duration / dt))
     n += n % 2
     d_omega = 2.0 * np.pi / (n * dt)
-    k_lo = max(1, int(np.ceil(omega_min / d_omega)))
+    k_lo = 1 if omega_min is None else max(1, int(np.ceil(omega_min / d_omega)))
     k_hi = min(n // 2, int(np.floor(omega_max / d_omega)) + 1)
     return FftGrid(n_time=n, dt=dt, k_lo=k_lo, k_hi=k_hi)
 

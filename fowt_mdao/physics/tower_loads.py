@@ -7,6 +7,7 @@ frame (the tower pitches with the platform):
        + mean tower drag (Eq. 13, c_d = 1, power-law shear)
        - sum m_i a_i z_i - I_RNA pitch_acc        (inertia, Eq. 14, d'Alembert sign)
        + g sum m_i z_i sin(pitch)                 (inclined weight, Eq. 15 incl. its mean)
+       + g m_RNA x_RNA cos(pitch)                 (RNA weight off the tower axis)
 
 with z_i measured from the tower base and a_i = surge_acc + z_i,global * pitch_acc.
 """
@@ -59,6 +60,7 @@ def tower_base_moment(
     hub_moment: float,
     strips: TowerStrips,
     rna_mass: float,
+    rna_x: float,
     rna_z: float,
     rna_inertia: float,
     z_base: float,
@@ -75,5 +77,5 @@ def tower_base_moment(
     m_all = np.concatenate([strips.mass, [rna_mass]])
     arm = z_all - z_base
     inertia = -(np.sum(m_all * arm) * surge_acc + np.sum(m_all * arm * z_all) * pitch_acc) - rna_inertia * pitch_acc
-    gravity = g * np.sum(m_all * arm) * np.sin(pitch)
+    gravity = g * np.sum(m_all * arm) * np.sin(pitch) + g * rna_mass * rna_x * np.cos(pitch)
     return rotor + drag_moment + inertia + gravity

@@ -3,7 +3,8 @@
 A random subset of the full factorial DOE over Table 12 is drawn without replacement. For each
 sample the base design gets the sample's mooring geometry and platform CG; the C1 model (cached
 BEM, shipped aero table) gives the 1 h platform motion in the sample's environment; the first
-``record_s`` seconds, ramped in from the mean position, drive MoorDyn at the upwind fairlead.
+``record_s`` seconds, ramped in from the mean position, drive MoorDyn at the fairlead of the
+most loaded line (at the mean offsets), in that line's own vertical plane.
 Stored per sample: the features of Table 13 (d, l, z = fairlead-anchor height, R = fairlead-anchor
 radius, x_F(t), z_F(t) of the fairlead) and the targets of Table 14 (F_x(t), F_z(t)). Samples that
 are ill-defined (line too short or too long) or whose physics fails are dropped and counted.
@@ -21,7 +22,7 @@ from fowt_mdao.config.mooring_dataset_schema import Levels, MooringDatasetConfig
 from fowt_mdao.config.schema import CasesFile
 from fowt_mdao.parallel import World
 from fowt_mdao.physics.errors import MooringGeometryError, PhysicsError
-from fowt_mdao.physics.mooring import check_line_reach, upwind_fairlead_motion
+from fowt_mdao.physics.mooring import check_line_reach, line_fairlead_motion, most_loaded_line
 from fowt_mdao.physics.mooring_design import shape_parameter
 from fowt_mdao.surrogates.mooring_surrogate import scalar_domain
 
@@ -96,7 +97,8 @@ def feasible(values: dict, alpha_range: tuple[float, float] = (0.0, 1.0)) -> boo
 def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=None, comm=None) -> dict[str, np.ndarray]:
     """Features and targets of one sample (raises PhysicsError when the physics fails); ``comm`` for OpenMDAO."""
     from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads
-    from fowt_mdao.model import build_problem, mooring_layout
+    from fowt_mdao.model import build_problem
+    from fowt_mdao.options import mooring_layout
 
     design = _variant(base, values)
     case = {
@@ -120,6 +122,7 @@ def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=Non
         get(f"mean_{d}")[0] + ramp * (get(f"{d}_ts")[keep] - get(f"mean_{d}")[0]) for d in ("surge", "heave", "pitch")
     ]
     layout = mooring_layout(design)
+    line = most_loaded_line(prob.get_val("cases.case_s.fairlead_tension"), layout.headings_deg)
     env = design.environment
     loads = simulate_fairlead_loads(
         layout,
@@ -129,8 +132,9 @@ def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=Non
         t,
         *motion,
         chain=design.mooring.chain.model_dump(),
+        line=line,
     )
-    x_f, z_f = upwind_fairlead_motion(layout, *motion)
+    x_f, z_f = line_fairlead_motion(layout, *motion, line)
     stride = max(1, int(round(cfg.sample_dt_s / (t[1] - t[0]))))
     sel = np.flatnonzero(t >= cfg.discard_s)[::stride]
     return {

@@ -149,7 +149,7 @@ def train_from_files(
 ) -> dict:
     """``mooring-train``: the dataset config gives the sampling step, the DOE box and the design's physics."""
     from fowt_mdao.config import load_design, load_mooring_dataset_config
-    from fowt_mdao.model import mooring_layout
+    from fowt_mdao.options import mooring_layout
     from fowt_mdao.surrogates.bem_train import load_training_config
     from fowt_mdao.surrogates.mooring_baseline import TARGETS
     from fowt_mdao.surrogates.mooring_dataset import training_domain

@@ -41,19 +41,21 @@ def test_mean_tower_base_moment_by_hand(wind_cases, design):
     pitch = get(wind_cases, "2.3", "mean_pitch")[0]
     tilt = np.deg2rad(5.0)
     lever = design.turbine.hub_height_m - design.turbine.tower.stations_z_m[0]
-    weight_arm = 249_646 * (43.35 - 10.0) + 3.5e5 * (90.0 - 10.0)
+    rna = design.turbine.rna  # 350 t with the CG 0.27 m upwind of the tower axis at 89.55 m
+    weight_arm = 249_646 * (43.35 - 10.0) + rna.total_mass * (rna.cg_z - 10.0)
     hand = (
         t * (lever * np.cos(tilt) - 5.0 * np.sin(tilt))
         + get(wind_cases, "2.3", "aero_hub_moment")[0]
         + get(wind_cases, "2.3", "tower_drag_moment")[0]
         + 9.80665 * weight_arm * np.sin(pitch)
+        + 9.80665 * rna.total_mass * rna.cg_x * np.cos(pitch)
     )
     assert_near_equal(get(wind_cases, "2.3", "tower_base_my_ts").mean(), hand, 0.01)
 
 
 def test_quasi_static_tension_mean_is_close_to_the_statics(wind_cases):
     mean_ts = get(wind_cases, "3.2", "fairlead_tension_ts").mean()
-    static = get(wind_cases, "3.2", "upwind_fairlead_tension")[0]
+    static = get(wind_cases, "3.2", "loaded_fairlead_tension")[0]
     # the catenary is convex in offset: the mean over the motion lies slightly above the static value
     assert 0.0 <= mean_ts / static - 1.0 < 0.03
 

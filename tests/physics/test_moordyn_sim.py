@@ -1,5 +1,7 @@
 """MoorDyn adapter: static pretension vs MoorPy, quasi-static limit, wave-frequency dynamics, blow-up."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from openmdao.utils.assert_utils import assert_near_equal
@@ -7,11 +9,11 @@ from openmdao.utils.assert_utils import assert_near_equal
 pytest.importorskip("moordyn")
 
 from fowt_mdao.adapters.moordyn_sim import MoorDynError, simulate_fairlead_loads  # noqa: E402
-from fowt_mdao.adapters.mooring_table import MooringTable, fairlead_coordinates  # noqa: E402
+from fowt_mdao.adapters.mooring_table import MooringTable  # noqa: E402
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring  # noqa: E402
-from fowt_mdao.model import mooring_layout  # noqa: E402
+from fowt_mdao.options import mooring_layout  # noqa: E402
 from fowt_mdao.physics.errors import MooringError  # noqa: E402
-from fowt_mdao.physics.mooring import fairlead_positions  # noqa: E402
+from fowt_mdao.physics.mooring import fairlead_positions, fairlead_span_height  # noqa: E402
 
 ENV = (320.0, 1025.0, 9.80665)
 
@@ -37,7 +39,7 @@ def test_fairlead_kinematics_match_the_table_mapping(lay):
         pos = fairlead_positions(lay, surge, heave, pitch, line)
         psi = lay.headings[line]
         anchor = lay.anchor_radius * np.array([np.cos(psi), np.sin(psi)])
-        span, z = fairlead_coordinates(lay, surge, heave, pitch, line)
+        span, z = fairlead_span_height(lay, surge, heave, pitch, line)
         assert_near_equal(np.hypot(*(anchor[:, None] - pos[:, :2].T)), span, 1e-12)
         assert_near_equal(pos[:, 2], z, 1e-12)
 
@@ -57,8 +59,9 @@ def test_static_tension_settles_at_moorpy_pretension(lay, chain):
 
 
 def test_slow_surge_is_quasi_static(lay, chain):
-    # Surge 5 m at 600 s period, starting at rest at +5 m: MoorDyn tracks MoorPy within 2 %
-    # (measured 0.2 % in tension, fx and fz; the tension swings 765..980 kN).
+    # Surge 5 m at 600 s period, starting at rest at +5 m, on the in-plane layout (line 1 directly
+    # upwind): MoorDyn tracks MoorPy within 2 % (measured 0.2 % in tension, fx and fz).
+    lay = dataclasses.replace(lay, headings_deg=(180.0, 300.0, 60.0))
     t = np.arange(0.0, 600.0 + 1e-9, 0.5)
     surge, zero = 5.0 * np.cos(2 * np.pi * t / 600.0), np.zeros_like(t)
     loads = simulate_fairlead_loads(lay, *ENV, t, surge, zero, zero, chain)

@@ -1,5 +1,7 @@
 """MoorPy adapter: pretension vs Table 1, restoring sign, stiffness vs finite differences, failures."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from openmdao.utils.assert_utils import assert_near_equal
@@ -7,7 +9,7 @@ from openmdao.utils.assert_utils import assert_near_equal
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.groups.c1 import mooring_options
 from fowt_mdao.physics.errors import MooringError
-from fowt_mdao.physics.mooring import MooringLayout
+from fowt_mdao.physics.mooring import MooringLayout, most_loaded_line
 
 
 def layout(design, **changes):
@@ -30,15 +32,53 @@ def mooring(design):
     return MoorPyMooring(layout(design), 320.0, 1025.0, 9.80665)
 
 
-def test_pretension_matches_table1(mooring):
-    assert_near_equal(mooring.state(np.zeros(3)).fairlead_tension, np.full(3, 859.0e3), 0.03)
+def _with_chain(design, ratio: float, stiffening: float = 1.0) -> MooringLayout:
+    """The design's layout with another buoyancy-diameter ratio and EA scaled by ``stiffening``."""
+    lay = layout(design)
+    c = lay.chain
+    chain = dataclasses.replace(
+        c, volumetric_diameter_ratio=ratio, ea_per_d2=c.ea_per_d2 * stiffening, ea_per_d3=c.ea_per_d3 * stiffening
+    )
+    return dataclasses.replace(lay, chain=chain)
 
 
-def test_surge_offset_is_restored_and_loads_the_upwind_line(mooring, design):
+def test_pretension_matches_table1_with_moorpys_chain_convention(design):
+    """With MoorPy's studless volume-equivalent diameter (1.8 d) the pretension at rest is Table 1's.
+
+    Measured 860.3 kN against 859.0 kN (+0.15 %); tolerance twice that.
+    """
+    state = MoorPyMooring(_with_chain(design, 1.8), 320.0, 1025.0, 9.80665).state(np.zeros(3))
+    assert_near_equal(state.fairlead_tension, np.full(3, 859.0e3), 0.003)
+
+
+def test_pretension_scales_with_the_chain_wet_weight(design):
+    """An inextensible catenary between fixed ends carries a tension proportional to its wet weight.
+
+    With EA stiffened 1000-fold, the tension ratio between buoyancy diameters 1.0 d (the reference)
+    and 1.8 d equals the wet-weight ratio 1.1037 (measured within 1e-5; tolerance 1e-4). The real
+    chain's stretch lowers the ratio to 1.099.
+    """
+    d, rho, g = 0.07, 1025.0, 9.80665
+    wet = {r: 2.0e4 * d**2 * g - rho * g * np.pi / 4.0 * (r * d) ** 2 for r in (1.0, 1.8)}
+    t = {r: MoorPyMooring(_with_chain(design, r, 1e3), 320.0, rho, g).state(np.zeros(3)).fairlead_tension for r in wet}
+    assert_near_equal(t[1.0] / t[1.8], np.full(3, wet[1.0] / wet[1.8]), 1e-4)
+
+
+def test_surge_offset_is_restored_and_loads_the_upwind_lines(mooring, design):
+    """OC3's layout: a downwind offset loads lines 2 and 3 (anchors at +-60 deg to -x) equally; line 2 is picked."""
     state = mooring.state(np.array([10.0, 0.0, 0.0]))
     assert state.force[0] < 0
-    up = layout(design).upwind_line
-    assert up == 0 and state.fairlead_tension[up] == state.fairlead_tension.max()  # line 1 anchors on -x
+    t = state.fairlead_tension
+    assert_near_equal(t[1], t[2], 1e-9)
+    assert t[1] > t[0]
+    assert most_loaded_line(t, tuple(design.mooring.line_headings_deg)) == 1
+
+
+def test_in_plane_layout_loads_its_upwind_line(design):
+    """The in-plane layout (line 1 directly upwind) is supported: line 1 carries the largest tension."""
+    lay = dataclasses.replace(layout(design), headings_deg=(180.0, 300.0, 60.0))
+    t = MoorPyMooring(lay, 320.0, 1025.0, 9.80665).state(np.array([10.0, 0.0, 0.0])).fairlead_tension
+    assert t[0] > t[1] and most_loaded_line(t, lay.headings_deg) == 0
 
 
 def test_stiffness_matches_central_differences(mooring):

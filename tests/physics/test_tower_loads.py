@@ -21,6 +21,7 @@ def _moment(strips, **kw):
         hub_moment=0.0,
         strips=strips,
         rna_mass=3e5,
+        rna_x=0.0,
         rna_z=95.0,
         rna_inertia=2e7,
         z_base=10.0,
@@ -31,6 +32,15 @@ def _moment(strips, **kw):
         g=G,
     )
     return tower_base_moment(**(args | kw))
+
+
+def test_rna_weight_off_the_tower_axis():
+    """An RNA CG 0.27 m upwind adds g m x cos(pitch) to My: -0.79 MN m still, less when pitched."""
+    s = _uniform()
+    pitch = np.deg2rad(np.array([0.0, 5.0, -5.0]))
+    base = _moment(s, pitch=pitch)
+    off = _moment(s, pitch=pitch, rna_x=-0.27)
+    assert_near_equal(off - base, G * 3e5 * -0.27 * np.cos(pitch), 1e-12)
 
 
 def test_thrust_lever_and_tilt():

@@ -30,9 +30,16 @@ ROOT = Path(__file__).resolve().parents[1]
 WIND = (11.4, 15.1)
 TI = 0.14
 PAPER_RATED_THRUST = 805.11e3  # N, paper Table 2
-ROTOR_MASS = 3 * 17740.0 + 56780.0  # kg, NREL 5 MW definition: three blades + hub
 GRAVITY = 9.80665
 
+
+
+def rotor_part_mass() -> float:
+    """Rotor (blades + hub) mass [kg] of the reference design's RNA parts (NREL 5 MW definition)."""
+    from fowt_mdao.config import load_design
+
+    parts = load_design(ROOT / "inputs" / "oc3_reference.yaml").turbine.rna.parts
+    return next(p.mass_kg for p in parts if p.name == "rotor")
 
 def quasi_steady_mean(rotor: CCBladeRotor, u: float, rpm: float, pitch: float, fluct: np.ndarray) -> float:
     """Mean of T(u + fluct(t)) at a fixed operating point, through a 41-point thrust curve."""
@@ -90,12 +97,13 @@ def main() -> None:
                 )
             )
     rated = next(r for r in rows if r["wind_speed"] == 11.4 and r["choice"] == "table")
-    weight_along_shaft = ROTOR_MASS * GRAVITY * np.sin(np.deg2rad(cfg.shaft_tilt_deg))
+    rotor_mass = rotor_part_mass()
+    weight_along_shaft = rotor_mass * GRAVITY * np.sin(np.deg2rad(cfg.shaft_tilt_deg))
     check = dict(
         paper_rated_thrust_N=PAPER_RATED_THRUST,
         rated_thrust_steady_N=rated["thrust_steady_N"],
         ratio_to_paper=rated["thrust_steady_N"] / PAPER_RATED_THRUST,
-        rotor_mass_kg=ROTOR_MASS,
+        rotor_mass_kg=rotor_mass,
         rotor_weight_along_shaft_N=float(weight_along_shaft),
         steady_plus_weight_N=float(rated["thrust_steady_N"] + weight_along_shaft),
     )

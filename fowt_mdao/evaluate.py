@@ -15,7 +15,7 @@ from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.io.plots import plot_fatigue_case
 from fowt_mdao.model import build_problem, fatigue_options
 from fowt_mdao.physics.fatigue import cumulative_cycle_curve
-from fowt_mdao.workflows import Timer, model_choice, prime_bem, run_problem
+from fowt_mdao.workflows import Timer, loaded_line, model_choice, prime_bem, run_problem
 
 _COLUMNS = {  # time-series column -> (output, scale)
     "surge_m": ("surge_ts", 1.0),
@@ -85,6 +85,7 @@ def evaluate(
                 "probability": p,
                 "del": per[cid]["del"][loc],
                 "spectral_damage_1h": per[cid]["spectral_damage_1h"][loc],
+                **({"line": per[cid]["loaded_line"]} if loc == "fairlead" else {}),
             }
             for cid, p in fat["probabilities"].items()
         }
@@ -104,6 +105,7 @@ def evaluate(
         }
     ultimate_ids = [cid for cid, c in dlc.cases.items() if c.kind == "ultimate"] or list(dlc.cases)
     extreme = lambda name, ids: _extreme(per, ids, name)  # noqa: E731
+    lines = {cid: per[cid]["loaded_line"] for cid in dlc.cases}
     result = {
         **model_choice(design, model),
         "design": str(design_path),
@@ -120,6 +122,7 @@ def evaluate(
             "cases": ultimate_ids,
             **{k: extreme(k, ultimate_ids) for k in _ULTIMATE},
         },
+        "loaded_line": lines,
         "serviceability": {k: extreme(k, list(dlc.cases)) for k in _PEAKS if k not in _ULTIMATE},
         "timing_s": {
             "total": time.perf_counter() - t_start,
@@ -168,7 +171,13 @@ def _evaluate_share(
     cases = {}
     for cid in mine:
         peaks = {k: _peak(get(cid, src), absolute) * scale for k, (src, scale, absolute) in _PEAKS.items()}
-        cases[cid] = {"peaks": peaks, "damage_1h": {}, "del": {}, "spectral_damage_1h": {}}
+        cases[cid] = {
+            "peaks": peaks,
+            "loaded_line": loaded_line(prob, cid),
+            "damage_1h": {},
+            "del": {},
+            "spectral_damage_1h": {},
+        }
     for loc in LOCATIONS:
         name, scale, _ = _DEL[loc]
         for cid in probs:

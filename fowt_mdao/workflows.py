@@ -187,11 +187,17 @@ def loaded_line(prob: om.Problem, cid: str) -> dict:
     return {"number": k + 1, "heading_deg": float(mooring.line_headings_deg[k])}
 
 
-def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
-    """Statistics of one case; writes its CSV and plots."""
+def case_series(prob: om.Problem, cid: str, case) -> dict[str, np.ndarray]:
+    """A case's time series under the summary's keys and units."""
     get = _getter(prob, cid)
     keys = [k for k in _TS if k != "aero_thrust_kN" or case.has_wind]
-    series = {k: get(_TS[k][0]) * _TS[k][1] for k in keys}
+    return {k: get(_TS[k][0]) * _TS[k][1] for k in keys}
+
+
+def case_statistics(prob: om.Problem, cid: str, case) -> dict:
+    """A case's entry of ``summary.json``: statistics, equilibrium, the most loaded line and the rotor point."""
+    get = _getter(prob, cid)
+    series = case_series(prob, cid, case)
     result = {
         "description": case.description,
         "environment": {
@@ -220,6 +226,14 @@ def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
             "blade_pitch_deg": float(get("blade_pitch")[0]),
             "dthrust_du_kN_s_per_m": float(get("dthrust_du")[0] / 1e3),
         }
+    return result
+
+
+def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
+    """Statistics of one case; writes its CSV and plots."""
+    get = _getter(prob, cid)
+    series = case_series(prob, cid, case)
+    result = case_statistics(prob, cid, case)
     time_s = get("time")
     write_csv(
         out_dir / f"timeseries_{cid}.csv", {"time_s": time_s, "wave_elevation_m": get("wave_elevation"), **series}

@@ -13,7 +13,7 @@ from fowt_mdao.config import load_design, load_dlc
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.io.plots import plot_fatigue_case
-from fowt_mdao.model import build_problem, fatigue_options
+from fowt_mdao.model import build_problem, check_sea_states, fatigue_options
 from fowt_mdao.physics.fatigue import cumulative_cycle_curve
 from fowt_mdao.workflows import Timer, loaded_line, model_choice, prime_bem, run_problem
 
@@ -56,6 +56,7 @@ def evaluate(
     """
     t_start = time.perf_counter()
     design, dlc = load_design(design_path), load_dlc(dlc_path)
+    check_sea_states(design, dlc.cases, str(dlc_path))  # before any computation
     fat = fatigue_options(design, dlc)
     w = parallel.world()
     mine, out_dir = parallel.share(list(dlc.cases), w), Path(out)

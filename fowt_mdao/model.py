@@ -14,6 +14,7 @@ from fowt_mdao.io.aero_table_file import provenance, read_aero_table
 from fowt_mdao.physics.aero import AeroTable, band_dropped_variance, lookup
 from fowt_mdao.physics.fatigue import SNCurve, directionality_factor
 from fowt_mdao.physics.time_series import FftGrid, fft_grid
+from fowt_mdao.physics.waves import wavenumber
 from fowt_mdao.registry import disciplines
 
 MODELS = {"C1": C1Group, "C2": C2Group}
@@ -90,6 +91,30 @@ def load_aero(design: Design, cases: dict, analysis, cases_path: str = "<cases>"
                 )
         warn_band(table, grid, cid, case, cases_path)
     return rotor, table
+
+
+BREAKING_STEEPNESS = 1.0 / 7.0  # Hs over the peak wavelength beyond which waves break (Stokes' limit)
+
+
+def check_sea_states(design: Design, cases: dict, cases_path: str = "<cases>") -> None:
+    """Refuse sea states steeper than the breaking limit, 1/7 of the peak wavelength.
+
+    The wavelength follows from the finite-depth dispersion relation at the design's water depth.
+    """
+    env = design.environment
+    for cid, case in cases.items():
+        if not case.has_waves:
+            continue
+        wavelength = 2.0 * np.pi / wavenumber(2.0 * np.pi / case.tp_s, env.water_depth_m, env.gravity_m_s2)
+        limit = BREAKING_STEEPNESS * wavelength
+        if case.hs_m > limit:
+            raise InputError(
+                cases_path,
+                f"cases.{cid}.hs_m",
+                case.hs_m,
+                f"must not exceed the breaking limit, 1/7 of the peak wavelength ({wavelength:.1f} m at Tp "
+                f"{case.tp_s:g} s in {env.water_depth_m:g} m of water): at most {limit:.2f} m",
+            )
 
 
 BAND_WARNING_FRACTION = 0.01  # share of the turbulent-thrust variance a band may drop silently
@@ -184,6 +209,7 @@ def build_problem(
         raise ValueError(f"unknown model {name!r}; allowed: {', '.join(MODELS)}")
     ok, _ = supported_cases(cases)
     chosen = {cid: ok[cid] for cid in (case_ids or list(ok))}
+    check_sea_states(design, chosen, cases_path)
     windy = {cid: c for cid, c in chosen.items() if c.has_wind}
     rotor, table = load_aero(design, windy, cases.analysis, cases_path) if windy else (None, None)
     group = MODELS[name](

@@ -12,7 +12,13 @@ from fowt_mdao.config import load_cases, load_design
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.io.plots import plot_psd, plot_raos, plot_time_series
-from fowt_mdao.model import build_design_problem, build_hydro_problem, build_problem, supported_cases
+from fowt_mdao.model import (
+    build_design_problem,
+    build_hydro_problem,
+    build_problem,
+    check_sea_states,
+    supported_cases,
+)
 from fowt_mdao.physics.errors import EquilibriumError, PhysicsError
 from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.registry import disciplines
@@ -108,6 +114,7 @@ def run_cases(
     writes its cases' files, rank 0 ``summary.json`` and ``rao.png``; only rank 0 returns the summary.
     """
     design, cases = load_design(design_path), load_cases(cases_path)
+    check_sea_states(design, cases.cases, str(cases_path))  # before any computation
     ok, skipped = supported_cases(cases)
     w = parallel.world()
     for cid in skipped if w.root else ():

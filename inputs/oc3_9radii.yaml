@@ -14,7 +14,7 @@ environment:
 platform:
   hull:
     # 9.4 m diameter below -12 m, linear taper to 6.5 m at -4 m, 6.5 m to the waterline (and above,
-    # up to the 10 m freeboard where the tower starts). Table 1 prints "6.5-9.7"; OC3 and the issue say 9.4.
+    # up to the 10 m freeboard where the tower starts). Table 1 prints "6.5-9.7"; OC3 gives 9.4.
     draft_m: 120.0
     stations_z_m: [-120.0, -105.0, -90.0, -75.0, -60.0, -45.0, -30.0, -15.0, 0.0]
     radii_m: [4.7, 4.7, 4.7, 4.7, 4.7, 4.7, 4.7, 4.7, 3.25]
@@ -52,7 +52,8 @@ mooring:                             # Table 1
   # 3 pull upwind at +-60 deg to the wind and share the largest mean tension. Every line load of a case
   # (summary tension, fatigue, limits, MoorDyn replay, the mooring surrogate) is taken on the most
   # loaded line at the case's mean offsets, in that line's own vertical plane; of lines with equal
-  # tension (still water) the one anchored farthest upwind, line 2. An in-plane layout with a line directly upwind, e.g. [180, 300, 60], is also supported.
+  # tension the one anchored farthest upwind. An in-plane layout with a line directly upwind, e.g.
+  # [180, 300, 60], is also supported.
   line_headings_deg: [0.0, 120.0, 240.0]
   fairlead_radius_m: 5.2
   fairlead_z_m: -70.0
@@ -69,8 +70,9 @@ mooring:                             # Table 1
     # the paper's verified system: at the paper's reported mean offsets it makes the mooring's
     # horizontal force match the reported mean thrust and the line tension match the reported tension
     # within ~1 % in the three wind-and-wave cases, where MoorPy's studless-chain convention 1.8 falls
-    # ~8 % and ~9 % short. Its cost: the still-water pretension is 942 kN (1.8 gives 857 kN; Table 1:
-    # 859 kN) and the heavier wet chain deepens the mean heave (still water -0.81 m against -0.33 m).
+    # ~8 % and ~9 % short. Its cost: the still-water pretension is 938 kN at equilibrium (1.8 gives
+    # 857 kN; Table 1: 859 kN) and the heavier wet chain deepens the mean heave (still water -0.81 m
+    # against -0.33 m, rated -1.40 m against -0.84 m).
     # Set 1.8 for MoorPy's convention.
     volumetric_diameter_ratio: 1.0
     normal_drag_coefficient: 1.333

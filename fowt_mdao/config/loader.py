@@ -5,7 +5,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 from pydantic import BaseModel, ValidationError
 
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
@@ -14,21 +13,9 @@ from fowt_mdao.config.errors import InputError
 from fowt_mdao.config.mooring_dataset_schema import MooringDatasetConfig
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
+from fowt_mdao.config.yaml_reader import read_yaml
 from fowt_mdao.physics.errors import MooringGeometryError
 from fowt_mdao.physics.mooring import check_line_reach
-
-
-def _read_yaml(path: Path) -> Any:
-    try:
-        text = path.read_text()
-    except OSError as exc:
-        raise InputError(path, "", str(path), f"cannot read the file ({exc.strerror})") from None
-    try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else "unknown position"
-        raise InputError(path, "", "<yaml>", f"not valid YAML ({where}: {getattr(exc, 'problem', exc)})") from None
 
 
 def _key_path(loc: tuple) -> str:
@@ -51,7 +38,7 @@ def _lookup(data: Any, loc: tuple) -> Any:
 
 
 def _parse(path: Path, model: type[BaseModel]) -> BaseModel:
-    data = _read_yaml(path)
+    data = read_yaml(path)
     if not isinstance(data, dict):
         raise InputError(path, "", data, f"the document must be a mapping with the keys of {model.__name__}")
     try:
@@ -218,12 +205,13 @@ def _check_cases(path: Path, c: CasesFile) -> None:
                 case.model_dump(exclude_none=True),
                 "a case needs waves (hs_m, tp_s) or wind (wind_speed_m_s)",
             )
-        if case.has_waves and case.tp_s < 2.0 * np.pi / a.omega_max_rad_s:
+        if case.has_waves and not lowest <= 2.0 * np.pi / case.tp_s <= a.omega_max_rad_s:
             raise InputError(
                 path,
                 f"cases.{cid}.tp_s",
                 case.tp_s,
-                f"peak frequency lies above analysis.omega_max_rad_s ({a.omega_max_rad_s})",
+                f"its peak frequency 2 pi / Tp must lie in the response band {lowest:.4g}-{a.omega_max_rad_s:.4g} "
+                f"rad/s (Tp {2.0 * np.pi / a.omega_max_rad_s:.3g}-{2.0 * np.pi / lowest:.4g} s)",
             )
 
 

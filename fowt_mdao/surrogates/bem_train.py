@@ -112,9 +112,9 @@ def load_training_config(path: Path, required_extra: tuple[str, ...] = (), choic
     ``required_extra`` are further required keys and ``choices`` optional keys with their allowed
     values (the mooring surrogate's window widths, row stride and target).
     """
-    import yaml
+    from fowt_mdao.config.yaml_reader import read_yaml
 
-    cfg = yaml.safe_load(Path(path).read_text())
+    cfg = read_yaml(Path(path))
     required = (
         "depth",
         "width",

@@ -97,3 +97,46 @@ def test_cli_exit_2_and_one_line_for_bad_cases(tmp_path_factory, capsys, doc):
         code = main(["run", str(path), "--design", str(ROOT / "inputs" / "oc3_reference.yaml"), "--out", "unused"])
         err = capsys.readouterr().err.strip()
         assert code == 2 and err.startswith("error: ") and "Traceback" not in err and len(err.splitlines()) == 1
+
+
+DESIGN_TEXT = (ROOT / "inputs" / "oc3_reference.yaml").read_text()
+
+
+@st.composite
+def corrupted_text(draw):
+    """The design file's text with a random value made non-finite, a random line duplicated or bytes re-encoded."""
+    lines = DESIGN_TEXT.splitlines(keepends=True)
+    kind = draw(st.sampled_from(["non_finite", "duplicate", "encoding"]))
+    numeric = [
+        i
+        for i, ln in enumerate(lines)
+        if not ln.lstrip().startswith("#") and ": " in ln and ln.split(": ", 1)[1].strip()[:1] in "-0123456789"
+    ]
+    if kind == "non_finite":
+        i = draw(st.sampled_from(numeric))
+        key, _ = lines[i].split(": ", 1)
+        lines[i] = f"{key}: {draw(st.sampled_from(['.inf', '-.inf', '.nan', '.NaN', '-.Inf']))}\n"
+        return kind, "".join(lines).encode()
+    if kind == "duplicate":
+        i = draw(st.sampled_from(numeric))
+        lines.insert(i + 1, lines[i])
+        return kind, "".join(lines).encode()
+    codec = draw(st.sampled_from(["latin-1", "utf-16", "cp1252"]))
+    i = draw(st.sampled_from([k for k, ln in enumerate(lines) if ln.lstrip().startswith("#")]))
+    lines[i] = lines[i].rstrip("\n") + " é\n"
+    return kind, "".join(lines).encode(codec)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(case=corrupted_text())
+def test_encodings_non_finite_values_and_duplicate_keys_are_input_errors(tmp_path_factory, case):
+    kind, raw = case
+    path = tmp_path_factory.mktemp("fuzz") / "doc.yaml"
+    path.write_bytes(raw)
+    (path.parent / "nrel5mw_rotor.yaml").write_text((ROOT / "inputs" / "nrel5mw_rotor.yaml").read_text())
+    with pytest.raises(InputError) as info:
+        load_design(path)
+    text = str(info.value)
+    assert str(path) in text and "\n" not in text
+    expected = {"non_finite": "finite number", "duplicate": "key written twice", "encoding": "UTF-8"}[kind]
+    assert expected in text

@@ -26,6 +26,13 @@ INFEASIBLE = {
     "negative_pitch_stiffness": ({"platform.cg_z_m": -20.0}, "UnstableDesignError", "pitch C55"),
     "no_static_equilibrium": ({"mooring.chain.nominal_diameter_m": 0.01}, "EquilibriumError", "no static equilibrium"),
     "moorpy_failure": ({}, "MooringError", "MoorPy catenary solve failed"),
+    "outside_the_bem_surrogate": (
+        {"hydro.solver": "surrogate", "hydro.fallback": "none"},
+        "SurrogateDomainError",
+        "BEM surrogate: hull stations must be equally spaced",
+    ),
+    "capytaine_failure": ({}, "BEMError", "Capytaine failed"),
+    "drag_linearisation": ({}, "LinearisationError", "viscous drag linearisation not converged"),
 }
 
 
@@ -65,12 +72,43 @@ def failing_moorpy(monkeypatch):
     monkeypatch.setattr(moorpy_line.Line, "staticSolve", fail)
 
 
+@pytest.fixture
+def failing_capytaine(monkeypatch):
+    """Capytaine's solver raising, as it does on a degenerate mesh; the BEM cache is bypassed."""
+    capytaine = pytest.importorskip("capytaine")
+
+    def fail(self, *args, **kwargs):
+        raise RuntimeError("mesh has degenerate panels (injected)")
+
+    monkeypatch.setattr(capytaine.BEMSolver, "solve_all", fail)
+
+
+@pytest.fixture
+def unconverging_drag(monkeypatch):
+    """A Borgman iteration limit of one step: the drag linearisation cannot reach its tolerance."""
+    from fowt_mdao.physics import frequency_domain
+
+    real = frequency_domain.solve_linearised
+    monkeypatch.setattr(
+        "fowt_mdao.components.dynamics.solve_linearised", lambda *a, **k: real(*a, **(k | {"max_iter": 1}))
+    )
+
+
+FIXTURES = {
+    "moorpy_failure": "failing_moorpy",
+    "capytaine_failure": "failing_capytaine",
+    "drag_linearisation": "unconverging_drag",
+}
+
+
 @pytest.mark.parametrize("command", ["run", "evaluate"])
 @pytest.mark.parametrize("kind", list(INFEASIBLE))
 def test_infeasible_design_exits_3_with_its_named_error(tmp_path, cache_dir, capsys, request, command, kind):
     edits, error, words = INFEASIBLE[kind]
-    if kind == "moorpy_failure":
-        request.getfixturevalue("failing_moorpy")
+    if kind in FIXTURES:
+        request.getfixturevalue(FIXTURES[kind])
+    if kind == "capytaine_failure":
+        cache_dir = tmp_path / "empty_cache"  # a cached BEM would not call Capytaine
     design, out = _design(tmp_path, edits), tmp_path / "out"
     args = _cases_args(tmp_path, command)
     if command == "run":

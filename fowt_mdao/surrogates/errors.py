@@ -1,5 +1,7 @@
 """Errors shared by the surrogate predictors."""
 
+from fowt_mdao.physics.errors import PhysicsError
 
-class SurrogateDomainError(ValueError):
-    """A query outside a surrogate's training domain (the predictors never extrapolate)."""
+
+class SurrogateDomainError(PhysicsError, ValueError):
+    """A query outside a surrogate's training domain (the predictors never extrapolate); CLI exit 3."""

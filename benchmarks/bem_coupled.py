@@ -227,8 +227,8 @@ def markdown(res: dict) -> str:
             "## What was compared",
             "",
             "The C1 chain (statics, Borgman-linearised frequency-domain dynamics, 1 h time series, quasi-static "
-            f"fairlead tension of the most loaded line, tower-base My) on `{res['design']}` (the reference spar redefined by nine "
-            f"radii equally spaced along the draft), wind + wave cases {', '.join(CASE_IDS)} of "
+            f"fairlead tension of the most loaded line, tower-base My) on `{res['design']}` (the reference spar "
+            f"redefined by nine radii equally spaced along the draft), wind + wave cases {', '.join(CASE_IDS)} of "
             f"`{res['cases_file']}`, run twice with everything equal except `hydro.solver` (overridden on the "
             f"loaded design): `capytaine` (empty BEM cache) and `surrogate` (`{res['surrogate_model']}`, no "
             f"fallback). Same {res['n_bem_frequencies']} BEM frequencies, seed and aero table. Entries are "

@@ -1,19 +1,29 @@
 """Peer benchmark: RAFT (``openraft`` 2.0.4) on the OC3-Hywind spar, one wave-only case.
 
-Loads the RAFT reference OC3-Hywind input, swaps its mooring for the paper's
-reference mooring (320 m depth, three studless chains, d = 0.07 m), refines the
-frequency grid, runs one wave-only JONSWAP case (no wind load) and times
-(a) model construction + statics (+ BEM when enabled) and (b) ``analyzeCases``
-for that case alone (median of repeats); prints a table, optionally writes JSON.
-Run it with the separate RAFT virtualenv from the repository root::
+Loads RAFT's OC3-Hywind input (``benchmarks/data/raft_OC3spar.yaml``, WISDEM/RAFT
+``designs/OC3spar.yaml``, Apache-2.0, see NOTICE), swaps its mooring for the one of
+our design (``inputs/oc3_reference.yaml``: line headings, anchor and fairlead
+positions, studless chain with its volume-equivalent diameter) and its RNA mass,
+CG and pitch inertia for ours, refines the frequency grid, runs one wave-only
+JONSWAP case (no wind load) and times (a) model construction + statics (+ BEM
+when enabled) and (b) ``analyzeCases`` for that case alone (median of repeats);
+prints a table, optionally writes JSON. Run it with the separate RAFT virtualenv
+(only ``openraft==2.0.4`` and ``pyyaml``; our package is not needed) from the
+repository root::
 
-    /work/raft_venv/bin/python benchmarks/raft_peer.py --out raft_peer.json
+    $RAFT_PYTHON benchmarks/raft_peer.py --out benchmarks/results_raft_peer.json
 
 Notes
 -----
 RAFT's grid is ``arange(min_freq, max_freq, min_freq)`` (``min_freq`` is also the
 bin width); the reference 0.005 Hz is too coarse for the spar's resonances
 (surge ~0.007, heave ~0.032, pitch ~0.034 Hz), so 0.001 Hz is the default.
+
+RAFT 2.0.4 has no input for the RNA CG height: it places the CG on the shaft axis,
+``r_CG = r_RRP + q xCG_RNA`` with the RNA reference point ``r_RRP = (0, 0, hHub -
+q_z overhang)`` and ``q`` the tilted shaft unit vector. ``xCG_RNA = cg_x / q_x``
+puts the CG at our ``cg_x`` with the hub at our hub height; the CG height then
+follows (89.59 m against our 89.55 m for the reference RNA).
 """
 
 from __future__ import annotations
@@ -37,15 +47,9 @@ import numpy as np
 import yaml
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
-DEFAULT_YAML = REPO_ROOT / ".." / "shared" / "reference" / "raft_OC3spar.yaml"
+DEFAULT_YAML = REPO_ROOT / "benchmarks" / "data" / "raft_OC3spar.yaml"
+DESIGN_YAML = REPO_ROOT / "inputs" / "oc3_reference.yaml"
 
-WATER_DEPTH_M = 320.0
-CHAIN_D_M = 0.07
-FAIRLEAD_RADIUS_M = 5.2
-FAIRLEAD_Z_M = -70.0
-ANCHOR_RADIUS_M = 845.2
-LINE_LENGTH_M = 902.2
-LINE_HEADINGS_DEG = (0.0, 120.0, 240.0)
 DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 
 
@@ -65,43 +69,75 @@ def silenced() -> Iterator[None]:
             os.close(saved)
 
 
-def studless_chain(d_nom: float) -> dict[str, float]:
-    """Return MoorPy-convention properties of a studless chain.
+def load_ours(design_yaml: Path) -> dict[str, Any]:
+    """Our design file (``inputs/oc3_reference.yaml`` layout) as a plain dictionary.
+
+    Read with ``yaml`` only, so that the RAFT virtualenv does not need ``fowt_mdao``.
+    """
+    with open(design_yaml, encoding="utf-8") as fh:
+        return yaml.safe_load(fh)
+
+
+def rna_mass_cg(ours: dict[str, Any]) -> tuple[float, float, float]:
+    """RNA mass [kg], CG x downwind of the tower axis [m] and CG height [m] of our design.
+
+    As ``fowt_mdao.config.schema.Rna``: the parts' total and mass-weighted CG, else the lumped values.
+    """
+    rna = ours["turbine"]["rna"]
+    parts = rna.get("parts")
+    if parts:
+        mass = sum(float(p["mass_kg"]) for p in parts)
+        return (
+            mass,
+            sum(float(p["mass_kg"]) * float(p["x_m"]) for p in parts) / mass,
+            sum(float(p["mass_kg"]) * float(p["z_m"]) for p in parts) / mass,
+        )
+    return float(rna["mass_kg"]), float(rna.get("cg_x_m") or 0.0), float(rna["cg_z_m"])
+
+
+def studless_chain(chain: dict[str, Any]) -> dict[str, float]:
+    """Return MoorPy-convention properties of our design's studless chain.
 
     Parameters
     ----------
-    d_nom : float
-        Nominal chain diameter [m].
+    chain : dict
+        ``mooring.chain`` of our design (nominal diameter, mass and EA coefficients of Eqs (25)-(26),
+        ``volumetric_diameter_ratio``).
 
     Returns
     -------
     dict of str to float
-        ``d_vol`` volume-equivalent diameter [m], ``m`` mass per length
-        [kg/m] and ``EA`` axial stiffness [N].
+        ``d_nom`` nominal diameter [m], ``d_vol`` volume-equivalent (buoyancy and drag) diameter
+        = ratio x nominal [m], ``m`` mass per length [kg/m] and ``EA`` axial stiffness [N].
     """
-    return {"d_vol": 1.8 * d_nom, "m": 2.0e4 * d_nom**2, "EA": 85.6e9 * d_nom**2 - 3.93e7 * d_nom**3}
+    d = float(chain["nominal_diameter_m"])
+    return {
+        "d_nom": d,
+        "d_vol": float(chain["volumetric_diameter_ratio"]) * d,
+        "m": float(chain["mass_per_d2_kg_m3"]) * d**2,
+        "EA": float(chain["ea_per_d2_N_m2"]) * d**2 + float(chain["ea_per_d3_N_m3"]) * d**3,
+    }
 
 
-def reference_mooring() -> dict[str, Any]:
-    """Return the paper's reference mooring as a RAFT/MoorPy ``mooring`` dictionary."""
-    chain = studless_chain(CHAIN_D_M)
+def reference_mooring(ours: dict[str, Any]) -> dict[str, Any]:
+    """Return our design's mooring as a RAFT/MoorPy ``mooring`` dictionary.
+
+    Line ``i`` (1-based, the order of ``mooring.line_headings_deg``) is ``line{i}`` with its anchor at
+    that heading, so RAFT's ``lineList[i - 1]`` is our line ``i``.
+    """
+    m = ours["mooring"]
+    chain = m["chain"]
+    props = studless_chain(chain)
     points: list[dict[str, Any]] = []
     lines: list[dict[str, Any]] = []
-    for i, heading in enumerate(LINE_HEADINGS_DEG, start=1):
+    for i, heading in enumerate(m["line_headings_deg"], start=1):
         c, s = np.cos(np.radians(heading)), np.sin(np.radians(heading))
+        r_a, r_f = float(m["anchor_radius_m"]), float(m["fairlead_radius_m"])
         points.append(
-            {
-                "name": f"line{i}_anchor",
-                "type": "fixed",
-                "location": [ANCHOR_RADIUS_M * c, ANCHOR_RADIUS_M * s, -WATER_DEPTH_M],
-            }
+            {"name": f"line{i}_anchor", "type": "fixed", "location": [r_a * c, r_a * s, float(m["anchor_z_m"])]}
         )
         points.append(
-            {
-                "name": f"line{i}_vessel",
-                "type": "vessel",
-                "location": [FAIRLEAD_RADIUS_M * c, FAIRLEAD_RADIUS_M * s, FAIRLEAD_Z_M],
-            }
+            {"name": f"line{i}_vessel", "type": "vessel", "location": [r_f * c, r_f * s, float(m["fairlead_z_m"])]}
         )
         lines.append(
             {
@@ -109,24 +145,71 @@ def reference_mooring() -> dict[str, Any]:
                 "endA": f"line{i}_anchor",
                 "endB": f"line{i}_vessel",
                 "type": "chain",
-                "length": LINE_LENGTH_M,
+                "length": float(m["unstretched_length_m"]),
             }
         )
     line_type = {
         "name": "chain",
-        "diameter": chain["d_vol"],
-        "mass_density": chain["m"],
-        "stiffness": chain["EA"],
-        "transverse_drag": 1.333,
-        "tangential_drag": 0.639,
-        "transverse_added_mass": 1.0,
-        "tangential_added_mass": 0.5,
+        "diameter": props["d_vol"],
+        "mass_density": props["m"],
+        "stiffness": props["EA"],
+        "transverse_drag": float(chain["normal_drag_coefficient"]),
+        "tangential_drag": float(chain["axial_drag_coefficient"]),
+        "transverse_added_mass": float(chain["normal_added_mass_coefficient"]),
+        "tangential_added_mass": float(chain["axial_added_mass_coefficient"]),
     }
-    return {"water_depth": WATER_DEPTH_M, "points": points, "lines": lines, "line_types": [line_type]}
+    depth = float(ours["environment"]["water_depth_m"])
+    return {"water_depth": depth, "points": points, "lines": lines, "line_types": [line_type]}
+
+
+def apply_rna(design: dict[str, Any], ours: dict[str, Any]) -> dict[str, float]:
+    """Set RAFT's RNA mass, CG and pitch inertia and hub height in ``design`` from ``ours``.
+
+    RAFT 2.0.4 takes the CG only as ``xCG_RNA`` along the tilted shaft from the RNA reference point
+    (see the module notes); ``xCG_RNA = cg_x / cos(shaft_tilt)`` puts it at our ``cg_x``. Returns our
+    CG and the CG RAFT then uses (body frame).
+    """
+    turb = design["turbine"]
+    mass, cg_x, cg_z = rna_mass_cg(ours)
+    tilt = np.radians(float(turb["shaft_tilt"]))  # RAFT: negative for an upwind rotor tilted up
+    q = np.array([np.cos(tilt), 0.0, np.sin(tilt)])  # shaft axis, downwind (RAFT Rotor.q_rel with no toe)
+    turb["mRNA"] = mass
+    turb["xCG_RNA"] = float(cg_x / q[0])
+    turb["IrRNA"] = float(ours["turbine"]["rna"].get("pitch_inertia_cg_kg_m2") or turb["IrRNA"])
+    turb["hHub"] = float(ours["turbine"]["hub_height_m"])
+    z_rrp = turb["hHub"] - q[2] * float(turb["overhang"])
+    return {
+        "mass_kg": mass,
+        "cg_x_m": cg_x,
+        "cg_z_m": cg_z,
+        "raft_xCG_RNA_m": turb["xCG_RNA"],
+        "raft_cg_x_m": float(q[0] * turb["xCG_RNA"]),
+        "raft_cg_z_m": float(z_rrp + q[2] * turb["xCG_RNA"]),
+        "raft_rrp_z_m": float(z_rrp),
+        "raft_hub_x_m": float(q[0] * float(turb["overhang"])),
+    }
+
+
+def most_loaded(tensions: list[float], headings_deg: list[float], rtol: float = 1e-6) -> int:
+    """Zero-based index of the largest tension; ties to the line anchored farthest upwind.
+
+    The rule of ``fowt_mdao.physics.mooring.most_loaded_line`` (wind and waves towards +x).
+    """
+    t = np.asarray(tensions, float)
+    loaded = np.flatnonzero(t >= t.max() * (1.0 - rtol))
+    upwind = np.round(np.cos(np.radians(np.asarray(headings_deg, float)[loaded])), 9)
+    return int(loaded[np.argmin(upwind)])
 
 
 def build_design(
-    raft_yaml: Path, min_freq: float, max_freq: float, hs: float, tp: float, gamma: float, pot_mod_master: int
+    raft_yaml: Path,
+    ours: dict[str, Any],
+    min_freq: float,
+    max_freq: float,
+    hs: float,
+    tp: float,
+    gamma: float,
+    pot_mod_master: int,
 ) -> dict[str, Any]:
     """Load the RAFT reference input and apply the benchmark modifications.
 
@@ -134,6 +217,8 @@ def build_design(
     ----------
     raft_yaml : Path
         RAFT OC3-Hywind input file.
+    ours : dict
+        Our design (:func:`load_ours`): mooring, water depth and RNA replace RAFT's.
     min_freq, max_freq : float
         RAFT frequency grid lowest frequency (= bin width) and highest [Hz].
     hs, tp : float
@@ -153,8 +238,9 @@ def build_design(
         design = yaml.safe_load(fh)
     design["settings"]["min_freq"] = min_freq
     design["settings"]["max_freq"] = max_freq
-    design["site"]["water_depth"] = WATER_DEPTH_M
-    design["mooring"] = reference_mooring()
+    design["site"]["water_depth"] = float(ours["environment"]["water_depth_m"])
+    design["mooring"] = reference_mooring(ours)
+    apply_rna(design, ours)
     design["platform"]["potModMaster"] = pot_mod_master
     design["turbine"]["aeroServoMod"] = 0  # aerodynamics off
     design["cases"] = {
@@ -192,9 +278,11 @@ def run_benchmark(args: argparse.Namespace) -> dict[str, Any]:
     os.environ.setdefault("GFORTRAN_UNBUFFERED_PRECONNECTED", "y")
     import raft  # imported here so ``--help`` works without RAFT installed
 
+    ours = load_ours(args.design)
     design = build_design(
-        args.raft_yaml, args.min_freq, args.max_freq, args.hs, args.tp, args.gamma, args.pot_mod_master
+        args.raft_yaml, ours, args.min_freq, args.max_freq, args.hs, args.tp, args.gamma, args.pot_mod_master
     )
+    rna = apply_rna(copy.deepcopy(design), ours)
     with tempfile.TemporaryDirectory(prefix="raft_bem_") as mesh_dir:
         t0 = time.perf_counter()
         with silenced():
@@ -224,6 +312,8 @@ def run_benchmark(args: argparse.Namespace) -> dict[str, Any]:
             fns, _ = model.solveEigen()
 
     n_lines = len(fowt.ms.lineList)
+    headings = [float(h) for h in ours["mooring"]["line_headings_deg"]]
+    t_mean = [float(t) for t in metrics["Tmoor_avg"][n_lines:]]
     x = args.tp / np.sqrt(args.hs)  # RAFT's IEC 61400-3 gamma rule when gamma == 0
     gamma_eff = args.gamma or (1.0 if x >= 5.0 else 5.0 if x <= 3.6 else float(np.exp(5.75 - 1.15 * x)))
     w = np.asarray(model.w)
@@ -250,6 +340,10 @@ def run_benchmark(args: argparse.Namespace) -> dict[str, Any]:
         f"JONSWAP gamma={gamma_eff:.3f} ({'given' if args.gamma else 'RAFT IEC 61400-3 rule'})",
         f"drag linearised stochastically (solveDynamics, nIter={model.nIter}); mooring = "
         "quasi-static MoorPy stiffness (moorMod 0), no line inertia/drag in the dynamics",
+        f"mooring of {args.design.name}: anchor headings {headings} deg, chain d_vol = "
+        f"{ours['mooring']['chain']['volumetric_diameter_ratio']} x d_nom; RNA {rna['mass_kg'] / 1e3:.0f} t, CG x "
+        f"{rna['cg_x_m']:.4f} m (xCG_RNA {rna['raft_xCG_RNA_m']:.4f} m along the shaft), CG z ours "
+        f"{rna['cg_z_m']:.3f} m / RAFT {rna['raft_cg_z_m']:.3f} m (RAFT has no CG-height input)",
         f"mean heave {metrics['heave_avg']:.3f} m: heavier reference chain, ballast not re-tuned; "
         f"yaw_stiffness {design['platform'].get('yaw_stiffness', 0):.4g} N m/rad kept from RAFT",
         f"setup = Model()+analyzeUnloaded {t_model:.3f} s + BEM {t_bem:.3f} s; each "
@@ -285,11 +379,14 @@ def run_benchmark(args: argparse.Namespace) -> dict[str, Any]:
             "pitch_deg": float(metrics["pitch_avg"]),
         },
         "natural_frequencies_hz": {name: float(f) for name, f in zip(DOF_NAMES, fns[:6], strict=True)},
+        "rna": rna,
         "mooring": {
-            "chain": studless_chain(CHAIN_D_M),
+            "line_headings_deg": headings,
+            "chain": studless_chain(ours["mooring"]["chain"]),
             "fairlead_pretension_N": pretension,
-            "fairlead_tension_mean_N": [float(t) for t in metrics["Tmoor_avg"][n_lines:]],
+            "fairlead_tension_mean_N": t_mean,
             "fairlead_tension_std_N": [float(t) for t in metrics["Tmoor_std"][n_lines:]],
+            "most_loaded_line": most_loaded(t_mean, headings) + 1,
         },
         "notes": notes,
     }
@@ -305,13 +402,14 @@ def print_table(res: dict[str, Any]) -> None:
     print(f"case Hs={res['case']['Hs_m']} m Tp={res['case']['Tp_s']} s gamma={res['case']['gamma']:.2f}")
     print(f"{'quantity':<26}{'value':>14}")
     moor = res["mooring"]
+    k = moor["most_loaded_line"]
     rows = [
         ("setup [s]", res["timing_s"]["setup"]),
         ("case median [s]", res["timing_s"]["case_median"]),
         *[(f"std {k}", v) for k, v in res["std"].items()],
         *[(f"f_{k} [Hz]", v) for k, v in res["natural_frequencies_hz"].items()],
-        ("line1 fairlead T mean [kN]", moor["fairlead_tension_mean_N"][0] / 1e3),
-        ("line1 fairlead T std [kN]", moor["fairlead_tension_std_N"][0] / 1e3),
+        (f"line{k} fairlead T mean [kN]", moor["fairlead_tension_mean_N"][k - 1] / 1e3),
+        (f"line{k} fairlead T std [kN]", moor["fairlead_tension_std_N"][k - 1] / 1e3),
     ]
     for name, val in rows:
         print(f"{name:<26}{val:>14.5g}")
@@ -324,7 +422,13 @@ def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
         "--raft-yaml",
         type=Path,
         default=DEFAULT_YAML,
-        help="RAFT OC3 spar input (default: ../shared/reference/raft_OC3spar.yaml relative to the repo root)",
+        help="RAFT OC3 spar input (default: benchmarks/data/raft_OC3spar.yaml)",
+    )
+    p.add_argument(
+        "--design",
+        type=Path,
+        default=DESIGN_YAML,
+        help="our design, whose mooring and RNA replace RAFT's (default: inputs/oc3_reference.yaml)",
     )
     p.add_argument("--out", type=Path, default=None, help="write results as JSON here")
     p.add_argument("--min-freq", type=float, default=0.001, help="lowest frequency and bin width [Hz]")

@@ -1,6 +1,6 @@
 # NREL 5 MW reference rotor (Jonkman et al. 2009) for CCBlade.
 # Blade geometry, airfoil polars, hub radius, precone, shaft tilt and the operating-point table (wt_ops)
-# copied from ../shared/reference/raft_OC3spar.yaml (WISDEM/RAFT designs/OC3spar.yaml, Apache-2.0).
+# copied from benchmarks/data/raft_OC3spar.yaml (WISDEM/RAFT designs/OC3spar.yaml, Apache-2.0; see NOTICE).
 # Sign convention: CCBlade's (positive precone and tilt for an upwind rotor); the RAFT file lists them
 # as -2.5 and -5.0 deg in its own convention. Limits and efficiencies are the NREL 5 MW definition values.
 name: NREL 5 MW

@@ -2,7 +2,7 @@
 # waterline (as the paper's Fig. 28 / Table 9 redefinition), so the BEM surrogate applies to it.
 # Everything else as inputs/oc3_reference.yaml. The 15 m taper (vs OC3's 8 m) changes V and CB slightly.
 # Sources: paper Tables 1, 2 and 11, Eqs (25)-(26); tower and hull geometry from
-# ../shared/reference/raft_OC3spar.yaml (WISDEM/RAFT designs/OC3spar.yaml, Apache-2.0).
+# benchmarks/data/raft_OC3spar.yaml (WISDEM/RAFT designs/OC3spar.yaml, Apache-2.0; see NOTICE).
 # Units are in the key names (SI). Coordinates: origin at the still waterline on the spar axis, z up.
 name: OC3-Hywind spar (nine radii), NREL 5 MW, paper reference mooring
 

@@ -1,6 +1,6 @@
 # The paper's reference FOWT: OC3-Hywind spar + NREL 5 MW, with the paper's modified mooring.
 # Sources: paper Tables 1, 2 and 11, Eqs (25)-(26); tower and hull geometry from
-# ../shared/reference/raft_OC3spar.yaml (WISDEM/RAFT designs/OC3spar.yaml, Apache-2.0).
+# benchmarks/data/raft_OC3spar.yaml (WISDEM/RAFT designs/OC3spar.yaml, Apache-2.0; see NOTICE).
 # Units are in the key names (SI). Coordinates: origin at the still waterline on the spar axis, z up.
 name: OC3-Hywind spar, NREL 5 MW, paper reference mooring
 

@@ -43,9 +43,18 @@ def test_heave_excitation_tends_to_the_froude_krylov_long_wave_limit(hydro_probl
     assert_near_equal(abs(x3), fk, 0.01)
 
 
-@pytest.mark.parametrize(("dof", "table1"), [("surge", 0.007), ("heave", 0.032), ("pitch", 0.034)])
-def test_natural_frequencies_vs_table1(hydro_problem, dof, table1):
-    assert_near_equal(hydro_problem.get_val(f"natural_frequency_{dof}")[0], table1, 0.10)
+@pytest.mark.parametrize(
+    ("dof", "table1", "tolerance"),
+    [
+        # measured +6.8 %: the reference chain's heavier wet weight stiffens surge; Table 1 prints one
+        # significant figure, so 0.007 Hz stands for 0.0065-0.0075 Hz (+-7.1 %), the tolerance here
+        ("surge", 0.007, 0.0714),
+        ("heave", 0.032, 0.02),  # measured +1.6 %
+        ("pitch", 0.034, 0.007),  # measured -0.35 %
+    ],
+)
+def test_natural_frequencies_vs_table1(hydro_problem, dof, table1, tolerance):
+    assert_near_equal(hydro_problem.get_val(f"natural_frequency_{dof}")[0], table1, tolerance)
 
 
 def test_still_water_pretension_vs_table1_with_moorpys_chain_convention(design, cache_dir):

@@ -7,6 +7,7 @@ import warnings
 from pathlib import Path
 
 from fowt_mdao.adapters import MissingDependencyError
+from fowt_mdao.cli_surrogates import PARALLEL_SURROGATE_COMMANDS, add_surrogate_parsers
 from fowt_mdao.config import InputError
 from fowt_mdao.parallel import serial_only, world
 from fowt_mdao.physics.errors import PhysicsError
@@ -38,11 +39,28 @@ def _cmd_run(args) -> int:
 
     if world().root:  # under mpiexec the other ranks print their progress only
         print(f"fowt-mdao run {args.cases} (design {args.design}, model {args.model})")
-    summary = run_cases(args.cases, args.design, args.out, model=args.model, cache_dir=args.cache_dir)
+    summary = run_cases(
+        args.cases, args.design, args.out, model=args.model, cache_dir=args.cache_dir, plots=args.plots
+    )
     if summary is None:
         return 0
     print(_table(summary))
     print(f"total {summary['timing_s']['total']:.2f} s; results in {args.out}/summary.json")
+    print(_figures_hint(args.out, args.plots))
+    return 0
+
+
+def _figures_hint(out: str, drawn: bool) -> str:
+    if drawn:
+        return f"figures (PNG) in {out}/"
+    return f"figures: not drawn (use --plots, or later `fowt-mdao plot {out}`)"
+
+
+def _cmd_plot(args) -> int:
+    from fowt_mdao.io.result_plots import plot_results
+
+    written = plot_results(Path(args.results))
+    print(f"{len(written)} figures written in {args.results}/")
     return 0
 
 
@@ -132,6 +150,7 @@ def _cmd_evaluate(args) -> int:
         model=args.model,
         save_timeseries=args.save_timeseries,
         cache_dir=args.cache_dir,
+        plots=args.plots,
     )
     if r is None:
         return 0
@@ -151,53 +170,8 @@ def _cmd_evaluate(args) -> int:
         f"(case {sv['max_nacelle_acc_ms2']['case']}), max pitch {sv['max_pitch_deg']['value']:.2f} deg"
     )
     print(f"total {r['timing_s']['total']:.2f} s; results in {args.out}/evaluation.json")
-    return 0
-
-
-def _cmd_bem_dataset(args) -> int:
-    from tqdm import tqdm
-
-    from fowt_mdao.config import load_bem_dataset_config
-    from fowt_mdao.surrogates.bem_dataset import generate
-
-    cfg = load_bem_dataset_config(args.config)
-    w = world()
-    rank, size = w.rank, w.size
-    bar = tqdm(desc=f"bem-dataset rank {rank}/{size} (shards)", disable=rank != 0 and not args.verbose)
-
-    def progress(done: int, total: int) -> None:
-        bar.total = total
-        bar.update(1)
-
-    Path(args.out).mkdir(parents=True, exist_ok=True)
-    written = generate(cfg, Path(args.out), rank=rank, size=size, progress=progress)
-    bar.close()
-    print(f"rank {rank}: {len(written)} shards written to {args.out}/shards")
-    return 0
-
-
-def _cmd_bem_train(args) -> int:
-    from fowt_mdao.config import load_bem_dataset_config
-    from fowt_mdao.surrogates.bem_train import load_training_config, train_bem_surrogate, write_report
-
-    meta = train_bem_surrogate(
-        Path(args.data),
-        load_bem_dataset_config(args.dataset_config),
-        load_training_config(Path(args.config)),
-        Path(args.out),
-        workers=args.workers,
-    )
-    if args.report:
-        write_report(meta, Path(args.report))
-    return 0
-
-
-def _cmd_bem_report(args) -> int:
-    from fowt_mdao.reports import bem_report
-
-    res = bem_report(Path(args.model), Path(args.data), Path(args.out), Path(args.figures))
-    worst = min(v["R2"] for v in res["by_column"].values())
-    print(f"written {args.out} and figures in {args.figures}; minimum test R2 over coefficients {worst:.5f}")
+    if args.plots or args.save_timeseries:
+        print(_figures_hint(args.out, args.plots))
     return 0
 
 
@@ -210,48 +184,6 @@ def _cmd_mooring_tension(args) -> int:
         f"{args.method}: most loaded fairlead (line {cols['line'] + 1}) tension mean {t.mean():.1f} kN, "
         f"std {t.std():.2f} kN; written {args.out}"
     )
-    return 0
-
-
-def _cmd_mooring_dataset(args) -> int:
-    from tqdm import tqdm
-
-    from fowt_mdao.config import load_mooring_dataset_config
-    from fowt_mdao.surrogates.mooring_dataset import generate
-
-    cfg = load_mooring_dataset_config(args.config)
-    w = world()
-    rank, size = w.rank, w.size
-    bar = tqdm(desc=f"mooring-dataset rank {rank}/{size} (shards)", disable=rank != 0)
-
-    def progress(done: int, total: int, counts: dict) -> None:
-        bar.total = total
-        bar.set_postfix(counts)
-        bar.update(1)
-
-    counts = generate(cfg, Path(args.config), Path(args.out), w, cache_dir=args.cache_dir, progress=progress)
-    bar.close()
-    print(
-        f"rank {rank}: samples kept {counts['kept']}, dropped infeasible {counts['infeasible']}, "
-        f"dropped failed {counts['failed']}; shards in {args.out}/shards"
-    )
-    return 0
-
-
-def _cmd_mooring_train(args) -> int:
-    from fowt_mdao.surrogates.mooring_train import train_from_files
-
-    data = [Path(d) for d in args.data or ["datasets/mooring"]]
-    train_from_files(data, Path(args.dataset_config), Path(args.config), Path(args.out), args.workers)
-    return 0
-
-
-def _cmd_mooring_report(args) -> int:
-    from fowt_mdao.reports import mooring_report
-
-    data = [Path(d) for d in args.data or ["datasets/mooring"]]
-    m = mooring_report(Path(args.model), data, Path(args.out), Path(args.figures))
-    print(f"written {args.out}; test R2 of per-sample std: Fx {m['fx_std']['R2']:.3f}, Fz {m['fz_std']['R2']:.3f}")
     return 0
 
 
@@ -298,7 +230,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--design", default="inputs/oc3_reference.yaml")
     r.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the design file's model")
     r.add_argument("--out", default="results/run")
+    r.add_argument("--plots", action="store_true", help="also draw the figures (else: fowt-mdao plot OUT)")
     r.set_defaults(func=_cmd_run)
+    pl = sub.add_parser("plot", help="draw the figures of a run or evaluate results folder from its files")
+    pl.add_argument("results", help="folder with summary.json (run) or evaluation.json (evaluate)")
+    pl.set_defaults(func=_cmd_plot)
     h = sub.add_parser("hydro", help="hydrostatics, natural frequencies and BEM coefficients")
     h.add_argument("design")
     h.add_argument("--solver", default=None, choices=["capytaine", "surrogate"])
@@ -315,6 +251,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the design file's model")
     e.add_argument("--out", default="results/evaluation")
     e.add_argument("--save-timeseries", action="store_true", help="write each case's time series as CSV")
+    e.add_argument("--plots", action="store_true", help="also draw the fatigue figures (saves the time series)")
     e.set_defaults(func=_cmd_evaluate)
     o = sub.add_parser("optimize", help="mooring-cost optimisation with IPOPT (paper Sec. 5)")
     o.add_argument("config")
@@ -326,48 +263,13 @@ def build_parser() -> argparse.ArgumentParser:
     orp.add_argument("--result", action="append", required=True, metavar="LABEL=optimization.json")
     orp.add_argument("--out", default="docs/mooring_optimization.md")
     orp.set_defaults(func=_cmd_optimize_report)
-    b = sub.add_parser("bem-dataset", help="Capytaine dataset for the BEM surrogate (resumable, MPI-parallel)")
-    b.add_argument("config")
-    b.add_argument("--out", required=True)
-    b.add_argument("--verbose", action="store_true", help="progress bars on every MPI rank")
-    b.set_defaults(func=_cmd_bem_dataset)
-    t = sub.add_parser("bem-train", help="train the BEM surrogate (PyTorch) and write the model file")
-    t.add_argument("--data", default="datasets/bem")
-    t.add_argument("--dataset-config", default="datasets/bem_dataset.yaml")
-    t.add_argument("--config", default="datasets/bem_training.yaml")
-    t.add_argument("--out", default="fowt_mdao/data/bem_surrogate.npz")
-    t.add_argument("--report", default="docs/bem_surrogate_metrics.json")
-    t.add_argument("--workers", type=int, default=1, help="configurations trained at once (one CPU thread each)")
-    t.set_defaults(func=_cmd_bem_train)
-    r = sub.add_parser("bem-report", help="verification report of the BEM surrogate (docs + figures)")
-    r.add_argument("--model", default="fowt_mdao/data/bem_surrogate.npz")
-    r.add_argument("--data", default="datasets/bem")
-    r.add_argument("--out", default="docs/bem_surrogate.md")
-    r.add_argument("--figures", default="docs/figures")
-    r.set_defaults(func=_cmd_bem_report)
     m = sub.add_parser("mooring-tension", help="most loaded line's fairlead loads for a motion record (CSV)")
     m.add_argument("motion", help="CSV with time_s, surge_m, heave_m, pitch_deg")
     m.add_argument("--design", default="inputs/oc3_reference.yaml")
     m.add_argument("--method", default="quasi-static", choices=["quasi-static", "moordyn", "surrogate"])
     m.add_argument("--out", required=True)
     m.set_defaults(func=_cmd_mooring_tension)
-    md = sub.add_parser("mooring-dataset", help="MoorDyn dataset for the mooring surrogate (resumable, MPI)")
-    md.add_argument("config")
-    md.add_argument("--out", required=True)
-    md.set_defaults(func=_cmd_mooring_dataset)
-    mt = sub.add_parser("mooring-train", help="train the windowed mooring-load surrogate")
-    mt.add_argument("--data", action="append", help="dataset folder (repeat to combine; default datasets/mooring)")
-    mt.add_argument("--dataset-config", default="datasets/mooring_dataset.yaml")
-    mt.add_argument("--config", default="datasets/mooring_training.yaml")
-    mt.add_argument("--out", default="fowt_mdao/data/mooring_surrogate.npz")
-    mt.add_argument("--workers", type=int, default=1, help="configurations trained at once (one CPU thread each)")
-    mt.set_defaults(func=_cmd_mooring_train)
-    mr = sub.add_parser("mooring-report", help="verification report of the mooring surrogate")
-    mr.add_argument("--model", default="fowt_mdao/data/mooring_surrogate.npz")
-    mr.add_argument("--data", action="append", help="dataset folder(s) used in training (default datasets/mooring)")
-    mr.add_argument("--out", default="docs/mooring_surrogate.md")
-    mr.add_argument("--figures", default="docs/figures")
-    mr.set_defaults(func=_cmd_mooring_report)
+    add_surrogate_parsers(sub)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)
@@ -401,7 +303,7 @@ def main(argv: list[str] | None = None) -> int:
         return _fail(exc, f"error: {exc}", 2)
 
 
-_PARALLEL_COMMANDS = {_cmd_run, _cmd_evaluate, _cmd_bem_dataset, _cmd_mooring_dataset}
+_PARALLEL_COMMANDS = {_cmd_run, _cmd_evaluate, *PARALLEL_SURROGATE_COMMANDS}
 
 
 def _fail(exc: Exception, message: str, code: int) -> int:

@@ -7,14 +7,11 @@ from pathlib import Path
 import numpy as np
 
 from fowt_mdao import parallel
-from fowt_mdao.adapters.rainflow import rainflow_cycles
 from fowt_mdao.components.fatigue import LOCATIONS, SPECTRAL
 from fowt_mdao.config import load_design, load_dlc
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
-from fowt_mdao.io.plots import plot_fatigue_case
 from fowt_mdao.model import build_problem, check_sea_states, fatigue_options
-from fowt_mdao.physics.fatigue import cumulative_cycle_curve
 from fowt_mdao.workflows import Timer, loaded_line, model_choice, prime_bem, run_problem
 
 _COLUMNS = {  # time-series column -> (output, scale)
@@ -48,12 +45,16 @@ def evaluate(
     save_timeseries: bool = False,
     cache_dir=None,
     echo: Callable[[str], None] = print,
+    plots: bool = False,
 ) -> dict | None:
-    """Run every design load case and write ``evaluation.json`` (+ plots, optional time series).
+    """Run every design load case and write ``evaluation.json`` (optional time series; figures if asked).
 
     Under ``mpiexec -n N`` the cases are shared over the ranks (:mod:`fowt_mdao.parallel`); each rank
-    writes its cases' plots and time series, rank 0 ``evaluation.json``; only rank 0 returns the result.
+    writes its cases' time series, rank 0 ``evaluation.json``; only rank 0 returns the result.
+    ``plots`` saves the time series and draws the fatigue figures from them
+    (:func:`fowt_mdao.io.result_plots.plot_evaluation`, as ``fowt-mdao plot``).
     """
+    save_timeseries = save_timeseries or plots
     t_start = time.perf_counter()
     design, dlc = load_design(design_path), load_dlc(dlc_path)
     check_sea_states(design, dlc.cases, str(dlc_path))  # before any computation
@@ -133,6 +134,10 @@ def evaluate(
         **parallel.parallel_info(w, list(dlc.cases)),
     }
     write_json(out_dir / "evaluation.json", result)
+    if plots:
+        from fowt_mdao.io.result_plots import plot_evaluation
+
+        plot_evaluation(out_dir)
     return result
 
 
@@ -149,7 +154,7 @@ def _evaluate_share(
     out_dir: Path,
     save_timeseries: bool,
 ) -> dict:
-    """One rank's cases: per-case fatigue values and peaks, its part of Eq. (18); writes their plots and CSVs."""
+    """One rank's cases: per-case fatigue values and peaks, its part of Eq. (18); writes their CSVs if asked."""
     timer = Timer(len(mine), echo)
     lifetime = {f"{loc}{s}": 0.0 for loc in LOCATIONS for s in ("",) + tuple(f"_{k}" for k in SPECTRAL)}
     if not mine:
@@ -186,15 +191,6 @@ def _evaluate_share(
             c["damage_1h"][loc] = get(cid, f"damage_1h_{loc}").item()
             c["del"][loc] = get(cid, name).item() * scale
             c["spectral_damage_1h"][loc] = {k: get(cid, f"damage_1h_{loc}_{k}").item() for k in SPECTRAL}
-            stress = get(cid, f"{loc}_stress_ts")
-            ranges, counts = rainflow_cycles(stress, dlc.fatigue.half_cycles)
-            plot_fatigue_case(
-                out_dir / f"fatigue_{loc}_{cid}.png",
-                f"{loc.replace('_', ' ')}, case {cid}",
-                get(cid, "time"),
-                stress,
-                *cumulative_cycle_curve(ranges, counts),
-            )
     if save_timeseries:
         for cid in mine:
             cols = {"time_s": get(cid, "time")}

@@ -11,7 +11,6 @@ from fowt_mdao import parallel
 from fowt_mdao.config import load_cases, load_design
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
-from fowt_mdao.io.plots import plot_psd, plot_raos, plot_time_series
 from fowt_mdao.model import (
     build_design_problem,
     build_hydro_problem,
@@ -23,6 +22,7 @@ from fowt_mdao.physics.errors import EquilibriumError, PhysicsError
 from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.registry import disciplines
 
+DOFS = ("surge", "heave", "pitch")
 _TS = {  # summary key -> (time-series output, scale to the key's unit)
     "surge_m": ("surge_ts", 1.0),
     "heave_m": ("heave_ts", 1.0),
@@ -32,17 +32,6 @@ _TS = {  # summary key -> (time-series output, scale to the key's unit)
     "tower_base_my_MNm": ("tower_base_my_ts", 1e-6),
     "aero_thrust_kN": ("thrust_ts", 1e-3),
 }
-_LABELS = {
-    "surge_m": "surge [m]",
-    "heave_m": "heave [m]",
-    "pitch_deg": "pitch [deg]",
-    "nacelle_acc_ms2": "nacelle acc. [m/s²]",
-    "fairlead_tension_kN": "most loaded fairlead\ntension [kN]",
-    "tower_base_my_MNm": "tower-base My [MN m]",
-    "aero_thrust_kN": "thrust [kN]",
-}
-
-
 class Timer:
     """Progress callback: prints each finished step and records the time since the previous one."""
 
@@ -106,12 +95,14 @@ def run_cases(
     model: str | None = None,
     cache_dir=None,
     echo: Callable[[str], None] = print,
+    plots: bool = False,
 ) -> dict | None:
-    """Run the supported cases of a cases file; write summary.json, time series and plots.
+    """Run the supported cases of a cases file; write summary.json, time series and spectra (and plots if asked).
 
     Cases the current model cannot compute (wind) are reported and left out of the summary. Under
     ``mpiexec -n N`` the cases are shared over the ranks (:mod:`fowt_mdao.parallel`): each rank
-    writes its cases' files, rank 0 ``summary.json`` and ``rao.png``; only rank 0 returns the summary.
+    writes its cases' files, rank 0 ``summary.json`` (and the figures); only rank 0 returns the summary.
+    Figures come from the written files (:func:`fowt_mdao.io.result_plots.plot_run`, ``fowt-mdao plot``).
     """
     design, cases = load_design(design_path), load_cases(cases_path)
     check_sea_states(design, cases.cases, str(cases_path))  # before any computation
@@ -129,7 +120,7 @@ def run_cases(
     def run_share() -> dict:
         timer = Timer(len(mine), parallel.rank_echo(w, echo))
         if not mine:
-            return {"results": {}, "raos": {}, "omega": None, "total": 0.0, "seconds": {}}
+            return {"results": {}, "total": 0.0, "seconds": {}}
         prob = build_problem(
             design,
             cases,
@@ -143,14 +134,8 @@ def run_cases(
         t0 = time.perf_counter()
         run_problem(prob, timer)
         total = time.perf_counter() - t0
-        results, raos, omega = {}, {}, None
-        for cid in mine:
-            results[cid] = _case_results(prob, cid, ok[cid], out_dir)
-            if ok[cid].has_waves:
-                get = _getter(prob, cid)
-                omega = get("omega")
-                raos[cid] = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in ("surge", "heave", "pitch")}
-        return {"results": results, "raos": raos, "omega": omega, "total": total, "seconds": timer.seconds}
+        results = {cid: _case_results(prob, cid, ok[cid], out_dir) for cid in mine}
+        return {"results": results, "total": total, "seconds": timer.seconds}
 
     parts = parallel.gather(w, parallel.collective(w, run_share))
     if not w.root:
@@ -169,10 +154,11 @@ def run_cases(
         },
         **parallel.parallel_info(w, list(ok)),
     }
-    raos = parallel.merge_cases([p["raos"] for p in parts], [cid for cid in ok if ok[cid].has_waves])
-    if raos:
-        plot_raos(out_dir / "rao.png", next(p["omega"] for p in parts if p["omega"] is not None), raos)
     write_json(out_dir / "summary.json", summary)
+    if plots:
+        from fowt_mdao.io.result_plots import plot_run
+
+        plot_run(out_dir)
     return summary
 
 
@@ -237,22 +223,18 @@ def case_statistics(prob: om.Problem, cid: str, case) -> dict:
 
 
 def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
-    """Statistics of one case; writes its CSV and plots."""
+    """Statistics of one case; writes its time series and spectra (CSV)."""
+    from fowt_mdao.io.result_plots import spectra_columns
+
     get = _getter(prob, cid)
     series = case_series(prob, cid, case)
-    result = case_statistics(prob, cid, case)
-    time_s = get("time")
     write_csv(
-        out_dir / f"timeseries_{cid}.csv", {"time_s": time_s, "wave_elevation_m": get("wave_elevation"), **series}
+        out_dir / f"timeseries_{cid}.csv", {"time_s": get("time"), "wave_elevation_m": get("wave_elevation"), **series}
     )
-    psds = {d: get(f"psd_{d}") for d in ("surge", "heave", "pitch")}
-    units = {"wave": "m² s/rad", "surge": "m² s/rad", "heave": "m² s/rad", "pitch": "rad² s/rad"}
-    if case.has_waves:
-        psds = {"wave": get("wave_psd"), **psds}
-    plot_psd(out_dir / f"psd_{cid}.png", cid, get("omega"), psds, units)
-    shown = ({"wave [m]": get("wave_elevation")} if case.has_waves else {}) | {_LABELS[k]: v for k, v in series.items()}
-    plot_time_series(out_dir / f"timeseries_{cid}.png", cid, time_s, shown)
-    return result
+    psds = ({"wave": get("wave_psd")} if case.has_waves else {}) | {d: get(f"psd_{d}") for d in DOFS}
+    raos = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in DOFS} if case.has_waves else {}
+    write_csv(out_dir / f"spectra_{cid}.csv", spectra_columns(get("omega"), psds, raos), fmt="%.10g")
+    return case_statistics(prob, cid, case)
 
 
 def hydro_report(design_path: str, solver: str | None = None, cache_dir=None) -> dict:

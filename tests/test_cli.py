@@ -42,8 +42,19 @@ def test_run_writes_summary_time_series_and_plots(tmp_path, cache_dir, capsys):
     assert table.dtype.names == ("time_s", "wave_elevation_m", *summary["cases"]["ww"]["mean"])
     assert table.size == 72000
     assert np.isclose(table["surge_m"].std(), summary["cases"]["ww"]["std"]["surge_m"], rtol=1e-4)
-    for png in ("rao.png", "psd_w.png", "timeseries_w.png", "timeseries_ww.png"):
+    assert not list(out.glob("*.png")) and "fowt-mdao plot" in printed  # figures only when asked
+    spectra = np.genfromtxt(out / "spectra_w.csv", delimiter=",", names=True)
+    assert {"omega_rad_s", "psd_wave", "psd_surge", "rao_pitch_im"} <= set(spectra.dtype.names)
+    assert main(["plot", str(out)]) == 0
+    assert "5 figures written" in capsys.readouterr().out
+    for png in ("rao.png", "psd_w.png", "psd_ww.png", "timeseries_w.png", "timeseries_ww.png"):
         assert (out / png).stat().st_size > 10_000
+
+
+def test_plot_of_a_folder_without_results_is_an_input_error(tmp_path, capsys):
+    assert main(["plot", str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert "summary.json" in err and "evaluation.json" in err and err.count("\n") == 1
 
 
 @pytest.mark.parametrize(

@@ -64,7 +64,10 @@ def test_evaluation_json_contract(evaluation):
         "tower_base_stress_MPa",
         "fairlead_stress_MPa",
     )
-    assert (out / "fatigue_tower_base_F03.png").stat().st_size > 10_000
+    assert not list(out.glob("*.png"))  # figures only when asked
+    assert main(["plot", str(out)]) == 0
+    for loc in ("tower_base", "fairlead"):
+        assert (out / f"fatigue_{loc}_F03.png").stat().st_size > 10_000
 
 
 def test_lifetime_damage_is_eq18_of_the_per_case_damage(evaluation):

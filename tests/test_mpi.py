@@ -122,7 +122,7 @@ def test_run_under_mpiexec_matches_serial(tmp_path, cache_dir, mpiexec):
     path = tmp_path / "cases.yaml"
     path.write_text(yaml.safe_dump(CASES))
     serial, parallel = tmp_path / "serial", tmp_path / "mpi"
-    args = ["--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--out"]
+    args = ["--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--plots", "--out"]
     assert main([*args, str(serial)]) == 0  # fills the session's BEM cache if needed
     done = _mpi(mpiexec, *args, str(parallel))
     assert done.returncode == 0, done.stderr[-2000:]
@@ -140,7 +140,7 @@ def test_evaluate_under_mpiexec_matches_serial(tmp_path, cache_dir, mpiexec):
     path = tmp_path / "dlc.yaml"
     path.write_text(yaml.safe_dump(small_dlc()))
     serial, parallel = tmp_path / "serial", tmp_path / "mpi"
-    args = ["--cache-dir", str(cache_dir), "evaluate", DESIGN, "--dlc", str(path), "--save-timeseries", "--out"]
+    args = ["--cache-dir", str(cache_dir), "evaluate", DESIGN, "--dlc", str(path), "--plots", "--out"]
     assert main([*args, str(serial)]) == 0
     done = _mpi(mpiexec, *args, str(parallel))
     assert done.returncode == 0, done.stderr[-2000:]

@@ -1,75 +1,126 @@
-"""Matplotlib (Agg) plots of RAOs, response spectra and time series."""
+"""Plots of RAOs, response spectra, time series and fatigue cycles, drawn fast from result arrays.
+
+Figures are plain :class:`matplotlib.figure.Figure` objects (no pyplot state, no backend forced), laid
+out with fixed margins instead of a layout solve, and long records are decimated to screen
+resolution first: a min/max envelope for time series, log-spaced maxima for Fourier amplitudes.
+"""
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.ticker import FuncFormatter, LogLocator, MaxNLocator, NullLocator
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from fowt_mdao.io.files import atomic_write
 
-from fowt_mdao.io.files import atomic_write  # noqa: E402
+SCREEN_POINTS = 1500  # envelope bins of a time series: about the width of the plot in pixels
+LOG_BINS = 400  # log-spaced bins of a Fourier amplitude spectrum
 
 
 def save_figure(fig, path: Path) -> Path:
-    """Write a figure as PNG atomically and close it."""
+    """Write a figure as PNG atomically; pyplot figures are also closed."""
     atomic_write(path, lambda p: fig.savefig(p, dpi=110, format="png"))
-    plt.close(fig)
+    if getattr(fig.canvas, "manager", None) is not None:
+        import matplotlib.pyplot as plt
+
+        plt.close(fig)
     return path
+
+
+def envelope(time: np.ndarray, values: np.ndarray, n_bins: int = SCREEN_POINTS) -> tuple[np.ndarray, np.ndarray]:
+    """Min/max envelope of a record in ``n_bins`` equal bins (2 points per bin), exact below 2 n_bins samples."""
+    time, values = np.asarray(time, float), np.asarray(values, float)
+    if values.size <= 2 * n_bins:
+        return time, values
+    edges = np.linspace(0, values.size, n_bins + 1).astype(int)
+    lo = np.minimum.reduceat(values, edges[:-1])
+    hi = np.maximum.reduceat(values, edges[:-1])
+    t = np.repeat(time[edges[:-1]], 2)
+    return t, np.column_stack([lo, hi]).ravel()
+
+
+def log_decimate(freq: np.ndarray, amp: np.ndarray, n_bins: int = LOG_BINS) -> tuple[np.ndarray, np.ndarray]:
+    """Largest amplitude in each of ``n_bins`` log-spaced frequency bins (freq > 0), keeping the peaks."""
+    keep = freq > 0
+    freq, amp = freq[keep], amp[keep]
+    if freq.size <= n_bins:
+        return freq, amp
+    edges = np.geomspace(freq[0], freq[-1] * (1 + 1e-12), n_bins + 1)
+    idx = np.searchsorted(freq, edges)
+    starts = np.unique(idx[:-1][idx[:-1] < freq.size])
+    return freq[starts], np.maximum.reduceat(amp, starts)
+
+
+def _plain_log_axes(ax) -> None:
+    """Few major ticks, no minor ticks and plain-text labels on log axes: no mathtext, little tick layout."""
+    for axis in (ax.xaxis, ax.yaxis):
+        axis.set_major_locator(LogLocator(numticks=4))
+        axis.set_minor_locator(NullLocator())
+        axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.0e}"))
+
+
+def _grid(rows: int, cols: int, size: tuple[float, float], **gridspec) -> tuple[Figure, np.ndarray]:
+    """Axes on fixed margins, shared x per column with labels on the bottom row, few ticks (fast to draw)."""
+    fig = Figure(figsize=size)
+    axes = fig.subplots(rows, cols, squeeze=False, sharex="col", gridspec_kw=gridspec or None)
+    fig.subplots_adjust(left=0.1, right=0.98, bottom=0.08, top=0.92, hspace=0.35, wspace=0.3)
+    for ax in axes.flat:
+        ax.yaxis.set_major_locator(MaxNLocator(3))
+        ax.xaxis.set_major_locator(MaxNLocator(5))
+        ax.tick_params(labelbottom=False)
+    for ax in axes[-1]:
+        ax.tick_params(labelbottom=True)
+    return fig, axes
 
 
 def plot_raos(path: Path, omega: np.ndarray, raos: dict[str, dict[str, np.ndarray]]) -> Path:
     """|RAO| of surge, heave, pitch for each case (they differ through the drag linearisation)."""
-    fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    fig, axes = _grid(3, 1, (7, 8))
     labels = (("surge", "surge [m/m]", 1.0), ("heave", "heave [m/m]", 1.0), ("pitch", "pitch [deg/m]", 180 / np.pi))
-    for ax, (dof, label, scale) in zip(axes, labels):
+    for ax, (dof, label, scale) in zip(axes[:, 0], labels):
         for cid, r in raos.items():
             ax.plot(omega, np.abs(r[dof]) * scale, label=f"case {cid}")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8)
-    axes[-1].set_xlabel("wave frequency [rad/s]")
+    axes[0, 0].legend(fontsize=8)
+    axes[-1, 0].set_xlabel("wave frequency [rad/s]")
     fig.suptitle("Response amplitude operators (heading 0)")
-    fig.tight_layout()
     return save_figure(fig, path)
 
 
 def plot_psd(path: Path, case_id: str, omega: np.ndarray, psds: dict[str, np.ndarray], units: dict[str, str]) -> Path:
     """Wave and motion PSDs of one case."""
-    fig, axes = plt.subplots(len(psds), 1, figsize=(7, 2.2 * len(psds)), sharex=True)
-    for ax, (name, psd) in zip(axes, psds.items()):
+    fig, axes = _grid(len(psds), 1, (7, 2.2 * len(psds)))
+    for ax, (name, psd) in zip(axes[:, 0], psds.items()):
         ax.plot(omega, psd)
         ax.set_ylabel(f"{name}\n[{units[name]}]")
         ax.grid(alpha=0.3)
-    axes[-1].set_xlabel("frequency [rad/s]")
+    axes[-1, 0].set_xlabel("frequency [rad/s]")
     fig.suptitle(f"Case {case_id}: power spectral densities")
-    fig.tight_layout()
     return save_figure(fig, path)
 
 
 def plot_time_series(path: Path, case_id: str, time: np.ndarray, series: dict[str, np.ndarray]) -> Path:
     """Time series (left) and one-sided Fourier amplitudes (right) of each record, like the paper's Fig. 12."""
-    fig, axes = plt.subplots(
-        len(series), 2, figsize=(11, 1.9 * len(series)), sharex="col", gridspec_kw={"width_ratios": [1.6, 1.0]}
-    )
+    fig, axes = _grid(len(series), 2, (11, 1.9 * len(series)), width_ratios=[1.6, 1.0])
     dt = time[1] - time[0]
     freq = np.fft.rfftfreq(time.size, dt)
     for (ax_t, ax_f), (name, values) in zip(axes, series.items()):
-        ax_t.plot(time, values, lw=0.4)
+        ax_t.plot(*envelope(time, values), lw=0.4)
         ax_t.set_ylabel(name)
         amp = np.abs(np.fft.rfft(values - values.mean())) * 2.0 / values.size
-        ax_f.loglog(freq[1:], amp[1:], lw=0.5)
+        ax_f.loglog(*log_decimate(freq, amp), lw=0.5)
         ax_f.set_xlim(1e-3, 0.5)
         top = amp[1:].max()
         if top > 0:
             ax_f.set_ylim(top * 1e-5, top * 3.0)  # five decades: the band edges are numerical zeros
+        _plain_log_axes(ax_f)
         for ax in (ax_t, ax_f):
             ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("time [s]")
     axes[-1, 1].set_xlabel("frequency [Hz]")
     axes[0, 1].set_title("Fourier amplitude")
     fig.suptitle(f"Case {case_id}: 1 h records")
-    fig.tight_layout()
     return save_figure(fig, path)
 
 
@@ -77,15 +128,19 @@ def plot_fatigue_case(
     path: Path, title: str, time: np.ndarray, stress: np.ndarray, ranges: np.ndarray, cumulative: np.ndarray
 ) -> Path:
     """Stress time series and stress range vs cumulative cycle count, like the paper's Figs 13-18."""
-    fig, (ax_t, ax_c) = plt.subplots(1, 2, figsize=(11, 3.2), gridspec_kw={"width_ratios": [1.6, 1.0]})
-    ax_t.plot(time, stress, lw=0.4)
+    fig, axes = _grid(1, 2, (11, 3.2), width_ratios=[1.6, 1.0])
+    ax_t, ax_c = axes[0]
+    fig.subplots_adjust(bottom=0.17, top=0.86)
+    ax_t.plot(*envelope(time, stress), lw=0.4)
     ax_t.set_xlabel("time [s]")
     ax_t.set_ylabel("stress [MPa]")
-    ax_c.semilogx(cumulative, ranges, lw=1.0)
+    ax_c.semilogx(*log_decimate(np.asarray(cumulative, float), np.asarray(ranges, float)), lw=1.0)
+    ax_c.xaxis.set_major_locator(LogLocator(numticks=6))
+    ax_c.xaxis.set_minor_locator(NullLocator())
+    ax_c.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.0e}"))
     ax_c.set_xlabel("cumulative cycles [-]")
     ax_c.set_ylabel("stress range [MPa]")
     for ax in (ax_t, ax_c):
         ax.grid(alpha=0.3)
     fig.suptitle(title)
-    fig.tight_layout()
     return save_figure(fig, path)

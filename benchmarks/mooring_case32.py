@@ -1,4 +1,4 @@
-"""Paper Fig. 37 on the reference design: upwind fairlead tension by three methods, cases 3.2 and 1.2 (+ wave-only).
+"""Paper Fig. 37 on the reference design: most loaded fairlead tension by three methods, cases 3.2 and 1.2 (+ others).
 
 The 1 h C1 platform motion of each case (``inputs/oc3_reference.yaml``, ``cases/verification.yaml``)
 is written as a motion CSV (the columns ``fowt-mdao run`` writes, full precision) and passed to
@@ -7,8 +7,10 @@ surrogate. Statistics, rainflow DELs (m = 3, 3,600 reference cycles, half cycles
 stress damage (studless-chain S-N curve, corroded diameter, no R_mu) go to
 ``benchmarks/results_mooring_case32.json``; figures to ``docs/figures/mooring_case32_*.png``.
 
-The other wave-only cases (1.1, 1.3-1.5) are run the same way for their statistics, without figures.
-Run ``.venv/bin/python benchmarks/mooring_case32.py`` (about 45 s on one core). Not a test.
+The other wave-only cases (1.1, 1.3-1.5) and the other wind-and-wave cases (3.1, 3.3) are run the
+same way for their statistics, without figures. Each case's line is the most loaded one at the
+record's mean position (``mooring_tension`` picks it; recorded as ``line``, 1-based).
+Run ``.venv/bin/python benchmarks/mooring_case32.py`` (about 1 min on one core). Not a test.
 """
 
 import os
@@ -44,7 +46,7 @@ DESIGN = ROOT / "inputs" / "oc3_reference.yaml"
 CASES = ROOT / "cases" / "verification.yaml"
 DLC = ROOT / "cases" / "design_load_cases.yaml"
 CASE_IDS = ("3.2", "1.2")  # plotted
-OTHER_WAVE_ONLY = ("1.1", "1.3", "1.4", "1.5")  # statistics only: the wave-only target is for every such case
+OTHER_WAVE_ONLY = ("1.1", "1.3", "1.4", "1.5", "3.1", "3.3")  # statistics only
 WELCH_SEGMENT = 2**14  # 819 s at 0.05 s: resolves the 0.007 Hz surge resonance
 
 
@@ -108,6 +110,7 @@ def run_case(cid: str, rec: dict, work: Path, fat: dict, d_corr: float) -> tuple
         cols = mooring_tension(str(motion), str(DESIGN), method, str(work / f"tension_{cid}_{method}.csv"))
         wall = time.perf_counter() - t0
         t = np.asarray(cols["tension_kN"])
+        block["line"] = int(cols["line"]) + 1
         stats = fatigue_stats(t, fat, d_corr)
         curves[method] = stats.pop("_curves")
         block[method] = {
@@ -160,7 +163,7 @@ def main() -> None:
         "design": str(DESIGN.relative_to(ROOT)),
         "cases_file": str(CASES.relative_to(ROOT)),
         "settings": {
-            "line": "upwind (line 1, heading 180 deg)",
+            "line": "the most loaded line at each record's mean position (per case: cases.<id>.line)",
             "duration_s": round(float(motions[CASE_IDS[0]]["time"].size * motions[CASE_IDS[0]]["time"][1]), 6),
             "dt_s": float(motions[CASE_IDS[0]]["time"][1]),
             "sn_curve": fat["curves"]["fairlead"].name,

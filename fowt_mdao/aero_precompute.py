@@ -20,7 +20,7 @@ from fowt_mdao.adapters.ccblade_rotor import CCBladeRotor
 from fowt_mdao.adapters.turbulence import rotor_effective_wind, rotor_turbulence
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.io.aero_table_file import write_aero_table
-from fowt_mdao.io.files import atomic_write
+from fowt_mdao.io.files import atomic_write, remove_stale_temporaries
 from fowt_mdao.physics.aero import AeroTable, fourier_amplitudes
 from fowt_mdao.physics.operating_schedule import (
     OperatingPoint,
@@ -150,6 +150,8 @@ def precompute(
     rotor = CCBladeRotor(rotor_cfg, hub_height)
     lim = schedule_limits(rotor_cfg)
     work.mkdir(parents=True, exist_ok=True)
+    remove_stale_temporaries(work)  # of an interrupted earlier precompute (one process owns the folder)
+    remove_stale_temporaries(Path(out).parent, Path(out).name)
     shards = []
     for u in tqdm(wind, desc="aero precompute (wind speeds)", disable=not progress):
         path = work / f"shard_U{u:05.2f}.npz"

@@ -1,12 +1,20 @@
-"""Atomic writers: write to a temporary file in the target folder, then rename."""
+"""Atomic writers: write to a temporary file in the target folder, then rename.
+
+Interruption tests set ``FOWT_MDAO_KILL_AT`` to a file name: the process then SIGKILLs itself at the
+most delicate point of writing that file, its temporary complete but not yet renamed, so that a
+test knows exactly where the run was interrupted.
+"""
 
 import json
 import os
+import signal
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
+
+KILL_AT = "FOWT_MDAO_KILL_AT"
 
 
 def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
@@ -17,6 +25,8 @@ def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     os.close(fd)
     try:
         write(Path(tmp))
+        if os.environ.get(KILL_AT) == path.name:
+            os.kill(os.getpid(), signal.SIGKILL)
         umask = os.umask(0)
         os.umask(umask)
         os.chmod(tmp, 0o666 & ~umask)  # mkstemp creates 0600; give the file the usual permissions
@@ -27,13 +37,24 @@ def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     return path
 
 
-def remove_stale_temporaries(folder: Path) -> int:
-    """Delete the hidden temporary files that an interrupted :func:`atomic_write` left in ``folder``."""
+def remove_stale_temporaries(folder: Path, name: str = "*") -> int:
+    """Delete the hidden temporaries that an interrupted :func:`atomic_write` of ``name`` (glob) left in ``folder``."""
     folder = Path(folder)
-    stale = list(folder.glob(".*.tmp")) if folder.is_dir() else []
+    stale = list(folder.glob(f".{name}.*.tmp")) if folder.is_dir() else []
     for path in stale:
         path.unlink(missing_ok=True)
     return len(stale)
+
+
+def write_npz(path: Path, compressed: bool = False, **arrays) -> Path:
+    """Atomically write arrays as an ``.npz`` file."""
+    save = np.savez_compressed if compressed else np.savez
+
+    def write(p: Path) -> None:
+        with p.open("wb") as fh:
+            save(fh, **arrays)
+
+    return atomic_write(path, write)
 
 
 def write_json(path: Path, data: dict) -> Path:

@@ -7,8 +7,6 @@ run (even kill -9) loses at most the shards in progress and never duplicates a s
 (``mpiexec -n N``) rank r solves shards r, r + N, ...
 """
 
-import os
-import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -17,6 +15,7 @@ import numpy as np
 
 from fowt_mdao.adapters.capytaine_bem import mesh_spec, panel_size_for, solve_bem
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig, Lattice
+from fowt_mdao.io.files import remove_stale_temporaries, write_npz
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
 from fowt_mdao.physics.hydrostatics import hydrostatics
 from fowt_mdao.physics.spar_geometry import make_profile
@@ -90,12 +89,7 @@ def n_panels(cfg: BemDatasetConfig, draft: float, radii: np.ndarray, omega: np.n
 
 
 def _write_shard(path: Path, **arrays) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    with os.fdopen(fd, "wb") as fh:
-        np.savez(fh, **arrays)
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
+    write_npz(path, **arrays)
 
 
 def shard_path(out: Path, k: int) -> Path:
@@ -111,6 +105,8 @@ def generate(
     drafts, radii = sample_designs(cfg)
     n_shards = -(-cfg.n_designs // cfg.shard_size)
     mine = [k for k in range(rank, n_shards, size) if not shard_path(out, k).exists()]
+    for k in mine:  # this rank's shards only: another rank may be writing its own
+        remove_stale_temporaries(shard_path(out, k).parent, shard_path(out, k).name)
     written = []
     for done, k in enumerate(mine):
         if shard_path(out, k).exists():  # another process finished it meanwhile

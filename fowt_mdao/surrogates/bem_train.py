@@ -11,6 +11,7 @@ import numpy as np
 
 from fowt_mdao.config import InputError
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
+from fowt_mdao.io.files import remove_stale_temporaries
 from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, load_dataset
 from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
 from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
@@ -45,6 +46,7 @@ def train_bem_surrogate(
     workers: int = 1,
 ) -> dict:
     """Search, select, evaluate on the held-out test designs and write the model file; returns the report."""
+    remove_stale_temporaries(Path(out).parent, Path(out).name)  # of an interrupted earlier write
     t0 = time.perf_counter()
     data = load_dataset(data_dir)
     x, y, groups = feature_table(data)

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import numpy as np
 
+from fowt_mdao.io.files import write_npz
+
 FORMAT_VERSION = 1
 
 
@@ -64,20 +66,19 @@ class Mlp:
 
 
 def save_network(path: str | Path, model: Mlp, x_scaler: Scaler, y_scaler: Scaler, metadata: dict) -> None:
-    """Write weights, scalers and metadata (JSON) to one compressed .npz file."""
+    """Write weights, scalers and metadata (JSON) to one compressed .npz file, atomically."""
     arrays = {f"w{k}": w for k, w in enumerate(model.weights)} | {f"b{k}": b for k, b in enumerate(model.biases)}
     meta = metadata | {"format_version": FORMAT_VERSION, "n_layers": len(model.weights), "activation": model.activation}
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    with Path(path).open("wb") as fh:
-        np.savez_compressed(
-            fh,
-            x_mean=x_scaler.mean,
-            x_std=x_scaler.std,
-            y_mean=y_scaler.mean,
-            y_std=y_scaler.std,
-            metadata=json.dumps(meta),
-            **arrays,
-        )
+    write_npz(
+        Path(path),
+        compressed=True,
+        x_mean=x_scaler.mean,
+        x_std=x_scaler.std,
+        y_mean=y_scaler.mean,
+        y_std=y_scaler.std,
+        metadata=json.dumps(meta),
+        **arrays,
+    )
 
 
 def load_network(path: str | Path) -> tuple[Mlp, Scaler, Scaler, dict]:

@@ -11,8 +11,6 @@ are ill-defined (line too short or too long) or whose physics fails are dropped 
 Shards are written atomically and skipped on a re-run, as the BEM dataset's.
 """
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -20,6 +18,7 @@ import numpy as np
 from fowt_mdao.config import InputError, load_design
 from fowt_mdao.config.mooring_dataset_schema import Levels, MooringDatasetConfig
 from fowt_mdao.config.schema import CasesFile
+from fowt_mdao.io.files import remove_stale_temporaries, write_npz
 from fowt_mdao.parallel import World
 from fowt_mdao.physics.errors import MooringGeometryError, PhysicsError
 from fowt_mdao.physics.mooring import check_line_reach, line_fairlead_motion, most_loaded_line
@@ -164,6 +163,8 @@ def generate(
     n_shards = -(-doe.shape[0] // cfg.shard_size)
     counts = {"kept": 0, "infeasible": 0, "failed": 0}
     mine = [k for k in range(rank, n_shards, size) if not _shard(out, k).exists()]
+    for k in mine:  # this rank's shards only: another rank may be writing its own
+        remove_stale_temporaries(_shard(out, k).parent, _shard(out, k).name)
     for done, k in enumerate(mine):
         if _shard(out, k).exists():  # another process finished it meanwhile
             continue
@@ -191,13 +192,7 @@ def generate(
             arrays[key] = (
                 np.stack([s[key] for _, s in kept]).astype(np.float32) if kept else np.zeros((0, 0), np.float32)
             )
-        path = _shard(out, k)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-        with os.fdopen(fd, "wb") as fh:
-            np.savez_compressed(fh, **arrays)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
+        write_npz(_shard(out, k), compressed=True, **arrays)
         if progress is not None:
             progress(done + 1, len(mine), counts)
     return counts

@@ -149,6 +149,7 @@ def train_from_files(
 ) -> dict:
     """``mooring-train``: the dataset config gives the sampling step, the DOE box and the design's physics."""
     from fowt_mdao.config import load_design, load_mooring_dataset_config
+    from fowt_mdao.io.files import remove_stale_temporaries
     from fowt_mdao.options import mooring_layout
     from fowt_mdao.surrogates.bem_train import load_training_config
     from fowt_mdao.surrogates.mooring_baseline import TARGETS
@@ -161,6 +162,7 @@ def train_from_files(
     physics = BaselinePhysics(mooring_layout(design).chain, env.rho_water_kg_m3, env.gravity_m_s2)
     choices = {"target": TARGETS, "window_form": WINDOW_FORMS}
     cfg = load_training_config(train_config, ("delta_s", "row_stride"), choices)
+    remove_stale_temporaries(Path(out).parent, Path(out).name)  # of an interrupted earlier write
     return train_mooring_surrogate(
         data_dirs, cfg, dataset.sample_dt_s, out, training_domain(dataset), physics, workers=workers
     )

@@ -73,8 +73,10 @@ def test_slow_surge_is_quasi_static(lay, chain):
 
 
 def test_wave_frequency_motion_amplifies_tension(lay, chain):
-    # 10 s surge 1 m + heave 0.5 m (ramped in over 20 s): the drag-loaded chain cannot follow
-    # quasi-statically. Measured std ratio dynamic / quasi-static = 5.2 (94 kN vs 18 kN).
+    # 10 s surge 1 m + heave 0.5 m (ramped in over 20 s) on line 2 of OC3's layout: the drag-loaded
+    # chain cannot follow quasi-statically. Measured std ratio dynamic / quasi-static 2.98 (34.5 kN
+    # vs 11.6 kN), mean -0.15 %. Held: a ratio above 2 (the dynamics at least double the std) and
+    # the mean within 0.3 %.
     t = np.arange(0.0, 120.0 + 1e-9, 0.05)
     ramp = np.clip(t / 20.0, 0.0, 1.0) ** 2
     wave = np.sin(2 * np.pi * t / 10.0) * ramp
@@ -83,8 +85,8 @@ def test_wave_frequency_motion_amplifies_tension(lay, chain):
     ref = quasi_static(lay, surge, heave, pitch)
     steady = t > 60.0
     ratio = loads.tension[steady].std() / ref.tension[steady].std()
-    assert ratio > 1.2, ratio
-    assert_near_equal(loads.tension[steady].mean(), ref.tension[steady].mean(), 0.02)
+    assert ratio > 2.0, ratio
+    assert_near_equal(loads.tension[steady].mean(), ref.tension[steady].mean(), 0.003)
 
 
 def test_absurd_motion_raises_named_error(lay, chain):

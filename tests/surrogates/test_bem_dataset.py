@@ -1,10 +1,8 @@
 """BEM dataset: lattice sampling without replacement, dependent features, kill -9 resume, no duplicates."""
 
 import os
-import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -60,34 +58,13 @@ def test_mass_rule_reproduces_the_reference_platform_mass():
     assert -65 < cb < -55
 
 
-def _run(cfg_path: Path, out: Path) -> subprocess.Popen:
-    env = dict(os.environ, OMP_NUM_THREADS="1")
-    return subprocess.Popen(
-        [sys.executable, "-m", "fowt_mdao.cli", "bem-dataset", str(cfg_path), "--out", str(out)],
-        env=env,
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-    )
-
-
-def test_kill_minus_9_then_resume_loses_and_duplicates_nothing(tmp_path):
-    cfg_path = tmp_path / "cfg.yaml"
+def test_tiny_dataset_runs_and_gives_the_feature_table(tmp_path):
+    """A tiny dataset through the CLI (interruption and resume: tests/test_interruption.py)."""
+    cfg_path, out = tmp_path / "cfg.yaml", tmp_path / "run"
     cfg_path.write_text(yaml.safe_dump(tiny()))
-    ref, out = tmp_path / "ref", tmp_path / "run"
-    assert _run(cfg_path, ref).wait(timeout=300) == 0
-    proc = _run(cfg_path, out)
-    deadline = time.time() + 240
-    while not list((out / "shards").glob("shard_*.npz")) and time.time() < deadline and proc.poll() is None:
-        time.sleep(0.05)
-    if proc.poll() is None:
-        os.kill(proc.pid, signal.SIGKILL)
-    proc.wait()
-    partial = sorted(p.name for p in (out / "shards").glob("shard_*.npz"))
-    assert 1 <= len(partial) <= 3
-    assert _run(cfg_path, out).wait(timeout=300) == 0
-    a, b = load_dataset(ref), load_dataset(out)
-    assert np.array_equal(a["sample_id"], np.arange(6)) and np.array_equal(b["sample_id"], a["sample_id"])
-    assert_near_equal(b["targets"], a["targets"], 1e-10)
-    assert not list((out / "shards").glob(".*tmp"))  # no half-written file left behind
+    cmd = [sys.executable, "-m", "fowt_mdao.cli", "bem-dataset", str(cfg_path), "--out", str(out)]
+    assert subprocess.run(cmd, env=dict(os.environ, OMP_NUM_THREADS="1"), capture_output=True).returncode == 0
+    b = load_dataset(out)
+    assert np.array_equal(b["sample_id"], np.arange(6))
     x, y, groups = feature_table(b)
     assert x.shape == (6 * 2, 13) and y.shape == (12, 14) and np.array_equal(np.unique(groups), np.arange(6))

@@ -1,6 +1,6 @@
 # Mooring-cost optimisation of the paper's Sec. 5: minimise the material cost of one mooring line
 # over alpha_moor, chain diameter, anchor radius and fairlead depth ratio, with the rated case's
-# maximum offset (mean + std surge) and upwind-line tension std no larger than the initial design's.
+# maximum offset (mean + std surge) and most-loaded-line tension std no larger than the initial design's.
 # `fowt-mdao optimize cases/mooring_optimization.yaml [--model C1|C2] --out DIR`.
 name: mooring-line cost minimisation (Sec. 5)
 design: ../inputs/oc3_9radii.yaml   # nine radii, so both models apply (C2's BEM surrogate needs them)

@@ -51,9 +51,9 @@ mooring:                             # Table 1
   # OC3 Hywind's own anchor headings (Jonkman 2010): wind and waves travel towards +x, so lines 2 and
   # 3 pull upwind at +-60 deg to the wind and share the largest mean tension. Every line load of a case
   # (summary tension, fatigue, limits, MoorDyn replay, the mooring surrogate) is taken on the most
-  # loaded line at the case's mean offsets, in that line's own vertical plane; of lines with equal
-  # tension the one anchored farthest upwind. An in-plane layout with a line directly upwind, e.g.
-  # [180, 300, 60], is also supported.
+  # loaded line at the case's mean offsets, in that line's own vertical plane; of lines within 0.1 %
+  # of the largest tension, the one anchored farthest upwind (line 2 in every verification case).
+  # An in-plane layout with a line directly upwind, e.g. [180, 300, 60], is also supported.
   line_headings_deg: [0.0, 120.0, 240.0]
   fairlead_radius_m: 5.2
   fairlead_z_m: -70.0

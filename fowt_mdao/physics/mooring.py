@@ -60,13 +60,15 @@ class MooringLayout:
         return int(np.argmin(np.round(np.cos(self.headings) + 1.0, 9)))
 
 
-def most_loaded_line(tensions: np.ndarray, headings_deg: tuple[float, ...], rtol: float = 1e-6) -> int:
+def most_loaded_line(tensions: np.ndarray, headings_deg: tuple[float, ...], rtol: float = 1e-3) -> int:
     """Zero-based index of the line with the largest fairlead tension.
 
-    Lines within ``rtol`` of the largest tension count as equal (mirror-symmetric lines differ
-    only by the catenary solver's tolerance); of those, the line anchored farthest upwind (anchor
-    heading closest to 180 deg, wind and waves towards +x) is returned, the first on ties. So with
-    OC3's headings (0, 120, 240 deg) and no mean offset it is line 2, as under a mean thrust.
+    Lines within ``rtol`` of the largest tension count as equally loaded: 0.1 % (about 1 kN on the
+    reference system) is the scale of the quasi-static catenary's own error (its mean tension differs
+    from MoorDyn's by 0.9 kN), so smaller differences rank nothing. Of the equally loaded lines, the
+    one anchored farthest upwind (anchor heading closest to 180 deg, wind and waves towards +x) is
+    returned, the first on ties. With OC3's headings (0, 120, 240 deg) that is line 2 in still water
+    and under any mean thrust.
     """
     t = np.asarray(tensions, float)
     if t.size == 0 or t.size != len(headings_deg) or not np.all(np.isfinite(t)):

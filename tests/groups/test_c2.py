@@ -46,8 +46,9 @@ def test_c2_against_c1_on_the_nine_radius_spar(nine, cases, cache_dir):
     """Same statics and motions; the tension differs only by the mooring model (rated case 3.2).
 
     C1 here is given the surrogate BEM so the comparison isolates the mooring loads.
-    Measured: mean tension -0.09 %, tension std -0.22 % (the residual surrogate adds the line dynamics,
-    small at rated: MoorDyn's std is 0.1 % above quasi-static on the reference design).
+    Measured: mean tension -0.08 %, tension std +0.21 % (the residual surrogate adds the line dynamics,
+    small at rated: MoorDyn's std is 0.1 % above quasi-static on the reference design). Tolerances
+    twice those.
     """
     c2 = build_problem(nine, cases, ["3.2"], model="C2", cache_dir=cache_dir)
     c1 = build_problem(_with(nine, hydro={"solver": "surrogate"}), cases, ["3.2"], model="C1", cache_dir=cache_dir)
@@ -58,8 +59,8 @@ def test_c2_against_c1_on_the_nine_radius_spar(nine, cases, cache_dir):
     get = lambda p, n: np.asarray(p.get_val(f"cases.case_3_2.{n}"))  # noqa: E731
     np.testing.assert_allclose(get(c2, "surge_ts"), get(c1, "surge_ts"), rtol=1e-10, atol=1e-10)
     t1, t2 = get(c1, "fairlead_tension_ts"), get(c2, "fairlead_tension_ts")
-    assert_near_equal(t2.mean(), t1.mean(), 0.01)
-    assert_near_equal(t2.std(), t1.std(), 0.03)
+    assert_near_equal(t2.mean(), t1.mean(), 0.0016)
+    assert_near_equal(t2.std(), t1.std(), 0.0042)
 
 
 def test_c1_default_on_reference_is_capytaine(design, cases, cache_dir):

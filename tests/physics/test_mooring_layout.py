@@ -38,6 +38,9 @@ def test_ties_go_to_the_line_anchored_farthest_upwind():
     assert most_loaded_line(equal, IN_PLANE) == 0
     # mirror-symmetric lines 2 and 3 differ only by solver noise: still line 2, whichever is larger
     assert most_loaded_line(np.array([9.0e5, 1.2e6, 1.2e6 * (1 + 1e-9)]), OC3) == 1
+    # the RNA's off-axis weight makes line 1 7 N tauter in still water: below 0.1 %, no ranking
+    assert most_loaded_line(np.array([937_885.0, 937_878.0, 937_878.0]), OC3) == 1
+    assert most_loaded_line(np.array([938.0e3 * 1.0011, 938.0e3, 938.0e3]), OC3) == 0
 
 
 def test_most_loaded_line_rejects_bad_tensions():

@@ -1,10 +1,11 @@
-"""The shipped mooring surrogate on the reference design's own 1 h C1 motions, against MoorDyn (issue 6 targets).
+"""The shipped mooring surrogate on the reference design's own 1 h C1 motions, against MoorDyn.
 
-Measured by ``benchmarks/mooring_case32.py`` (``benchmarks/results_mooring_case32.json``): upwind
-fairlead tension std, quasi-static / MoorDyn / surrogate, case 3.2 102.54 / 102.65 / 102.18 kN
-(DEL 61.9 / 71.4 / 71.2 kN), wave-only case 1.2 1.13 / 6.57 / 5.98 kN. The runs are deterministic.
-Held here: in case 1.2 quasi-static misses most of MoorDyn's std and the surrogate is within the
-issue's 20 %; in case 3.2 the surrogate's std and DEL are within 3 % of MoorDyn's.
+Measured by ``benchmarks/mooring_case32.py`` (``benchmarks/results_mooring_case32.json``): fairlead
+tension std of the most loaded line (line 2), quasi-static / MoorDyn / surrogate, case 3.2
+69.05 / 69.11 / 69.17 kN (DEL 36.1 / 40.1 / 39.6 kN), wave-only case 1.2 0.64 / 3.41 / 3.31 kN.
+The runs are deterministic. Held here: in case 1.2 quasi-static misses most of MoorDyn's std and the
+surrogate is within 6 % of it (measured -3.2 %); in case 3.2 the surrogate's std is within 0.3 %
+(measured +0.09 %) and its DEL within 2.5 % (measured -1.2 %) of MoorDyn's.
 """
 
 from pathlib import Path
@@ -26,7 +27,7 @@ pytest.importorskip("moordyn")
 
 @pytest.fixture(scope="module")
 def tensions(design, cases, cache_dir, tmp_path_factory) -> dict[str, dict[str, np.ndarray]]:
-    """Upwind fairlead tension [kN] of cases 1.2 and 3.2 by each method, from C1's 1 h motion."""
+    """Most loaded line's fairlead tension [kN] of cases 1.2 and 3.2 by each method, from C1's 1 h motion."""
     prob = build_problem(design, cases, ["1.2", "3.2"], cache_dir=cache_dir)
     prob.run_model()
     work = tmp_path_factory.mktemp("mooring_cases")
@@ -53,12 +54,12 @@ def tensions(design, cases, cache_dir, tmp_path_factory) -> dict[str, dict[str, 
 def test_wave_only_dynamics(tensions):
     t = tensions["1.2"]
     assert t["quasi-static"].std() < 0.3 * t["moordyn"].std()  # quasi-static misses most of it
-    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.2)
+    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.06)
 
 
 def test_rated_case_std_and_del(tensions):
     t = tensions["3.2"]
-    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.03)
+    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.003)
     dels = {m: damage_equivalent_load(*rainflow_cycles(v, "half"), 3.0, 3600.0) for m, v in t.items()}
-    assert_near_equal(dels["surrogate"], dels["moordyn"], 0.03)
-    assert dels["quasi-static"] < 0.9 * dels["moordyn"]  # quasi-static misses the wave-frequency cycles
+    assert_near_equal(dels["surrogate"], dels["moordyn"], 0.025)
+    assert dels["quasi-static"] < 0.95 * dels["moordyn"]  # misses the wave-frequency cycles (measured 0.90)

@@ -3,16 +3,24 @@ PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
+DEMO   := $(VENV)/.installed-demo
 
 .PHONY: demo test test-slow lint bench bench-mpi clean
+
+# `make demo` needs only what `run` needs; `make test` adds the extras the tests use.
+$(DEMO): pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e .
+	touch $(DEMO)
 
 $(STAMP): pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e ".[test,train,mpi]"
-	touch $(STAMP)
+	touch $(STAMP) $(DEMO)
 
-demo: $(STAMP)
+demo: $(DEMO)
 	$(VENV)/bin/fowt-mdao run cases/verification.yaml --design inputs/oc3_reference.yaml --out results/verification
 
 test: $(STAMP)

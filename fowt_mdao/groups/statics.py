@@ -1,10 +1,13 @@
 """StaticsGroup: Eq. (2) as a cycle of mooring (and rotor) loads with the mean offsets, Broyden-solved."""
 
+import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.aero_lookup import AeroLookup
 from fowt_mdao.components.equilibrium import StaticEquilibrium
 from fowt_mdao.components.mooring_statics import MooringStatics
+
+RESTART_RESIDUAL = 1.0  # scaled balance residual (the solver stops below 1e-3) beyond which a solve restarts
 
 
 class StaticsGroup(om.Group):
@@ -52,3 +55,15 @@ class StaticsGroup(om.Group):
             err_on_non_converge=True,
         )
         self.linear_solver = om.DirectSolver()
+
+    def guess_nonlinear(self, inputs, outputs, residuals):
+        """Start from still water when the previous solve failed, else from its converged state.
+
+        States are warm-started from the last solve. After a failed one (an optimiser's step to a
+        line stretched taut, say) they hold the failing iterate, where every later design's solve
+        would fail too; the balance residuals left behind are then far above the solver's tolerance.
+        """
+        left = [float(residuals[f"mean_{dof}"][0]) for dof in ("surge", "heave", "pitch")]
+        if not all(np.isfinite(left)) or max(abs(r) for r in left) > RESTART_RESIDUAL:
+            for dof in ("surge", "heave", "pitch"):
+                outputs[f"mean_{dof}"] = 0.0

@@ -14,6 +14,7 @@ import json  # noqa: E402
 import platform  # noqa: E402
 import statistics  # noqa: E402
 import subprocess  # noqa: E402
+import sys  # noqa: E402
 import tempfile  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
@@ -85,7 +86,7 @@ def bench_verification(design, cases, cache_dir: str) -> dict:
 
 
 def bench_evaluation(design, cache_dir: str) -> dict:
-    """One design evaluation (13 conditions with fatigue): model run, and the full command with files/plots."""
+    """One design evaluation (13 conditions with fatigue): model run, and the full command with its files."""
     from fowt_mdao.config import load_dlc
     from fowt_mdao.evaluate import evaluate
     from fowt_mdao.model import fatigue_options
@@ -105,6 +106,37 @@ def bench_evaluation(design, cache_dir: str) -> dict:
         )
         full = time.perf_counter() - t0
     return {"n_cases": len(dlc.cases), "model_run_s": min(runs), "command_s": full, "paper_c1_s": 1232.23}
+
+
+def bench_command(cache_dir: str) -> dict:
+    """``make demo``'s command as the user waits for it (a new process, BEM cached; median of 3), then ``plot``."""
+    times, figure = [], []
+    with tempfile.TemporaryDirectory() as out:
+        cmd = [sys.executable, "-m", "fowt_mdao.cli", "--cache-dir", cache_dir, "run", "cases/verification.yaml"]
+        cmd += ["--design", "inputs/oc3_reference.yaml", "--out", out]
+        env = os.environ | {"OMP_NUM_THREADS": "1"}
+        for _ in range(3):
+            t0 = time.perf_counter()
+            subprocess.run(cmd, check=True, cwd=ROOT, env=env, capture_output=True)
+            times.append(time.perf_counter() - t0)
+        summary = json.loads((Path(out) / "summary.json").read_text())
+        from fowt_mdao.io.result_plots import plot_run
+
+        for _ in range(2):
+            t0 = time.perf_counter()
+            n = len(plot_run(Path(out)))
+            figure.append((time.perf_counter() - t0) / n)
+        t0 = time.perf_counter()
+        plot = [sys.executable, "-m", "fowt_mdao.cli", "plot", out]
+        subprocess.run(plot, check=True, cwd=ROOT, env=env, capture_output=True)
+        plot_s = time.perf_counter() - t0
+    return {
+        "run_command_s": statistics.median(times),
+        "model_s": summary["timing_s"]["total"],
+        "plot_command_s": plot_s,
+        "n_figures": n,
+        "per_figure_s": min(figure),
+    }
 
 
 def bench_raft(raft_python: str) -> dict | None:
@@ -137,6 +169,7 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as cache:
         result["wave_case_1_1"] = bench_wave_case(design, cases, cache)
         result["verification_12_cases"] = bench_verification(design, cases, cache)
+        result["run_command"] = bench_command(cache)
         result["evaluation_13_cases"] = bench_evaluation(design, cache)
     if args.raft_python:
         raft = bench_raft(args.raft_python)
@@ -156,9 +189,15 @@ def main() -> None:
     print(f"wave-only case 1.1, BEM cached: {w['setup_and_run_s']:.2f} s (run_model {w['run_model_s']:.2f} s)")
     v = result["verification_12_cases"]
     print(f"all {v['n_cases']} verification cases, BEM cached: {v['setup_and_run_s']:.2f} s")
+    c = result["run_command"]
+    print(
+        f"`fowt-mdao run` (12 cases, new process, BEM cached): {c['run_command_s']:.2f} s whole process "
+        f"(model {c['model_s']:.2f} s); `fowt-mdao plot`: {c['plot_command_s']:.2f} s for {c['n_figures']} figures "
+        f"({c['per_figure_s']:.2f} s each, in process)"
+    )
     e = result["evaluation_13_cases"]
     print(
-        f"design evaluation, {e['n_cases']} conditions: model {e['model_run_s']:.2f} s, command with files and plots "
+        f"design evaluation, {e['n_cases']} conditions: model {e['model_run_s']:.2f} s, command with its files "
         f"{e['command_s']:.2f} s (paper C1: 1232 s -> {1232.23 / e['model_run_s']:.0f}x)"
     )
     if "raft_ratio" in result:

@@ -27,7 +27,7 @@ constraints:
   line_length_m: {lower: 721.76, upper: 1082.64}
 
 # alpha_moor and the line length are narrowed to the mooring surrogate's trained domain (line
-# shapes of the central 98 % of its samples: alpha 0.021-0.956 for the shipped model), for C1 and
+# shapes of the central 98 % of its samples: alpha 0.0066-0.958 for the shipped model), for C1 and
 # C2 alike. Without it, C2 with the earlier, direct network drove the line taut (alpha 0.010,
 # where 5 of 649 training samples lay) and predicted half the tension std that MoorDyn then gave
 # (60.6 against 122.8 kN).

@@ -57,13 +57,17 @@ class StaticsGroup(om.Group):
         self.linear_solver = om.DirectSolver()
 
     def guess_nonlinear(self, inputs, outputs, residuals):
-        """Start from still water when the previous solve failed, else from its converged state.
+        """Start from the last converged state; after a failed solve, from the one before it.
 
         States are warm-started from the last solve. After a failed one (an optimiser's step to a
         line stretched taut, say) they hold the failing iterate, where every later design's solve
-        would fail too; the balance residuals left behind are then far above the solver's tolerance.
+        would fail too; the balance residuals left behind are then far above the solver's tolerance,
+        and the states go back to the last converged ones (still water if there were none).
         """
-        left = [float(residuals[f"mean_{dof}"][0]) for dof in ("surge", "heave", "pitch")]
-        if not all(np.isfinite(left)) or max(abs(r) for r in left) > RESTART_RESIDUAL:
-            for dof in ("surge", "heave", "pitch"):
-                outputs[f"mean_{dof}"] = 0.0
+        dofs = [f"mean_{dof}" for dof in ("surge", "heave", "pitch")]
+        left = [float(residuals[name][0]) for name in dofs]
+        if all(np.isfinite(left)) and max(abs(r) for r in left) <= RESTART_RESIDUAL:
+            self._converged = [float(outputs[name][0]) for name in dofs]
+            return
+        for name, value in zip(dofs, getattr(self, "_converged", [0.0, 0.0, 0.0]), strict=True):
+            outputs[name] = value

@@ -7,24 +7,13 @@ import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
-from fowt_mdao.groups.c1 import mooring_options
+from fowt_mdao.options import mooring_layout
 from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import MooringLayout, most_loaded_line
 
 
 def layout(design, **changes):
-    m = design.mooring
-    base = dict(
-        headings_deg=tuple(m.line_headings_deg),
-        fairlead_radius=m.fairlead_radius_m,
-        fairlead_z=m.fairlead_z_m,
-        anchor_radius=m.anchor_radius_m,
-        anchor_z=m.anchor_z_m,
-        unstretched_length=m.unstretched_length_m,
-        nominal_diameter=m.chain.nominal_diameter_m,
-        chain=mooring_options(design)["chain"],
-    )
-    return MooringLayout(**(base | changes))
+    return dataclasses.replace(mooring_layout(design), **changes)
 
 
 @pytest.fixture(scope="module")

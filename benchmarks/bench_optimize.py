@@ -1,4 +1,4 @@
-"""Benchmark of the Sec. 5 mooring-cost optimisation on one core: C1 and C2 wall times (issue targets 10 / 2 min).
+"""Benchmark of the Sec. 5 mooring-cost optimisation on one core: C1 and C2 wall times (targets 10 / 2 min).
 
 Run ``.venv/bin/python benchmarks/bench_optimize.py``: it runs ``fowt-mdao optimize`` for both
 models (results in ``results/optimization/{C1,C2}``) and writes ``benchmarks/results_optimize.json``.

@@ -65,8 +65,9 @@ def _narrowed_surrogate_design(tmp_path, lower_d: float) -> Path:
 
 
 def test_failed_evaluations_are_flagged_and_the_optimiser_goes_on(tmp_path, cache_dir):
-    """The C2 optimum's chain (63 mm) lies below a surrogate domain cut at 66 mm: IPOPT steps there,
-    every such evaluation fails with a flagged domain error, IPOPT backs off and continues."""
+    """The C2 optimum's chain (58.5 mm) lies below a surrogate domain cut at 66 mm: IPOPT steps there,
+    such evaluations fail with a flagged domain error (others with a line stretched taut), IPOPT backs
+    off and continues, and ends inside the domain."""
     cfg = _config(tmp_path, driver__max_iter=3)
     doc = yaml.safe_load(cfg.read_text())
     doc["design"] = str(_narrowed_surrogate_design(tmp_path, 0.066))
@@ -75,8 +76,10 @@ def test_failed_evaluations_are_flagged_and_the_optimiser_goes_on(tmp_path, cach
     assert main(["--cache-dir", str(cache_dir), "optimize", str(cfg), "--model", "C2", "--out", str(out)]) == 0
     r = json.loads((out / "optimization.json").read_text())
     assert r["failed_evaluations"] == len(r["failures"]) > 0 and r["iterations"] == 3
+    domain = [f for f in r["failures"] if "chain_diameter_m" in f["error"]]
+    assert domain and all(f["design_variables"]["chain_diameter_m"] < 0.066 for f in domain)
     for failure in r["failures"]:
-        assert failure["design_variables"]["chain_diameter_m"] < 0.066 and "chain_diameter_m" in failure["error"]
+        assert failure in domain or "taut" in failure["error"]  # each flagged with its named cause
         assert all(np.isfinite(v) for v in failure["design_variables"].values())
     final = r["final"]
     assert 0.066 <= final["design_variables"]["chain_diameter_m"] and final["cost_usd"] < r["initial"]["cost_usd"]

@@ -4,7 +4,7 @@ Measured by ``benchmarks/bem_coupled.py`` (``docs/bem_coupled_check.md``) on ``i
 with the shipped model (556 designs): in case 3.2 the std differences are surge -0.36 %, heave +0.92 %,
 pitch -0.08 %, nacelle acceleration -0.30 %, fairlead tension -0.45 % and tower-base My -0.10 %
 (largest over cases 3.1-3.3: heave +1.23 % in 3.3). The runs are deterministic (same seed, same
-phases). The test holds all six to the issue's 3 % target.
+phases). The test holds all six to a 3 % target.
 """
 
 from pathlib import Path

@@ -160,3 +160,19 @@ def test_mooring_train(tmp_path):
     _killed_while_writing(args, tmp_path, "model.npz")
     _resumed(args, tmp_path)
     assert MooringSurrogate.load(model).metadata["delta_s"] == 0.1
+
+
+def test_bem_train(tmp_path):
+    """Killed while writing the model file (the shipped dataset, a 5-epoch network): the re-run writes it whole."""
+    pytest.importorskip("torch")
+    from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
+
+    cfg = tmp_path / "train.yaml"
+    small = dict(depth=[1], width=[8], activation=["relu"], learning_rate=[0.01], max_epochs=5, batch_size=512)
+    cfg.write_text(yaml.safe_dump(small | dict(patience=5, seed=0, tolerance=0.05)))
+    model = tmp_path / "model.npz"
+    args = ["bem-train", "--config", str(cfg), "--out", str(model), "--report", str(tmp_path / "metrics.json")]
+    _killed_while_writing(args, tmp_path, "model.npz")
+    _plant_stale(tmp_path, "metrics.json")
+    _resumed(args, tmp_path)
+    assert BemSurrogate.load(model).metadata["chosen"]["width"] == 8

@@ -2,7 +2,6 @@
 
 import importlib.metadata
 import itertools
-import json
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -11,7 +10,7 @@ import numpy as np
 
 from fowt_mdao.config import InputError
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
-from fowt_mdao.io.files import remove_stale_temporaries
+from fowt_mdao.io.files import remove_stale_temporaries, write_json
 from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, load_dataset
 from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
 from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
@@ -146,7 +145,6 @@ def load_training_config(path: Path, required_extra: tuple[str, ...] = (), choic
 
 
 def write_report(meta: dict, path: Path) -> None:
-    """The test metrics and search table as JSON (docs)."""
-    Path(path).write_text(
-        json.dumps({k: meta[k] for k in ("dataset", "chosen", "test_metrics", "search")}, indent=2) + "\n"
-    )
+    """The test metrics and search table as JSON (docs), written atomically."""
+    remove_stale_temporaries(Path(path).parent, Path(path).name)  # of an interrupted earlier write
+    write_json(Path(path), {k: meta[k] for k in ("dataset", "chosen", "test_metrics", "search")})

@@ -218,9 +218,16 @@ def _cmd_aero_precompute(args) -> int:
     return 0
 
 
+def _version() -> str:
+    import importlib.metadata
+
+    return importlib.metadata.version("fowt_mdao")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``fowt-mdao``."""
     p = argparse.ArgumentParser(prog="fowt-mdao", description=__doc__)
+    p.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     p.add_argument(
         "--cache-dir", default=None, help="BEM cache folder (default $FOWT_MDAO_CACHE or ~/.cache/fowt_mdao)"
     )

@@ -138,3 +138,12 @@ def test_hydro_with_the_shipped_surrogate_on_a_nine_radius_spar(tmp_path, cache_
     assert data["solver"] == "surrogate" and len(data["bem"]["added_mass"]["11"]) == 40
     # whatever its accuracy, the surrogate's surge added mass must be of the right order for this hull
     assert 5e6 < np.mean(data["bem"]["added_mass"]["11"]) < 1.2e7
+
+
+def test_version(capsys):
+    import importlib.metadata
+
+    with pytest.raises(SystemExit) as done:
+        main(["--version"])
+    assert done.value.code == 0
+    assert capsys.readouterr().out.strip() == f"fowt-mdao {importlib.metadata.version('fowt_mdao')}"

@@ -3,13 +3,9 @@
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from fowt_mdao.io.plots import save_figure  # noqa: E402
+from fowt_mdao.io.plots import save_figure, subplots
 
 METHOD_STYLE = {  # method -> (label, colour, line width); MoorDyn is the dynamic reference
     "quasi-static": ("quasi-static MoorPy", "tab:blue", 0.8),
@@ -60,7 +56,7 @@ def plot_tension_methods(path: Path, cases: list[TensionRecords]) -> Path:
         The written file.
 
     """
-    fig, axes = plt.subplots(
+    fig, axes = subplots(
         len(cases), 2, figsize=(12, 3.4 * len(cases)), squeeze=False, gridspec_kw={"width_ratios": [1.7, 1.0]}
     )
     for (ax_t, ax_f), rec in zip(axes, cases, strict=True):
@@ -105,7 +101,7 @@ def plot_cycle_methods(path: Path, cases: list[CycleCurves]) -> Path:
     columns = [("tension", "tension range [kN]")]
     if any(c.stress for c in cases):
         columns.append(("stress", "chain stress range [MPa]"))
-    fig, axes = plt.subplots(len(cases), len(columns), figsize=(5.6 * len(columns), 3.6 * len(cases)), squeeze=False)
+    fig, axes = subplots(len(cases), len(columns), figsize=(5.6 * len(columns), 3.6 * len(cases)), squeeze=False)
     for row, curves in zip(axes, cases, strict=True):
         for ax, (key, xlabel) in zip(row, columns, strict=True):
             for method, (ranges, cumulative) in getattr(curves, key).items():

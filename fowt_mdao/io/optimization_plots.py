@@ -2,13 +2,9 @@
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from fowt_mdao.io.plots import save_figure  # noqa: E402
+from fowt_mdao.io.plots import save_figure, subplots
 
 
 def plot_optimization_history(
@@ -20,7 +16,7 @@ def plot_optimization_history(
     chain_diameter_m, anchor_radius_m, fairlead_depth_ratio, failed (bool). ``profiles`` maps a
     label to an (n, 2) array of distance from the anchor and height [m].
     """
-    fig, axes = plt.subplots(2, 4, figsize=(15, 6.5))
+    fig, axes = subplots(2, 4, figsize=(15, 6.5))
     k = np.arange(history["cost_usd"].size)
     ok = ~history["failed"]
     panels = [

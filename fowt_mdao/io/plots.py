@@ -27,6 +27,12 @@ def save_figure(fig, path: Path) -> Path:
     return path
 
 
+def subplots(*grid, figsize: tuple[float, float], **kwargs):
+    """``(Figure, axes)`` like :func:`matplotlib.pyplot.subplots`, without pyplot (no backend, no global state)."""
+    fig = Figure(figsize=figsize)
+    return fig, fig.subplots(*grid, **kwargs)
+
+
 def envelope(time: np.ndarray, values: np.ndarray, n_bins: int = SCREEN_POINTS) -> tuple[np.ndarray, np.ndarray]:
     """Min/max envelope of a record in ``n_bins`` equal bins (2 points per bin), exact below 2 n_bins samples."""
     time, values = np.asarray(time, float), np.asarray(values, float)

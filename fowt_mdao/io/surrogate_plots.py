@@ -2,21 +2,17 @@
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+from scipy import stats
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from scipy import stats  # noqa: E402
-
-from fowt_mdao.io.plots import save_figure  # noqa: E402
+from fowt_mdao.io.plots import save_figure, subplots
 
 
 def plot_true_vs_predicted(path: Path, y: np.ndarray, p: np.ndarray, names: tuple[str, ...]) -> Path:
     """Scatter of true vs predicted per target with the absolute relative-error histogram beneath (Fig. 23)."""
     n = len(names)
     cols = 7
-    fig, axes = plt.subplots(4, cols, figsize=(2.6 * cols, 9.5))
+    fig, axes = subplots(4, cols, figsize=(2.6 * cols, 9.5))
     for k, name in enumerate(names):
         ax = axes[2 * (k // cols), k % cols]
         ax.plot(y[:, k], p[:, k], ".", ms=1.5, alpha=0.4)
@@ -40,7 +36,7 @@ def plot_true_vs_predicted(path: Path, y: np.ndarray, p: np.ndarray, names: tupl
 def plot_residual_diagnostics(path: Path, y: np.ndarray, p: np.ndarray, name: str) -> Path:
     """Residuals vs prediction, residual histogram and QQ plot of one target (Figs 24-25)."""
     r = p - y
-    fig, (a1, a2, a3) = plt.subplots(1, 3, figsize=(12, 3.4))
+    fig, (a1, a2, a3) = subplots(1, 3, figsize=(12, 3.4))
     a1.plot(p, r, ".", ms=1.5, alpha=0.4)
     a1.axhline(0.0, color="k", lw=0.7)
     a1.set_xlabel(f"predicted {name}")
@@ -58,7 +54,7 @@ def plot_residual_diagnostics(path: Path, y: np.ndarray, p: np.ndarray, name: st
 
 def plot_nrmse_trend(path: Path, x: np.ndarray, nrmse: dict[str, np.ndarray], xlabel: str) -> Path:
     """NRMSE (by range, per design over all frequencies) against a design variable (Figs 26-27)."""
-    fig, ax = plt.subplots(figsize=(8, 4))
+    fig, ax = subplots(figsize=(8, 4))
     for name, values in nrmse.items():
         ax.plot(x, values, "o", ms=3, label=name)
     ax.set_yscale("log")
@@ -74,7 +70,7 @@ def plot_series_and_psd(path: Path, time: np.ndarray, series: dict[str, np.ndarr
     """Overlaid time series (left) and Welch PSDs (right) of several models (Figs 35-37)."""
     from scipy.signal import welch
 
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 3.4), gridspec_kw={"width_ratios": [1.6, 1.0]})
+    fig, (a1, a2) = subplots(1, 2, figsize=(12, 3.4), gridspec_kw={"width_ratios": [1.6, 1.0]})
     for name, values in series.items():
         a1.plot(time, values, lw=0.6, label=name)
         f, p = welch(values - values.mean(), fs=1.0 / dt, nperseg=min(1024, values.size))

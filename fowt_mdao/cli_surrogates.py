@@ -5,6 +5,8 @@ from pathlib import Path
 
 from fowt_mdao.parallel import world
 
+SHIPPED_MOORING_DATA = ("datasets/mooring", "datasets/mooring_taut")  # the shipped model's datasets, in order
+
 
 def _cmd_bem_dataset(args) -> int:
     from tqdm import tqdm
@@ -81,15 +83,17 @@ def _cmd_mooring_dataset(args) -> int:
 def _cmd_mooring_train(args) -> int:
     from fowt_mdao.surrogates.mooring_train import train_from_files
 
-    data = [Path(d) for d in args.data or ["datasets/mooring"]]
+    data = [Path(d) for d in args.data or SHIPPED_MOORING_DATA]
     train_from_files(data, Path(args.dataset_config), Path(args.config), Path(args.out), args.workers)
     return 0
 
 
 def _cmd_mooring_report(args) -> int:
     from fowt_mdao.reports import mooring_report
+    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
 
-    data = [Path(d) for d in args.data or ["datasets/mooring"]]
+    trained_on = MooringSurrogate.load(args.model).metadata.get("data", SHIPPED_MOORING_DATA)
+    data = [Path(d) for d in args.data or trained_on]
     m = mooring_report(Path(args.model), data, Path(args.out), Path(args.figures))
     print(f"written {args.out}; test R2 of per-sample std: Fx {m['fx_std']['R2']:.3f}, Fz {m['fz_std']['R2']:.3f}")
     return 0
@@ -121,15 +125,19 @@ def add_surrogate_parsers(sub: argparse._SubParsersAction) -> None:
     md.add_argument("--out", required=True)
     md.set_defaults(func=_cmd_mooring_dataset)
     mt = sub.add_parser("mooring-train", help="train the windowed mooring-load surrogate")
-    mt.add_argument("--data", action="append", help="dataset folder (repeat to combine; default datasets/mooring)")
+    mt.add_argument(
+        "--data", action="append", help=f"dataset folder (repeat to combine; default {' '.join(SHIPPED_MOORING_DATA)})"
+    )
     mt.add_argument("--dataset-config", default="datasets/mooring_dataset.yaml")
-    mt.add_argument("--config", default="datasets/mooring_training.yaml")
+    mt.add_argument("--config", default="datasets/mooring_training_residual.yaml")
     mt.add_argument("--out", default="fowt_mdao/data/mooring_surrogate.npz")
     mt.add_argument("--workers", type=int, default=1, help="configurations trained at once (one CPU thread each)")
     mt.set_defaults(func=_cmd_mooring_train)
     mr = sub.add_parser("mooring-report", help="verification report of the mooring surrogate")
     mr.add_argument("--model", default="fowt_mdao/data/mooring_surrogate.npz")
-    mr.add_argument("--data", action="append", help="dataset folder(s) used in training (default datasets/mooring)")
+    mr.add_argument(
+        "--data", action="append", help="dataset folder(s) used in training (default: those the model names)"
+    )
     mr.add_argument("--out", default="docs/mooring_surrogate.md")
     mr.add_argument("--figures", default="docs/figures")
     mr.set_defaults(func=_cmd_mooring_report)

@@ -128,6 +128,7 @@ def train_mooring_surrogate(
     table = table15(np.array(truth) / 1e3, np.array(stats) / 1e3)
     meta = sur.metadata | {
         "n_samples": int(recs["x_f"].shape[0]),
+        "data": [str(d) for d in ([data_dir] if isinstance(data_dir, str | Path) else data_dir)],
         "n_test_samples": int(test.size),
         "test_sample_ids": [int(recs["sample_id"][k]) for k in test],
         "chosen": res.table()[res.trials.index(res.chosen)],

@@ -24,7 +24,7 @@ demo: $(DEMO)
 	$(VENV)/bin/fowt-mdao run cases/verification.yaml --design inputs/oc3_reference.yaml --out results/verification
 
 test: $(STAMP)
-	$(VENV)/bin/ruff check fowt_mdao tests benchmarks
+	$(VENV)/bin/ruff check fowt_mdao tests benchmarks examples
 	$(PY) -m pytest
 
 test-slow: $(STAMP)

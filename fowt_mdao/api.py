@@ -14,7 +14,7 @@ from fowt_mdao.config import InputError, load_cases, load_design
 from fowt_mdao.groups.c1 import C1Group, C2Group, DesignGroup, HydroGroup
 from fowt_mdao.groups.case import CaseGroup
 from fowt_mdao.groups.statics import StaticsGroup
-from fowt_mdao.model import build_hydro_problem, build_problem
+from fowt_mdao.model import BandWarning, build_hydro_problem, build_problem
 from fowt_mdao.physics.errors import (
     BEMError,
     EquilibriumError,
@@ -23,9 +23,12 @@ from fowt_mdao.physics.errors import (
     PhysicsError,
     UnstableDesignError,
 )
+from fowt_mdao.surrogates.errors import SurrogateDomainError
+from fowt_mdao.workflows import case_series, case_statistics, run_model_named
 
 __all__ = [
     "BEMError",
+    "BandWarning",
     "BEMSurrogate",
     "C1Group",
     "C2Group",
@@ -46,10 +49,14 @@ __all__ = [
     "SparHydrostatics",
     "StaticEquilibrium",
     "StaticsGroup",
+    "SurrogateDomainError",
     "TimeSeries",
     "UnstableDesignError",
     "build_hydro_problem",
     "build_problem",
+    "case_series",
+    "case_statistics",
     "load_cases",
     "load_design",
+    "run_model_named",
 ]

@@ -12,6 +12,8 @@ from fowt_mdao.config import InputError
 from fowt_mdao.parallel import serial_only, world
 from fowt_mdao.physics.errors import PhysicsError
 
+log = logging.getLogger("fowt_mdao")
+
 
 def _table(summary: dict) -> str:
     def num(v, fmt):
@@ -38,15 +40,15 @@ def _cmd_run(args) -> int:
     from fowt_mdao.workflows import run_cases
 
     if world().root:  # under mpiexec the other ranks print their progress only
-        print(f"fowt-mdao run {args.cases} (design {args.design}, model {args.model})")
+        log.info(f"fowt-mdao run {args.cases} (design {args.design}, model {args.model})")
     summary = run_cases(
-        args.cases, args.design, args.out, model=args.model, cache_dir=args.cache_dir, plots=args.plots
+        args.cases, args.design, args.out, model=args.model, cache_dir=args.cache_dir, plots=args.plots, echo=log.info
     )
     if summary is None:
         return 0
-    print(_table(summary))
-    print(f"total {summary['timing_s']['total']:.2f} s; results in {args.out}/summary.json")
-    print(_figures_hint(args.out, args.plots))
+    log.info(_table(summary))
+    log.info(f"total {summary['timing_s']['total']:.2f} s; results in {args.out}/summary.json")
+    log.info(_figures_hint(args.out, args.plots))
     return 0
 
 
@@ -60,7 +62,7 @@ def _cmd_plot(args) -> int:
     from fowt_mdao.io.result_plots import plot_results
 
     written = plot_results(Path(args.results))
-    print(f"{len(written)} figures written in {args.results}/")
+    log.info(f"{len(written)} figures written in {args.results}/")
     return 0
 
 
@@ -71,12 +73,12 @@ def _cmd_hydro(args) -> int:
     report = hydro_report(args.design, solver=args.solver, cache_dir=args.cache_dir)
     write_json(Path(args.out), report)
     hs, nf = report["hydrostatics"], report["natural_frequencies_hz"]
-    print(
+    log.info(
         f"V = {hs['displaced_volume_m3']:.1f} m3, CB = {hs['cb_z_m']:.2f} m, C33 = {hs['c33_N_per_m']:.4g} N/m, "
         f"C55 = {hs['c55_total_Nm_per_rad']:.4g} N m/rad"
     )
-    print("natural frequencies [Hz]: " + ", ".join(f"{k} {v:.4f}" for k, v in nf.items()))
-    print(f"written {args.out}")
+    log.info("natural frequencies [Hz]: " + ", ".join(f"{k} {v:.4f}" for k, v in nf.items()))
+    log.info(f"written {args.out}")
     return 0
 
 
@@ -93,29 +95,29 @@ def _cmd_n2(args) -> int:
     prob.final_setup()
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     om.n2(prob, outfile=args.out, show_browser=False, display_in_notebook=False)
-    print(f"written {args.out} (model {args.model}, one example wave case)")
+    log.info(f"written {args.out} (model {args.model}, one example wave case)")
     return 0
 
 
 def _cmd_optimize(args) -> int:
     from fowt_mdao.optimize.run import optimize
 
-    print(f"fowt-mdao optimize {args.config} (model {args.model or 'from the file'})")
-    r = optimize(args.config, args.out, model=args.model, cache_dir=args.cache_dir)
+    log.info(f"fowt-mdao optimize {args.config} (model {args.model or 'from the file'})")
+    r = optimize(args.config, args.out, model=args.model, cache_dir=args.cache_dir, echo=log.info)
     for label in ("initial", "final"):
         p = r[label]
         dv = ", ".join(f"{k} {v:.4g}" for k, v in p["design_variables"].items())
         c = p["constraints"]
-        print(
+        log.info(
             f"  {label:7s}: cost ${p['cost_usd']:,.0f}; {dv}; offset {c['max_offset_m']['value']:.2f} "
             f"(<= {c['max_offset_m']['limit']:.2f}) m; tension std {c['tension_std_kN']['value']:.1f} "
             f"(<= {c['tension_std_kN']['limit']:.1f}) kN"
         )
-    print(
+    log.info(
         f"  {r['driver']}: success {r['success']} ({r['message']}); {r['iterations']} iterations, "
         f"{r['model_evaluations']} evaluations ({r['failed_evaluations']} failed), {r['wall_time_s']:.1f} s"
     )
-    print(f"written {args.out}/optimization.json")
+    log.info(f"written {args.out}/optimization.json")
     return 0
 
 
@@ -130,11 +132,11 @@ def _cmd_optimize_report(args) -> int:
         results[label] = Path(path)
     table = verify_optima(args.config, results, Path(args.out), cache_dir=args.cache_dir)
     for label, row in table.items():
-        print(
+        log.info(
             f"  {label}: cost ${row['cost_usd']:,.0f}, offset {row['max_offset_m']:.2f} m, tension std "
             f"MoorDyn {row['tension_std_kN']['moordyn']:.1f} kN (limit {row['limits']['tension_std_kN']:.1f})"
         )
-    print(f"written {args.out}")
+    log.info(f"written {args.out}")
     return 0
 
 
@@ -142,7 +144,7 @@ def _cmd_evaluate(args) -> int:
     from fowt_mdao.evaluate import evaluate
 
     if world().root:
-        print(f"fowt-mdao evaluate {args.design} (load cases {args.dlc}, model {args.model})")
+        log.info(f"fowt-mdao evaluate {args.design} (load cases {args.dlc}, model {args.model})")
     r = evaluate(
         args.design,
         args.dlc,
@@ -151,27 +153,28 @@ def _cmd_evaluate(args) -> int:
         save_timeseries=args.save_timeseries,
         cache_dir=args.cache_dir,
         plots=args.plots,
+        echo=log.info,
     )
     if r is None:
         return 0
     for loc, f in r["fatigue"].items():
         spec = ", ".join(f"{k} {v:.3g}" for k, v in f["spectral"].items())
-        print(
+        log.info(
             f"  {loc:10s} lifetime damage {f['damage_lifetime']:.4g} (rainflow; spectral: {spec}); "
             f"DEL {f['del']['value']:.4g} {f['del']['units']} (m = {f['del']['m']:g})"
         )
     u, sv = r["ultimate"], r["serviceability"]
-    print(
+    log.info(
         f"  ultimate: max offset {u['max_offset_m']['value']:.2f} m, max fairlead tension "
         f"{u['max_fairlead_tension_kN']['value']:.0f} kN, max My {u['max_tower_base_my_MNm']['value']:.1f} MN m"
     )
-    print(
+    log.info(
         f"  serviceability: max nacelle acc. {sv['max_nacelle_acc_ms2']['value']:.3f} m/s2 "
         f"(case {sv['max_nacelle_acc_ms2']['case']}), max pitch {sv['max_pitch_deg']['value']:.2f} deg"
     )
-    print(f"total {r['timing_s']['total']:.2f} s; results in {args.out}/evaluation.json")
+    log.info(f"total {r['timing_s']['total']:.2f} s; results in {args.out}/evaluation.json")
     if args.plots or args.save_timeseries:
-        print(_figures_hint(args.out, args.plots))
+        log.info(_figures_hint(args.out, args.plots))
     return 0
 
 
@@ -180,7 +183,7 @@ def _cmd_mooring_tension(args) -> int:
 
     cols = mooring_tension(args.motion, args.design, args.method, args.out)
     t = cols["tension_kN"]
-    print(
+    log.info(
         f"{args.method}: most loaded fairlead (line {cols['line'] + 1}) tension mean {t.mean():.1f} kN, "
         f"std {t.std():.2f} kN; written {args.out}"
     )
@@ -207,14 +210,15 @@ def _cmd_aero_precompute(args) -> int:
         operating_point=args.operating_point,
         **extra,
     )
-    print(
+    log.info(
         f"written {args.out}: {table.wind_speed.size} wind speeds x {table.turbulence_intensity.size} TI x "
         f"{table.inclination_deg.size} inclinations, {table.thrust_fft.shape[-1]} Fourier bins"
     )
     prov = provenance(table)
     solved = [f"{u:g}" for u, s in zip(table.wind_speed, prov["operating_point_source"]) if s == "solved"]
     if prov["operating_point"] == "table" and solved:
-        print(f"operating point: solved CCBlade schedule at {', '.join(solved)} m/s (outside the rotor file's table)")
+        where = ", ".join(solved)
+        log.info(f"operating point: solved CCBlade schedule at {where} m/s (outside the rotor file's table)")
     return 0
 
 
@@ -228,6 +232,9 @@ def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``fowt-mdao``."""
     p = argparse.ArgumentParser(prog="fowt-mdao", description=__doc__)
     p.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
+    loud = p.add_mutually_exclusive_group()
+    loud.add_argument("-v", "--verbose", action="store_true", help="also print debug messages")
+    loud.add_argument("-q", "--quiet", action="store_true", help="print warnings and errors only")
     p.add_argument(
         "--cache-dir", default=None, help="BEM cache folder (default $FOWT_MDAO_CACHE or ~/.cache/fowt_mdao)"
     )
@@ -300,6 +307,11 @@ def main(argv: list[str] | None = None) -> int:
         return 0  # under mpiexec, commands without parallel work run on rank 0 alone
     logging.getLogger("capytaine").setLevel(logging.ERROR)
     warnings.filterwarnings("ignore", module="openmdao")
+    handler = logging.StreamHandler(sys.stdout)  # the stream of this call (tests capture it)
+    handler.setFormatter(logging.Formatter("%(message)s"))
+    log.addHandler(handler)
+    log.setLevel(logging.DEBUG if args.verbose else logging.WARNING if args.quiet else logging.INFO)
+    log.propagate = False
     try:
         return args.func(args)
     except InputError as exc:
@@ -308,6 +320,8 @@ def main(argv: list[str] | None = None) -> int:
         return _fail(exc, f"physics failure ({type(exc).__name__}): {exc}", 3)
     except MissingDependencyError as exc:
         return _fail(exc, f"error: {exc}", 2)
+    finally:
+        log.removeHandler(handler)
 
 
 _PARALLEL_COMMANDS = {_cmd_run, _cmd_evaluate, *PARALLEL_SURROGATE_COMMANDS}

@@ -1,9 +1,12 @@
 """``fowt-mdao`` surrogate commands: datasets, training and reports of the BEM and mooring surrogates."""
 
 import argparse
+import logging
 from pathlib import Path
 
 from fowt_mdao.parallel import world
+
+log = logging.getLogger("fowt_mdao")
 
 SHIPPED_MOORING_DATA = ("datasets/mooring", "datasets/mooring_taut")  # the shipped model's datasets, in order
 
@@ -26,7 +29,7 @@ def _cmd_bem_dataset(args) -> int:
     Path(args.out).mkdir(parents=True, exist_ok=True)
     written = generate(cfg, Path(args.out), rank=rank, size=size, progress=progress)
     bar.close()
-    print(f"rank {rank}: {len(written)} shards written to {args.out}/shards")
+    log.info(f"rank {rank}: {len(written)} shards written to {args.out}/shards")
     return 0
 
 
@@ -51,7 +54,7 @@ def _cmd_bem_report(args) -> int:
 
     res = bem_report(Path(args.model), Path(args.data), Path(args.out), Path(args.figures))
     worst = min(v["R2"] for v in res["by_column"].values())
-    print(f"written {args.out} and figures in {args.figures}; minimum test R2 over coefficients {worst:.5f}")
+    log.info(f"written {args.out} and figures in {args.figures}; minimum test R2 over coefficients {worst:.5f}")
     return 0
 
 
@@ -73,7 +76,7 @@ def _cmd_mooring_dataset(args) -> int:
 
     counts = generate(cfg, Path(args.config), Path(args.out), w, cache_dir=args.cache_dir, progress=progress)
     bar.close()
-    print(
+    log.info(
         f"rank {rank}: samples kept {counts['kept']}, dropped infeasible {counts['infeasible']}, "
         f"dropped failed {counts['failed']}; shards in {args.out}/shards"
     )
@@ -95,7 +98,7 @@ def _cmd_mooring_report(args) -> int:
     trained_on = MooringSurrogate.load(args.model).metadata.get("data", SHIPPED_MOORING_DATA)
     data = [Path(d) for d in args.data or trained_on]
     m = mooring_report(Path(args.model), data, Path(args.out), Path(args.figures))
-    print(f"written {args.out}; test R2 of per-sample std: Fx {m['fx_std']['R2']:.3f}, Fz {m['fz_std']['R2']:.3f}")
+    log.info(f"written {args.out}; test R2 of per-sample std: Fx {m['fx_std']['R2']:.3f}, Fz {m['fz_std']['R2']:.3f}")
     return 0
 
 

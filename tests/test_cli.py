@@ -147,3 +147,17 @@ def test_version(capsys):
         main(["--version"])
     assert done.value.code == 0
     assert capsys.readouterr().out.strip() == f"fowt-mdao {importlib.metadata.version('fowt_mdao')}"
+
+
+def test_quiet_prints_nothing_but_errors(tmp_path, cache_dir, capsys):
+    """-q: the run writes its results and prints nothing; -v accepted; errors still one stderr line."""
+    path = tmp_path / "cases.yaml"
+    path.write_text(yaml.safe_dump({"name": "q", "cases": {"w": {"hs_m": 1.0, "tp_s": 8.0}}}))
+    out = tmp_path / "out"
+    assert main(["-q", "--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--out", str(out)]) == 0
+    assert capsys.readouterr().out == "" and (out / "summary.json").is_file()
+    assert main(["-v", "--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--out", str(out)]) == 0
+    assert "case w done" in capsys.readouterr().out
+    assert main(["-q", "run", str(tmp_path / "missing.yaml"), "--out", str(out)]) == 2
+    captured = capsys.readouterr()
+    assert captured.out == "" and captured.err.count("\n") == 1

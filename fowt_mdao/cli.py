@@ -42,7 +42,14 @@ def _cmd_run(args) -> int:
     if world().root:  # under mpiexec the other ranks print their progress only
         log.info(f"fowt-mdao run {args.cases} (design {args.design}, model {args.model})")
     summary = run_cases(
-        args.cases, args.design, args.out, model=args.model, cache_dir=args.cache_dir, plots=args.plots, echo=log.info
+        args.cases,
+        args.design,
+        args.out,
+        model=args.model,
+        cache_dir=args.cache_dir,
+        plots=args.plots,
+        echo=log.info,
+        record=args.record,
     )
     if summary is None:
         return 0
@@ -68,17 +75,19 @@ def _cmd_plot(args) -> int:
 
 def _cmd_hydro(args) -> int:
     from fowt_mdao.io.files import write_json
+    from fowt_mdao.io.netcdf import hydro_dataset, write_netcdf
     from fowt_mdao.workflows import hydro_report
 
     report = hydro_report(args.design, solver=args.solver, cache_dir=args.cache_dir)
     write_json(Path(args.out), report)
+    write_netcdf(Path(args.out).with_suffix(".nc"), hydro_dataset(report))
     hs, nf = report["hydrostatics"], report["natural_frequencies_hz"]
     log.info(
         f"V = {hs['displaced_volume_m3']:.1f} m3, CB = {hs['cb_z_m']:.2f} m, C33 = {hs['c33_N_per_m']:.4g} N/m, "
         f"C55 = {hs['c55_total_Nm_per_rad']:.4g} N m/rad"
     )
     log.info("natural frequencies [Hz]: " + ", ".join(f"{k} {v:.4f}" for k, v in nf.items()))
-    log.info(f"written {args.out}")
+    log.info(f"written {args.out} and {Path(args.out).with_suffix('.nc')}")
     return 0
 
 
@@ -154,6 +163,7 @@ def _cmd_evaluate(args) -> int:
         cache_dir=args.cache_dir,
         plots=args.plots,
         echo=log.info,
+        record=args.record,
     )
     if r is None:
         return 0
@@ -245,6 +255,7 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the design file's model")
     r.add_argument("--out", default="results/run")
     r.add_argument("--plots", action="store_true", help="also draw the figures (else: fowt-mdao plot OUT)")
+    r.add_argument("--record", action="store_true", help="OpenMDAO recorder of the final case: OUT/cases.sql")
     r.set_defaults(func=_cmd_run)
     pl = sub.add_parser("plot", help="draw the figures of a run or evaluate results folder from its files")
     pl.add_argument("results", help="folder with summary.json (run) or evaluation.json (evaluate)")
@@ -266,6 +277,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--out", default="results/evaluation")
     e.add_argument("--save-timeseries", action="store_true", help="write each case's time series as CSV")
     e.add_argument("--plots", action="store_true", help="also draw the fatigue figures (saves the time series)")
+    e.add_argument("--record", action="store_true", help="OpenMDAO recorder of the final case: OUT/cases.sql")
     e.set_defaults(func=_cmd_evaluate)
     o = sub.add_parser("optimize", help="mooring-cost optimisation with IPOPT (paper Sec. 5)")
     o.add_argument("config")

@@ -12,7 +12,15 @@ from fowt_mdao.config import load_design, load_dlc
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.model import build_problem, check_sea_states, fatigue_options
-from fowt_mdao.workflows import Timer, loaded_line, model_choice, prime_bem, run_problem
+from fowt_mdao.workflows import (
+    Timer,
+    attach_recorder,
+    finish_recording,
+    loaded_line,
+    model_choice,
+    prime_bem,
+    run_problem,
+)
 
 _COLUMNS = {  # time-series column -> (output, scale)
     "surge_m": ("surge_ts", 1.0),
@@ -46,13 +54,15 @@ def evaluate(
     cache_dir=None,
     echo: Callable[[str], None] = print,
     plots: bool = False,
+    record: bool = False,
 ) -> dict | None:
     """Run every design load case and write ``evaluation.json`` (optional time series; figures if asked).
 
     Under ``mpiexec -n N`` the cases are shared over the ranks (:mod:`fowt_mdao.parallel`); each rank
     writes its cases' time series, rank 0 ``evaluation.json``; only rank 0 returns the result.
     ``plots`` saves the time series and draws the fatigue figures from them
-    (:func:`fowt_mdao.io.result_plots.plot_evaluation`, as ``fowt-mdao plot``).
+    (:func:`fowt_mdao.io.result_plots.plot_evaluation`, as ``fowt-mdao plot``). ``record`` keeps the
+    final case in an OpenMDAO recorder (:func:`fowt_mdao.workflows.attach_recorder`).
     """
     save_timeseries = save_timeseries or plots
     t_start = time.perf_counter()
@@ -68,7 +78,7 @@ def evaluate(
     def run_share() -> dict:
         echo_rank = parallel.rank_echo(w, echo)
         return _evaluate_share(
-            design, dlc, str(dlc_path), fat, w, echo_rank, mine, model, cache_dir, out_dir, save_timeseries
+            design, dlc, str(dlc_path), fat, w, echo_rank, mine, model, cache_dir, out_dir, save_timeseries, record
         )
 
     parts = parallel.gather(w, parallel.collective(w, run_share))
@@ -153,6 +163,7 @@ def _evaluate_share(
     cache_dir,
     out_dir: Path,
     save_timeseries: bool,
+    record: bool = False,
 ) -> dict:
     """One rank's cases: per-case fatigue values and peaks, its part of Eq. (18); writes their CSVs if asked."""
     timer = Timer(len(mine), echo)
@@ -171,6 +182,8 @@ def _evaluate_share(
         fatigue=fat | {"probabilities": probs},
         comm=w.local_comm,
     )
+    if record:
+        attach_recorder(prob, out_dir, w)
     run_problem(prob, timer)
     get = lambda cid, name: np.asarray(prob.get_val(f"cases.{case_group_name(cid)}.{name}"))  # noqa: E731
     lifetime = {k: float(prob.get_val(f"lifetime_damage_{k}")[0]) for k in lifetime}
@@ -191,6 +204,8 @@ def _evaluate_share(
             c["damage_1h"][loc] = get(cid, f"damage_1h_{loc}").item()
             c["del"][loc] = get(cid, name).item() * scale
             c["spectral_damage_1h"][loc] = {k: get(cid, f"damage_1h_{loc}_{k}").item() for k in SPECTRAL}
+    if record:
+        finish_recording(prob)
     if save_timeseries:
         for cid in mine:
             cols = {"time_s": get(cid, "time")}

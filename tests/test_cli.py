@@ -161,3 +161,37 @@ def test_quiet_prints_nothing_but_errors(tmp_path, cache_dir, capsys):
     assert main(["-q", "run", str(tmp_path / "missing.yaml"), "--out", str(out)]) == 2
     captured = capsys.readouterr()
     assert captured.out == "" and captured.err.count("\n") == 1
+
+
+def test_standard_outputs_netcdf_and_recorder(tmp_path, cache_dir):
+    """hydro writes its coefficients as netCDF beside the JSON; run writes responses.nc and, with --record,
+    an OpenMDAO recorder whose final case holds the same records."""
+    import openmdao.api as om
+    import xarray as xr
+
+    hydro = tmp_path / "hydro.json"
+    assert main(["--cache-dir", str(cache_dir), "hydro", DESIGN, "--out", str(hydro)]) == 0
+    report = json.loads(hydro.read_text())
+    with xr.open_dataset(tmp_path / "hydro.nc") as ds:
+        assert ds["added_mass"].dims == ("omega", "radiating_dof", "influenced_dof")
+        a15 = ds["added_mass"].sel(radiating_dof="Surge", influenced_dof="Pitch").values
+        np.testing.assert_array_equal(a15, report["bem"]["added_mass"]["15"])
+        np.testing.assert_array_equal(a15, ds["added_mass"].sel(radiating_dof="Pitch", influenced_dof="Surge"))
+        x5 = ds["excitation_force"].sel(influenced_dof="Pitch", wave_direction=0.0).values
+        np.testing.assert_array_equal(x5, np.asarray(report["bem"]["excitation"]["5"]))
+    path = tmp_path / "cases.yaml"
+    cases = {"w": {"hs_m": 1.0, "tp_s": 8.0}, "u": {"wind_speed_m_s": 8.5, "turbulence_intensity": 0.14}}
+    path.write_text(yaml.safe_dump({"name": "nc", "cases": cases}))
+    out = tmp_path / "out"
+    args = ["--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--out", str(out), "--record"]
+    assert main(args) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    with xr.open_dataset(out / "responses.nc") as ds:
+        assert list(ds["case"].values) == list(summary["cases"])  # the cases file's order
+        assert np.isnan(ds["rao"].sel(case="u")).all() and not np.isnan(ds["rao"].sel(case="w")).any()
+        psd = ds["spectral_density"].sel(case="w", channel="Surge").values
+        var = np.sum(psd) * float(ds["omega"][1] - ds["omega"][0])  # one-sided PSD -> variance
+        assert np.isclose(np.sqrt(var), summary["cases"]["w"]["std"]["surge_m"], rtol=0.02)
+    final = om.CaseReader(str(out / "cases.sql")).get_case("final")
+    surge = final.get_val("cases.case_w.surge_ts")
+    assert np.isclose(surge.std(), summary["cases"]["w"]["std"]["surge_m"], rtol=1e-9)

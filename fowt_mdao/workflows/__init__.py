@@ -11,6 +11,7 @@ from fowt_mdao import parallel
 from fowt_mdao.config import load_cases, load_design
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
+from fowt_mdao.io.netcdf import responses_dataset, write_netcdf
 from fowt_mdao.model import (
     build_design_problem,
     build_hydro_problem,
@@ -71,6 +72,24 @@ def run_problem(prob: om.Problem, timer: "Timer") -> None:
     run_model_named(prob)
 
 
+def attach_recorder(prob: om.Problem, out_dir: Path, w: parallel.World) -> Path:
+    """An OpenMDAO SqliteRecorder of the problem's final case: ``cases.sql`` (``cases_rank<r>.sql`` under MPI)."""
+    path = Path(out_dir) / ("cases.sql" if w.size == 1 else f"cases_rank{w.rank}.sql")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.unlink(missing_ok=True)
+    prob.add_recorder(om.SqliteRecorder(str(path)))
+    prob.recording_options["record_inputs"] = True
+    prob.recording_options["record_outputs"] = True
+    prob.recording_options["includes"] = ["*"]
+    return path
+
+
+def finish_recording(prob: om.Problem) -> None:
+    """Record the final case (readable with ``om.CaseReader``, case name ``final``) and close the file."""
+    prob.record("final")
+    prob.cleanup()
+
+
 def run_model_named(prob: om.Problem) -> None:
     """Run the model; re-raise the named physics error behind a failure, else EquilibriumError."""
     try:
@@ -96,8 +115,12 @@ def run_cases(
     cache_dir=None,
     echo: Callable[[str], None] = print,
     plots: bool = False,
+    record: bool = False,
 ) -> dict | None:
     """Run the supported cases of a cases file; write summary.json, time series and spectra (and plots if asked).
+
+    Also writes ``responses.nc`` (RAOs and spectra, :mod:`fowt_mdao.io.netcdf`) and, with ``record``,
+    the final case in an OpenMDAO recorder (:func:`attach_recorder`).
 
     Cases the current model cannot compute (wind) are reported and left out of the summary. Under
     ``mpiexec -n N`` the cases are shared over the ranks (:mod:`fowt_mdao.parallel`): each rank
@@ -131,9 +154,13 @@ def run_cases(
             cases_path=str(cases_path),
             comm=w.local_comm,
         )
+        if record:
+            attach_recorder(prob, out_dir, w)
         t0 = time.perf_counter()
         run_problem(prob, timer)
         total = time.perf_counter() - t0
+        if record:
+            finish_recording(prob)
         results = {cid: _case_results(prob, cid, ok[cid], out_dir) for cid in mine}
         return {"results": results, "total": total, "seconds": timer.seconds}
 
@@ -155,6 +182,7 @@ def run_cases(
         **parallel.parallel_info(w, list(ok)),
     }
     write_json(out_dir / "summary.json", summary)
+    write_netcdf(out_dir / "responses.nc", responses_dataset(out_dir, list(ok)))
     if plots:
         from fowt_mdao.io.result_plots import plot_run
 

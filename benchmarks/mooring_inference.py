@@ -34,8 +34,9 @@ import numpy as np  # noqa: E402
 from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads  # noqa: E402
 from fowt_mdao.adapters.mooring_table import MooringTable  # noqa: E402
 from fowt_mdao.config import load_cases, load_design  # noqa: E402
-from fowt_mdao.model import build_problem, mooring_layout  # noqa: E402
-from fowt_mdao.mooring_tension import SURROGATE_PATH, _surrogate_loads  # noqa: E402
+from fowt_mdao.model import build_problem  # noqa: E402
+from fowt_mdao.options import mooring_layout  # noqa: E402
+from fowt_mdao.mooring_tension import _surrogate_loads  # noqa: E402
 from fowt_mdao.physics.mooring import fairlead_positions, line_fairlead_motion  # noqa: E402
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads  # noqa: E402
 from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate  # noqa: E402
@@ -178,16 +179,18 @@ def main() -> None:
     }
 
     # surrogate: predict alone, and the whole mooring-tension path after reading the CSV
-    sur = MooringSurrogate.load(SURROGATE_PATH)
+    model_path = Path(design.mooring_loads.surrogate_model)
+    sur = MooringSurrogate.load(model_path)
     x_f, z_f = surrogate_inputs(layout, motion)
     sur.predict(layout, x_f, z_f, dt)  # warm-up
     t_pred, (fx, fz) = timed(lambda: sur.predict(layout, x_f, z_f, dt), args.repeat)
     mt_motion = {"time_s": motion["time"], "surge_m": motion["surge"], "heave_m": motion["heave"]}
     qs_args = (layout, env.water_depth_m, env.rho_water_kg_m3, env.gravity_m_s2)
-    t_path, loads = timed(lambda: _surrogate_loads(qs_args, mt_motion, motion["pitch"]), args.repeat)
+    run = lambda: _surrogate_loads(qs_args, mt_motion, motion["pitch"], layout.upwind_line, design.mooring_loads)  # noqa: E731
+    t_path, loads = timed(run, args.repeat)
     meta = sur.metadata
     result["surrogate"] = {
-        "model": str(SURROGATE_PATH.relative_to(ROOT)),
+        "model": str(model_path.relative_to(ROOT)),
         "network": {
             "layers": [list(w.shape) for w in sur.model.weights],
             "activation": sur.model.activation,

@@ -1,5 +1,6 @@
 """``fowt-mdao mooring-tension``: fairlead loads of the most loaded line for any platform motion record."""
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -12,7 +13,6 @@ from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 
 COLUMNS = ("time_s", "surge_m", "heave_m", "pitch_deg")
 METHODS = ("quasi-static", "moordyn", "surrogate")
-SURROGATE_PATH = Path(__file__).resolve().parent / "data" / "mooring_surrogate.npz"
 
 
 def read_motion(path: Path) -> dict[str, np.ndarray]:
@@ -69,7 +69,7 @@ def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -
             line=line,
         )
     else:
-        loads = _surrogate_loads(args, motion, pitch, line)
+        loads = _surrogate_loads(args, motion, pitch, line, design.mooring_loads)
     columns = {
         "time_s": motion["time_s"],
         "fx_kN": loads.fx / 1e3,
@@ -86,20 +86,26 @@ def _quasi_static_loads(args: tuple, motion: dict, pitch: np.ndarray, line: int)
     return MooringTable.for_motions(*args, surge, heave, pitch, line=line)(surge, heave, pitch)
 
 
-def _surrogate_loads(args: tuple, motion: dict, pitch: np.ndarray, line: int) -> FairleadLoads:
-    """The mooring surrogate on line ``line``'s fairlead motion (a residual model on the quasi-static loads)."""
-    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+def _surrogate_loads(args: tuple, motion: dict, pitch: np.ndarray, line: int, settings) -> FairleadLoads:
+    """The design's mooring surrogate on line ``line``'s fairlead motion (a residual model on the quasi-static loads).
 
-    path = SURROGATE_PATH
-    if not path.is_file():
-        raise InputError(
-            "--method",
-            "method",
-            "surrogate",
-            f"no trained mooring surrogate at {path}; run `fowt-mdao mooring-train`",
-        )
-    sur = MooringSurrogate.load(path)
+    ``settings`` is the design's ``mooring_loads``: its model file and fallback. A line outside the
+    training domain raises :class:`~fowt_mdao.surrogates.errors.SurrogateDomainError` (exit 3), or
+    with ``fallback: quasi-static`` warns and returns the quasi-static loads, as the C2 component does.
+    """
+    from fowt_mdao.surrogates.errors import SurrogateDomainError
+    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+    from fowt_mdao.surrogates.mooring_windows import layout_scalars
+
+    sur = MooringSurrogate.load(settings.surrogate_model)
     layout = args[0]
+    try:
+        sur.check_domain(layout_scalars(layout))
+    except SurrogateDomainError as exc:
+        if settings.fallback != "quasi-static":
+            raise
+        warnings.warn(f"{exc}; falling back to the quasi-static mooring loads", stacklevel=2)
+        return _quasi_static_loads(args, motion, pitch, line)
     x_f, z_f = line_fairlead_motion(layout, motion["surge_m"], motion["heave_m"], pitch, line)
     dt = float(motion["time_s"][1] - motion["time_s"][0])
     baseline = None

@@ -4,6 +4,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from fowt_mdao.cli import main
 
@@ -58,34 +59,42 @@ def test_bad_motion_csv(tmp_path, capsys, content, hint):
     assert hint in capsys.readouterr().err and not (tmp_path / "t.csv").exists()
 
 
-def test_surrogate_method_without_a_trained_model_is_a_clear_error(tmp_path, capsys, monkeypatch):
-    import fowt_mdao.mooring_tension as mt
+def _design_with(tmp_path, chain_diameter: float | None = None, **mooring_loads) -> Path:
+    doc = yaml.safe_load(Path(DESIGN).read_text())
+    doc["turbine"]["rotor_file"] = str(Path(DESIGN).parent / doc["turbine"]["rotor_file"])
+    doc["mooring_loads"] = doc.get("mooring_loads", {}) | mooring_loads
+    if chain_diameter is not None:
+        doc["mooring"]["chain"]["nominal_diameter_m"] = chain_diameter
+    path = tmp_path / "design.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    return path
 
-    monkeypatch.setattr(mt, "SURROGATE_PATH", tmp_path / "missing.npz")
+
+def _surrogate_run(tmp_path, design: Path) -> int:
     motion = _motion(tmp_path, duration=20.0)
-    assert (
-        main(
-            [
-                "mooring-tension",
-                str(motion),
-                "--design",
-                DESIGN,
-                "--method",
-                "surrogate",
-                "--out",
-                str(tmp_path / "t.csv"),
-            ]
-        )
-        == 2
-    )
-    assert "mooring-train" in capsys.readouterr().err
+    args = ["mooring-tension", str(motion), "--design", str(design), "--method", "surrogate"]
+    return main([*args, "--out", str(tmp_path / "t.csv")])
+
+
+def test_surrogate_method_without_a_trained_model_is_a_clear_error(tmp_path, capsys):
+    """The design's model file is missing: exit 2 naming the key and the command that trains one."""
+    assert _surrogate_run(tmp_path, _design_with(tmp_path, surrogate_model="missing.npz")) == 2
+    err = capsys.readouterr().err
+    assert "mooring_loads.surrogate_model" in err and "mooring-train" in err
+
+
+def test_surrogate_method_honours_the_domain_and_the_fallback(tmp_path, capsys):
+    """A chain outside the training domain: exit 3 as SurrogateDomainError, or with the fallback the
+    quasi-static loads and a warning, as the C2 component does."""
+    assert _surrogate_run(tmp_path, _design_with(tmp_path, chain_diameter=0.1)) == 3  # the DOE stops at 0.084 m
+    assert "(SurrogateDomainError)" in capsys.readouterr().err and not (tmp_path / "t.csv").exists()
+    fallback = _design_with(tmp_path, chain_diameter=0.1, fallback="quasi-static")
+    with pytest.warns(UserWarning, match="falling back to the quasi-static"):
+        assert _surrogate_run(tmp_path, fallback) == 0
+    assert (tmp_path / "t.csv").is_file()
 
 
 def test_shipped_mooring_surrogate_tracks_the_quasi_static_mean(tmp_path):
-    import fowt_mdao.mooring_tension as mt
-
-    if not mt.SURROGATE_PATH.is_file():
-        pytest.skip("no shipped mooring surrogate")
     motion = _motion(tmp_path, duration=200.0)
     out, qs = tmp_path / "s.csv", tmp_path / "q.csv"
     assert main(["mooring-tension", str(motion), "--design", DESIGN, "--method", "surrogate", "--out", str(out)]) == 0

@@ -35,7 +35,7 @@ from fowt_mdao.model import build_problem  # noqa: E402
 from fowt_mdao.physics.hydro_coefficients import HydroCoefficients  # noqa: E402
 from fowt_mdao.registry import disciplines  # noqa: E402
 from fowt_mdao.surrogates.bem_surrogate import BemSurrogate  # noqa: E402
-from fowt_mdao.workflows import _TS, Timer, run_problem  # noqa: E402  (summary.json's keys and scales)
+from fowt_mdao.workflows import SUMMARY_SERIES, Timer, run_problem  # noqa: E402  (summary.json's keys and scales)
 
 ROOT = Path(__file__).resolve().parents[1]
 DESIGN = ROOT / "inputs" / "oc3_9radii.yaml"
@@ -81,7 +81,7 @@ def run_c1(
     }
     for cid in case_ids:
         base = f"cases.{case_group_name(cid)}."
-        series = {k: np.asarray(prob.get_val(base + _TS[k][0])) * _TS[k][1] for k in KEYS}
+        series = {k: np.asarray(prob.get_val(base + SUMMARY_SERIES[k][0])) * SUMMARY_SERIES[k][1] for k in KEYS}
         omega, psd = np.asarray(prob.get_val(base + "omega")), np.asarray(prob.get_val(base + "psd_surge"))
         out["cases"][cid] = {
             "std": {k: float(v.std()) for k, v in series.items()},

@@ -13,6 +13,7 @@ from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.model import build_problem, check_sea_states, fatigue_options
 from fowt_mdao.workflows import (
+    SUMMARY_SERIES,
     Timer,
     attach_recorder,
     finish_recording,
@@ -22,13 +23,8 @@ from fowt_mdao.workflows import (
     run_problem,
 )
 
-_COLUMNS = {  # time-series column -> (output, scale)
-    "surge_m": ("surge_ts", 1.0),
-    "heave_m": ("heave_ts", 1.0),
-    "pitch_deg": ("pitch_ts", 180.0 / np.pi),
-    "nacelle_acc_ms2": ("nacelle_acc_ts", 1.0),
-    "fairlead_tension_kN": ("fairlead_tension_ts", 1e-3),
-    "tower_base_my_MNm": ("tower_base_my_ts", 1e-6),
+_COLUMNS = {  # time-series column -> (output, scale): the summary's series (no thrust) and the stresses
+    **{k: v for k, v in SUMMARY_SERIES.items() if k != "aero_thrust_kN"},
     "tower_base_stress_MPa": ("tower_base_stress_ts", 1.0),
     "fairlead_stress_MPa": ("fairlead_stress_ts", 1.0),
 }

@@ -42,10 +42,11 @@ def record_loaded_line(args: tuple, motion: dict, pitch: np.ndarray) -> int:
     return most_loaded_line(MoorPyMooring(*args).state(mean).fairlead_tension, args[0].headings_deg)
 
 
-def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -> dict[str, np.ndarray]:
-    """Fairlead loads of the most loaded line (N) for the motion record; writes time_s, fx_kN, fz_kN, tension_kN.
+def mooring_tension(motion_path: str, design_path: str, method: str, out: str) -> dict:
+    """Fairlead loads of the most loaded line for the motion record; writes time_s, fx_kN, fz_kN, tension_kN.
 
-    The line is the one with the largest fairlead tension at the record's mean position.
+    The line is the one with the largest fairlead tension at the record's mean position; the result
+    holds the written columns and ``line`` (zero-based).
     """
     design = load_design(design_path)
     motion = read_motion(Path(motion_path))

@@ -55,6 +55,7 @@ class StaticsGroup(om.Group):
             err_on_non_converge=True,
         )
         self.linear_solver = om.DirectSolver()
+        self._converged = [0.0, 0.0, 0.0]  # last converged (surge, heave, pitch): still water until a solve
 
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Start from the last converged state; after a failed solve, from the one before it.
@@ -69,5 +70,5 @@ class StaticsGroup(om.Group):
         if all(np.isfinite(left)) and max(abs(r) for r in left) <= RESTART_RESIDUAL:
             self._converged = [float(outputs[name][0]) for name in dofs]
             return
-        for name, value in zip(dofs, getattr(self, "_converged", [0.0, 0.0, 0.0]), strict=True):
+        for name, value in zip(dofs, self._converged, strict=True):
             outputs[name] = value

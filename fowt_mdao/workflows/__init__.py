@@ -24,7 +24,7 @@ from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.registry import disciplines
 
 DOFS = ("surge", "heave", "pitch")
-_TS = {  # summary key -> (time-series output, scale to the key's unit)
+SUMMARY_SERIES = {  # summary.json key -> (time-series output, scale to the key's unit)
     "surge_m": ("surge_ts", 1.0),
     "heave_m": ("heave_ts", 1.0),
     "pitch_deg": ("pitch_ts", 180.0 / np.pi),
@@ -211,14 +211,17 @@ def loaded_line(prob: om.Problem, cid: str) -> dict:
 def case_series(prob: om.Problem, cid: str, case) -> dict[str, np.ndarray]:
     """A case's time series under the summary's keys and units."""
     get = _getter(prob, cid)
-    keys = [k for k in _TS if k != "aero_thrust_kN" or case.has_wind]
-    return {k: get(_TS[k][0]) * _TS[k][1] for k in keys}
+    keys = [k for k in SUMMARY_SERIES if k != "aero_thrust_kN" or case.has_wind]
+    return {k: get(SUMMARY_SERIES[k][0]) * SUMMARY_SERIES[k][1] for k in keys}
 
 
-def case_statistics(prob: om.Problem, cid: str, case) -> dict:
-    """A case's entry of ``summary.json``: statistics, equilibrium, the most loaded line and the rotor point."""
+def case_statistics(prob: om.Problem, cid: str, case, series: dict[str, np.ndarray] | None = None) -> dict:
+    """A case's entry of ``summary.json``: statistics, equilibrium, the most loaded line and the rotor point.
+
+    ``series``: the case's :func:`case_series`, when the caller already has it.
+    """
     get = _getter(prob, cid)
-    series = case_series(prob, cid, case)
+    series = case_series(prob, cid, case) if series is None else series
     result = {
         "description": case.description,
         "environment": {
@@ -262,7 +265,7 @@ def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
     psds = ({"wave": get("wave_psd")} if case.has_waves else {}) | {d: get(f"psd_{d}") for d in DOFS}
     raos = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in DOFS} if case.has_waves else {}
     write_csv(out_dir / f"spectra_{cid}.csv", spectra_columns(get("omega"), psds, raos), fmt="%.10g")
-    return case_statistics(prob, cid, case)
+    return case_statistics(prob, cid, case, series)
 
 
 def hydro_report(design_path: str, solver: str | None = None, cache_dir=None) -> dict:

@@ -13,18 +13,12 @@ import numpy as np
 import pytest
 
 from fowt_mdao.config import load_design
+from fowt_mdao.workflows import SUMMARY_SERIES
 
 DESIGN = Path(__file__).resolve().parents[2] / "inputs" / "oc3_9radii.yaml"
 
 TOLERANCE_PCT = 3.0
-KEYS = {  # summary.json key -> (time-series output, scale)
-    "surge_m": ("surge_ts", 1.0),
-    "heave_m": ("heave_ts", 1.0),
-    "pitch_deg": ("pitch_ts", 180.0 / np.pi),
-    "nacelle_acc_ms2": ("nacelle_acc_ts", 1.0),
-    "fairlead_tension_kN": ("fairlead_tension_ts", 1e-3),
-    "tower_base_my_MNm": ("tower_base_my_ts", 1e-6),
-}
+KEYS = {k: v for k, v in SUMMARY_SERIES.items() if k != "aero_thrust_kN"}  # summary.json key -> (output, scale)
 
 
 def _std_case_3_2(design, cases, cache_dir) -> dict[str, float]:

@@ -1,8 +1,10 @@
 """Quasi-static catenary mooring with MoorPy: forces, stiffness and fairlead tensions at an offset."""
 
 import contextlib
+import functools
 import io
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -23,6 +25,25 @@ class MooringState:
     fairlead_force: np.ndarray  # (n_lines, 3) force of each line on the platform at the fairlead [N]
 
 
+@functools.cache
+def _property_libraries() -> tuple[dict, dict]:
+    """MoorPy's default line and point property files, read once per process.
+
+    ``moorpy.System`` reads both YAML files for every system it makes unless given them; the
+    mooring tables and statics make one system per case.
+    """
+    import yaml
+
+    mp = require("moorpy", "core")
+    library = Path(mp.__file__).parent / "library"
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    line, point = (
+        yaml.load((library / name).read_text(), Loader=loader)
+        for name in ("MoorProps_default.yaml", "PointProps_default.yaml")
+    )
+    return line, point
+
+
 class MoorPyMooring:
     """A MoorPy system for a :class:`MooringLayout`, built once and re-positioned per call.
 
@@ -35,7 +56,8 @@ class MoorPyMooring:
         chain = layout.chain
         d = layout.nominal_diameter
         with contextlib.redirect_stdout(io.StringIO()):
-            system = mp.System(depth=water_depth, rho=rho, g=g)
+            line_props, point_props = _property_libraries()
+            system = mp.System(depth=water_depth, rho=rho, g=g, lineProps=line_props, pointProps=point_props)
             system.addLineType(
                 "chain", chain.volumetric_diameter(d), chain.mass_per_length(d), chain.axial_stiffness(d)
             )

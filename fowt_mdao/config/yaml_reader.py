@@ -15,8 +15,14 @@ class _DuplicateKey(yaml.YAMLError):
         self.key, self.first, self.second = key, first, second
 
 
-class _StrictLoader(yaml.SafeLoader):
-    """SafeLoader that refuses a key written twice in one mapping (PyYAML keeps the last silently)."""
+_SAFE = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml's parser when PyYAML was built with it
+
+
+class _StrictLoader(_SAFE):
+    """SafeLoader (libyaml's when available) that refuses a key written twice in one mapping.
+
+    PyYAML keeps the last of two equal keys silently.
+    """
 
     def construct_mapping(self, node, deep=False):
         seen: dict[Any, int] = {}
@@ -60,7 +66,7 @@ def read_yaml(path: Path) -> Any:
             path, "", f"byte 0x{raw[exc.start]:02x} on line {line}", "the file must be UTF-8 encoded text"
         ) from None
     try:
-        data = yaml.load(text, Loader=_StrictLoader)  # a SafeLoader subclass: no arbitrary objects
+        data = yaml.load(text, Loader=_StrictLoader)  # a safe loader: no arbitrary objects
     except _DuplicateKey as exc:
         raise InputError(
             path, str(exc.key), exc.key, f"key written twice (lines {exc.first} and {exc.second}); keep one"

@@ -12,6 +12,7 @@ from fowt_mdao.config import load_design, load_dlc
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.model import build_problem, check_sea_states, fatigue_options
+from fowt_mdao.physics.fatigue import lifetime_damage
 from fowt_mdao.workflows import (
     SUMMARY_SERIES,
     Timer,
@@ -22,6 +23,7 @@ from fowt_mdao.workflows import (
     prime_bem,
     run_problem,
 )
+from fowt_mdao.workflows.case_runner import CaseRunner
 
 _COLUMNS = {  # time-series column -> (output, scale): the summary's series (no thrust) and the stresses
     **{k: v for k, v in SUMMARY_SERIES.items() if k != "aero_thrust_kN"},
@@ -69,12 +71,13 @@ def evaluate(
     mine, out_dir = parallel.share(list(dlc.cases), w), Path(out)
     if w.root:  # before any rank writes: temporaries of an interrupted earlier run
         remove_stale_temporaries(out_dir)
+    timer = Timer(len(mine), parallel.rank_echo(w, echo))
     parallel.root_first(w, lambda: prime_bem(design, model, cache_dir, w.local_comm))
+    timer("design")
 
     def run_share() -> dict:
-        echo_rank = parallel.rank_echo(w, echo)
         return _evaluate_share(
-            design, dlc, str(dlc_path), fat, w, echo_rank, mine, model, cache_dir, out_dir, save_timeseries, record
+            design, dlc, str(dlc_path), fat, w, timer, mine, model, cache_dir, out_dir, save_timeseries, record
         )
 
     parts = parallel.gather(w, parallel.collective(w, run_share))
@@ -153,7 +156,7 @@ def _evaluate_share(
     dlc_path: str,
     fat: dict,
     w: parallel.World,
-    echo: Callable[[str], None],
+    timer: Timer,
     mine: list[str],
     model: str | None,
     cache_dir,
@@ -162,54 +165,62 @@ def _evaluate_share(
     record: bool = False,
 ) -> dict:
     """One rank's cases: per-case fatigue values and peaks, its part of Eq. (18); writes their CSVs if asked."""
-    timer = Timer(len(mine), echo)
-    lifetime = {f"{loc}{s}": 0.0 for loc in LOCATIONS for s in ("",) + tuple(f"_{k}" for k in SPECTRAL)}
-    if not mine:
-        return {"cases": {}, "lifetime": lifetime, "seconds": {}}
+    timer.restart()
+    keys = [f"{loc}{s}" for loc in LOCATIONS for s in ("",) + tuple(f"_{k}" for k in SPECTRAL)]
     probs = {cid: p for cid, p in fat["probabilities"].items() if cid in mine}
-    prob = build_problem(
-        design,
-        dlc,
-        mine,
-        model=model,
-        cache_dir=cache_dir,
-        progress=timer,
-        cases_path=dlc_path,
-        fatigue=fat | {"probabilities": probs},
-        comm=w.local_comm,
-    )
-    if record:
+    cases, damages = {}, {k: {} for k in keys}
+    if not mine:
+        return {"cases": {}, "lifetime": dict.fromkeys(keys, 0.0), "seconds": {}}
+    if record:  # the whole model as one problem, recorded as the optimiser would see it
+        prob = build_problem(
+            design,
+            dlc,
+            mine,
+            model=model,
+            cache_dir=cache_dir,
+            progress=timer,
+            cases_path=dlc_path,
+            fatigue=fat | {"probabilities": probs},
+            comm=w.local_comm,
+        )
         attach_recorder(prob, out_dir, w)
-    run_problem(prob, timer)
-    get = lambda cid, name: np.asarray(prob.get_val(f"cases.{case_group_name(cid)}.{name}"))  # noqa: E731
-    lifetime = {k: float(prob.get_val(f"lifetime_damage_{k}")[0]) for k in lifetime}
-    cases = {}
-    for cid in mine:
-        peaks = {k: _peak(get(cid, src), absolute) * scale for k, (src, scale, absolute) in _PEAKS.items()}
-        cases[cid] = {
+        run_problem(prob, timer)
+        runs = ((cid, prob, cid) for cid in mine)
+    else:
+        runs = CaseRunner(design, dlc, model, cache_dir, dlc_path, fat, w.local_comm).run_all(mine)
+    for cid, prob, slot in runs:
+        get = lambda name: np.asarray(prob.get_val(f"cases.{case_group_name(slot)}.{name}"))  # noqa: E731,B023
+        peaks = {k: _peak(get(src), absolute) * scale for k, (src, scale, absolute) in _PEAKS.items()}
+        c = cases[cid] = {
             "peaks": peaks,
-            "loaded_line": loaded_line(prob, cid),
+            "loaded_line": loaded_line(prob, slot),
             "damage_1h": {},
             "del": {},
             "spectral_damage_1h": {},
         }
-    for loc in LOCATIONS:
-        name, scale, _ = _DEL[loc]
-        for cid in probs:
-            c = cases[cid]
-            c["damage_1h"][loc] = get(cid, f"damage_1h_{loc}").item()
-            c["del"][loc] = get(cid, name).item() * scale
-            c["spectral_damage_1h"][loc] = {k: get(cid, f"damage_1h_{loc}_{k}").item() for k in SPECTRAL}
-    if record:
-        finish_recording(prob)
-    if save_timeseries:
-        for cid in mine:
-            cols = {"time_s": get(cid, "time")}
+        if cid in probs:
+            for loc in LOCATIONS:
+                c["damage_1h"][loc] = get(f"damage_1h_{loc}").item()
+                c["del"][loc] = get(_DEL[loc][0]).item() * _DEL[loc][1]
+                c["spectral_damage_1h"][loc] = {k: get(f"damage_1h_{loc}_{k}").item() for k in SPECTRAL}
+            for k in keys:
+                damages[k][cid] = get(f"damage_1h_{k}").item()
+        if save_timeseries:
+            cols = {"time_s": get("time")}
             for col, (src, scale) in _COLUMNS.items():
                 if src.endswith("stress_ts") and dlc.cases[cid].kind != "fatigue":
                     continue  # stresses are computed for the fatigue cases
-                cols[col] = get(cid, src) * scale
+                cols[col] = get(src) * scale
             write_csv(out_dir / f"timeseries_{cid}.csv", cols)
+        if not record:
+            timer(cid)
+    if record:
+        finish_recording(prob)
+    years, hours = dlc.fatigue.design_life_years, dlc.fatigue.hours_per_year
+    lifetime = {
+        k: lifetime_damage([damages[k][c] for c in probs], [probs[c] for c in probs], years, hours) if probs else 0.0
+        for k in keys
+    }
     return {"cases": cases, "lifetime": lifetime, "seconds": timer.seconds}
 
 

@@ -72,6 +72,10 @@ class MooringStatics(om.ExplicitComponent):
             for j, dof in enumerate(["mean_surge", "mean_heave", "mean_pitch"]):
                 partials[f, dof] = -k[i, j]
 
+    def reset_warm_start(self) -> None:
+        """Build a fresh MoorPy system at the next compute (its catenary solves warm-start)."""
+        self._model = None
+
     @staticmethod
     def _eta(inputs) -> np.ndarray:
         return np.array([inputs["mean_surge"].item(), inputs["mean_heave"].item(), inputs["mean_pitch"].item()])

@@ -55,10 +55,24 @@ class StaticsGroup(om.Group):
             err_on_non_converge=True,
         )
         self.linear_solver = om.DirectSolver()
+        self.reset_warm_start()
+
+    def reset_warm_start(self) -> None:
+        """Start the next solve from still water and a freshly computed Jacobian, as after set-up.
+
+        OpenMDAO's Broyden solver otherwise opens a solve with a Broyden update of the previous
+        solve's inverse Jacobian (its ``_recompute_jacobian`` flag; OpenMDAO is pinned), and the
+        result would depend on the solve before it within the solver's tolerance.
+        """
         self._converged = [0.0, 0.0, 0.0]  # last converged (surge, heave, pitch): still water until a solve
+        self._from_still_water = True
+        if self._problem_meta is not None:  # solvers exist once set up
+            self.nonlinear_solver._recompute_jacobian = True
 
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Start from the last converged state; after a failed solve, from the one before it.
+
+        The first solve after set-up or :meth:`reset_warm_start` starts from still water.
 
         States are warm-started from the last solve. After a failed one (an optimiser's step to a
         line stretched taut, say) they hold the failing iterate, where every later design's solve
@@ -66,6 +80,11 @@ class StaticsGroup(om.Group):
         and the states go back to the last converged ones (still water if there were none).
         """
         dofs = [f"mean_{dof}" for dof in ("surge", "heave", "pitch")]
+        if self._from_still_water:
+            self._from_still_water = False
+            for name, value in zip(dofs, self._converged, strict=True):
+                outputs[name] = value
+            return
         left = [float(residuals[name][0]) for name in dofs]
         if all(np.isfinite(left)) and max(abs(r) for r in left) <= RESTART_RESIDUAL:
             self._converged = [float(outputs[name][0]) for name in dofs]

@@ -65,13 +65,20 @@ def borgman_damping(strips: DragStrips, velocity_std: np.ndarray) -> np.ndarray:
 
 
 def strip_velocity_std(strips: DragStrips, omega: np.ndarray, raos: list[np.ndarray], psds: list) -> np.ndarray:
-    """Std of the horizontal structural velocity at each strip (Eqs 5-8), wave kinematics ignored."""
+    """Std of the horizontal structural velocity at each strip (Eqs 5-8), wave kinematics ignored.
+
+    The velocity at height z is i omega (x_1 + z x_5), so its variance is the quadratic
+    sum_w w (|x_1|^2 + 2 z Re(x_1 conj(x_5)) + z^2 |x_5|^2), w = omega^2 S d_omega: three sums over
+    frequency per excitation rather than one per strip.
+    """
     d_omega = np.gradient(omega)
     var = np.zeros(strips.z.size)
     for rao, psd in zip(raos, psds):
-        u = 1j * omega[:, None] * (rao[:, 0:1] + strips.z[None, :] * rao[:, 2:3])
-        var += np.sum(np.abs(u) ** 2 * (psd * d_omega)[:, None], axis=0)
-    return np.sqrt(var)
+        w = omega**2 * psd * d_omega
+        surge, pitch = rao[:, 0], rao[:, 2]
+        cross = np.sum(w * (surge * pitch.conj()).real)
+        var += np.sum(w * np.abs(surge) ** 2) + 2.0 * strips.z * cross + strips.z**2 * np.sum(w * np.abs(pitch) ** 2)
+    return np.sqrt(np.maximum(var, 0.0))  # round-off may leave -0 at a velocity node
 
 
 def solve_linearised(

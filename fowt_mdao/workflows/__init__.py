@@ -19,9 +19,10 @@ from fowt_mdao.model import (
     check_sea_states,
     supported_cases,
 )
-from fowt_mdao.physics.errors import EquilibriumError, PhysicsError
+from fowt_mdao.physics.errors import PhysicsError
 from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.registry import disciplines
+from fowt_mdao.workflows.case_runner import CaseRunner, run_model_named
 
 DOFS = ("surge", "heave", "pitch")
 SUMMARY_SERIES = {  # summary.json key -> (time-series output, scale to the key's unit)
@@ -33,6 +34,8 @@ SUMMARY_SERIES = {  # summary.json key -> (time-series output, scale to the key'
     "tower_base_my_MNm": ("tower_base_my_ts", 1e-6),
     "aero_thrust_kN": ("thrust_ts", 1e-3),
 }
+
+
 class Timer:
     """Progress callback: prints each finished step and records the time since the previous one."""
 
@@ -54,15 +57,6 @@ class Timer:
             self.echo(f"  [{done}/{self.total}] case {label} done in {self.seconds[label]:.2f} s")
         else:
             self.echo(f"  design: hydrostatics + BEM in {self.seconds[label]:.2f} s")
-
-
-def _physics_cause(exc: BaseException | None) -> PhysicsError | None:
-    """The named physics error behind an OpenMDAO AnalysisError, if any."""
-    while exc is not None:
-        if isinstance(exc, PhysicsError):
-            return exc
-        exc = exc.__cause__ or exc.__context__
-    return None
 
 
 def run_problem(prob: om.Problem, timer: "Timer") -> None:
@@ -88,17 +82,6 @@ def finish_recording(prob: om.Problem) -> None:
     """Record the final case (readable with ``om.CaseReader``, case name ``final``) and close the file."""
     prob.record("final")
     prob.cleanup()
-
-
-def run_model_named(prob: om.Problem) -> None:
-    """Run the model; re-raise the named physics error behind a failure, else EquilibriumError."""
-    try:
-        prob.run_model()
-    except om.AnalysisError as exc:
-        cause = _physics_cause(exc)
-        if cause is not None:
-            raise cause from exc
-        raise EquilibriumError(f"no static equilibrium: {exc}") from exc
 
 
 def model_choice(design, model: str | None) -> dict:
@@ -138,30 +121,37 @@ def run_cases(
     mine, out_dir = parallel.share(list(ok), w), Path(out)
     if w.root:  # before any rank writes: temporaries of an interrupted earlier run
         remove_stale_temporaries(out_dir)
+    timer = Timer(len(mine), parallel.rank_echo(w, echo))
     parallel.root_first(w, lambda: prime_bem(design, model, cache_dir, w.local_comm))
+    timer("design")
 
     def run_share() -> dict:
-        timer = Timer(len(mine), parallel.rank_echo(w, echo))
         if not mine:
             return {"results": {}, "total": 0.0, "seconds": {}}
-        prob = build_problem(
-            design,
-            cases,
-            mine,
-            model=model,
-            cache_dir=cache_dir,
-            progress=timer,
-            cases_path=str(cases_path),
-            comm=w.local_comm,
-        )
-        if record:
-            attach_recorder(prob, out_dir, w)
         t0 = time.perf_counter()
-        run_problem(prob, timer)
-        total = time.perf_counter() - t0
-        if record:
+        timer.restart()
+        results = {}
+        if record:  # the whole model as one problem, recorded as the optimiser would see it
+            prob = build_problem(
+                design,
+                cases,
+                mine,
+                model=model,
+                cache_dir=cache_dir,
+                progress=timer,
+                cases_path=str(cases_path),
+                comm=w.local_comm,
+            )
+            attach_recorder(prob, out_dir, w)
+            run_problem(prob, timer)
             finish_recording(prob)
-        results = {cid: _case_results(prob, cid, ok[cid], out_dir) for cid in mine}
+            results = {cid: _case_results(prob, cid, ok[cid], out_dir) for cid in mine}
+        else:
+            runner = CaseRunner(design, cases, model, cache_dir, str(cases_path), comm=w.local_comm)
+            for cid, prob, slot in runner.run_all(mine):
+                results[cid] = _case_results(prob, slot, ok[cid], out_dir, cid)
+                timer(cid)
+        total = time.perf_counter() - t0
         return {"results": results, "total": total, "seconds": timer.seconds}
 
     parts = parallel.gather(w, parallel.collective(w, run_share))
@@ -253,19 +243,20 @@ def case_statistics(prob: om.Problem, cid: str, case, series: dict[str, np.ndarr
     return result
 
 
-def _case_results(prob: om.Problem, cid: str, case, out_dir: Path) -> dict:
-    """Statistics of one case; writes its time series and spectra (CSV)."""
+def _case_results(prob: om.Problem, slot: str, case, out_dir: Path, cid: str | None = None) -> dict:
+    """Statistics of case ``cid`` (default ``slot``), read at ``slot``; writes its time series and spectra (CSV)."""
     from fowt_mdao.io.result_plots import spectra_columns
 
-    get = _getter(prob, cid)
-    series = case_series(prob, cid, case)
+    cid = slot if cid is None else cid
+    get = _getter(prob, slot)
+    series = case_series(prob, slot, case)
     write_csv(
         out_dir / f"timeseries_{cid}.csv", {"time_s": get("time"), "wave_elevation_m": get("wave_elevation"), **series}
     )
     psds = ({"wave": get("wave_psd")} if case.has_waves else {}) | {d: get(f"psd_{d}") for d in DOFS}
     raos = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in DOFS} if case.has_waves else {}
     write_csv(out_dir / f"spectra_{cid}.csv", spectra_columns(get("omega"), psds, raos), fmt="%.10g")
-    return case_statistics(prob, cid, case, series)
+    return case_statistics(prob, slot, case, series)
 
 
 def hydro_report(design_path: str, solver: str | None = None, cache_dir=None) -> dict:

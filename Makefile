@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 DEMO   := $(VENV)/.installed-demo
 
-.PHONY: demo test test-slow lint bench bench-mpi clean
+.PHONY: demo test test-slow lint bench bench-speed bench-mpi clean
 
 # `make demo` needs only what `run` needs; `make test` adds the extras the tests use.
 $(DEMO): pyproject.toml
@@ -32,6 +32,9 @@ test-slow: $(STAMP)
 
 bench: $(STAMP)
 	$(PY) benchmarks/bench_c1.py $(if $(RAFT_PYTHON),--raft-python $(RAFT_PYTHON),)
+
+bench-speed: $(STAMP)
+	$(PY) benchmarks/bench_speed.py $(if $(RAFT_PYTHON),--raft-python $(RAFT_PYTHON),)
 
 bench-mpi: $(STAMP)
 	$(PY) benchmarks/bench_mpi.py

@@ -33,13 +33,13 @@ PAPER_RATED_THRUST = 805.11e3  # N, paper Table 2
 GRAVITY = 9.80665
 
 
-
 def rotor_part_mass() -> float:
     """Rotor (blades + hub) mass [kg] of the reference design's RNA parts (NREL 5 MW definition)."""
     from fowt_mdao.config import load_design
 
     parts = load_design(ROOT / "inputs" / "oc3_reference.yaml").turbine.rna.parts
     return next(p.mass_kg for p in parts if p.name == "rotor")
+
 
 def quasi_steady_mean(rotor: CCBladeRotor, u: float, rpm: float, pitch: float, fluct: np.ndarray) -> float:
     """Mean of T(u + fluct(t)) at a fixed operating point, through a 41-point thrust curve."""

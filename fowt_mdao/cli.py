@@ -2,9 +2,15 @@
 
 import argparse
 import logging
+import os
 import sys
 import warnings
 from pathlib import Path
+
+# The command line only writes figures to files. Naming matplotlib's file backend (unless the user
+# named one) also spares every command the pyplot import that OpenMDAO's driver imports trigger
+# when they ask matplotlib for its backend. The library itself leaves the backend alone.
+os.environ.setdefault("MPLBACKEND", "Agg")
 
 from fowt_mdao.adapters import MissingDependencyError
 from fowt_mdao.cli_surrogates import PARALLEL_SURROGATE_COMMANDS, add_surrogate_parsers
@@ -13,6 +19,16 @@ from fowt_mdao.parallel import serial_only, world
 from fowt_mdao.physics.errors import PhysicsError
 
 log = logging.getLogger("fowt_mdao")
+
+
+class _OutputHandler(logging.StreamHandler):
+    """Messages to standard output; a reader that stopped reading (``| head``) silences the rest."""
+
+    def handleError(self, record: logging.LogRecord) -> None:  # noqa: N802 - logging's name
+        if isinstance(sys.exc_info()[1], BrokenPipeError):
+            self.setStream(open(os.devnull, "w"))  # noqa: SIM115 - lives as long as the handler
+            return
+        super().handleError(record)
 
 
 def _table(summary: dict) -> str:
@@ -319,7 +335,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0  # under mpiexec, commands without parallel work run on rank 0 alone
     logging.getLogger("capytaine").setLevel(logging.ERROR)
     warnings.filterwarnings("ignore", module="openmdao")
-    handler = logging.StreamHandler(sys.stdout)  # the stream of this call (tests capture it)
+    handler = _OutputHandler(sys.stdout)  # the stream of this call (tests capture it)
     handler.setFormatter(logging.Formatter("%(message)s"))
     log.addHandler(handler)
     log.setLevel(logging.DEBUG if args.verbose else logging.WARNING if args.quiet else logging.INFO)

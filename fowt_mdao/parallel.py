@@ -179,8 +179,13 @@ def collective(w: World, fn: Callable[[], T]) -> T:
 
 
 def root_first(w: World, fn: Callable[[], object]) -> None:
-    """Run ``fn`` on rank 0 while the other ranks wait (e.g. fill the BEM cache once); errors as ``collective``."""
-    if w.comm is not None:
+    """Run ``fn`` on rank 0 while the other ranks wait (e.g. fill the BEM cache once); errors as ``collective``.
+
+    A serial run is rank 0 and runs ``fn``.
+    """
+    if w.comm is None:
+        fn()
+    else:
         collective(w, fn if w.root else lambda: None)
 
 

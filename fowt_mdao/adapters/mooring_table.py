@@ -218,11 +218,11 @@ def _tabulate(
         for j, z in enumerate(z_grid):
             eta = np.array([span - (layout.anchor_radius - layout.fairlead_radius), z - layout.fairlead_z, 0.0])
             try:
-                state = single.state(eta)
+                tension, force = single.fairlead_loads(eta)
             except MooringError as exc:
                 raise MooringError(
                     f"mooring table node at horizontal span {span:.2f} m, fairlead z {z:.2f} m: {exc}"
                 ) from exc
-            f = state.fairlead_force[0]  # on the platform; the anchor lies towards -x
-            out[:, i, j] = state.fairlead_tension[0], -f[0], -f[2]
+            f = force[0]  # on the platform; the anchor lies towards -x
+            out[:, i, j] = tension[0], -f[0], -f[2]
     return out

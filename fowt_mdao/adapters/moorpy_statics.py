@@ -85,6 +85,31 @@ class MoorPyMooring:
             If MoorPy's catenary solve fails or returns non-finite values.
 
         """
+        tension, fair = self.fairlead_loads(eta)
+        try:
+            with contextlib.redirect_stdout(io.StringIO()):
+                f6 = self._body.getForces(lines_only=True)
+                k6 = self._body.getStiffnessA(lines_only=True)
+        except Exception as exc:  # MoorPy raises CatenaryError, ValueError or worse
+            raise MooringError(f"MoorPy catenary solve failed at offset {np.round(eta, 4)}: {exc}") from exc
+        out = MooringState(
+            force=f6[_DOFS], stiffness=k6[np.ix_(_DOFS, _DOFS)], fairlead_tension=tension, fairlead_force=fair
+        )
+        if not (np.all(np.isfinite(out.force)) and np.all(np.isfinite(out.stiffness))):
+            raise MooringError(f"MoorPy returned non-finite forces at offset {np.round(eta, 4)}")
+        return out
+
+    def fairlead_loads(self, eta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Each line's fairlead tension (n_lines,) and force on the platform (n_lines, 3) [N] at ``eta``.
+
+        The line solves of :meth:`state` without the body's force sum and stiffness.
+
+        Raises
+        ------
+        MooringError
+            If a catenary solve fails, a line is taut beyond ``max_strain`` or slack.
+
+        """
         r6 = np.zeros(6)
         r6[_DOFS] = np.asarray(eta, float)
         try:
@@ -92,18 +117,13 @@ class MoorPyMooring:
                 self._body.setPosition(r6)
                 for line in self._system.lineList:
                     line.staticSolve(tol=1e-8)  # MoorPy default 1e-4 leaves noise that stalls Broyden
-                f6 = self._body.getForces(lines_only=True)
-                k6 = self._body.getStiffnessA(lines_only=True)
         except Exception as exc:  # MoorPy raises CatenaryError, ValueError or worse
             raise MooringError(f"MoorPy catenary solve failed at offset {np.round(eta, 4)}: {exc}") from exc
         lines = self._system.lineList
         tension = np.array([line.TB for line in lines])
         fair = np.array([line.fB for line in lines])
-        out = MooringState(
-            force=f6[_DOFS], stiffness=k6[np.ix_(_DOFS, _DOFS)], fairlead_tension=tension, fairlead_force=fair
-        )
-        if not (np.all(np.isfinite(out.force)) and np.all(np.isfinite(out.stiffness))):
-            raise MooringError(f"MoorPy returned non-finite forces at offset {np.round(eta, 4)}")
+        if not (np.all(np.isfinite(tension)) and np.all(np.isfinite(fair))):
+            raise MooringError(f"MoorPy returned non-finite line tensions at offset {np.round(eta, 4)}")
         # MoorPy itself rarely fails: it stretches an over-taut line elastically and clamps a
         # fairlead pushed into the seabed. Both are outside the catenary model's validity.
         strain = tension.max() / self.layout.chain.axial_stiffness(self.layout.nominal_diameter)
@@ -113,7 +133,7 @@ class MoorPyMooring:
             )
         if tension.min() <= 0.0:
             raise MooringError(f"a line carries no tension at offset {np.round(eta, 4)} (fairlead on the seabed?)")
-        return out
+        return tension, fair
 
     def line_profile(self, eta: np.ndarray, line: int | None = None, n_points: int = 60) -> np.ndarray:
         """(n, 2) horizontal distance from the anchor and height [m] of a line (default: upwind) at ``eta``."""

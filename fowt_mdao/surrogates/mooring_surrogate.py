@@ -174,7 +174,7 @@ class MooringSurrogate:
         scalars, half = np.asarray(scalars, float), int(self.metadata["half_width"])
         z = np.empty((grid.size, len(self.y_scaler.mean)))
         for start in range(0, grid.size, ROWS_PER_BLOCK):  # blocks: 1.6x faster than all rows at once
-            rows = np.arange(start, min(start + ROWS_PER_BLOCK, grid.size))
+            rows = slice(start, min(start + ROWS_PER_BLOCK, grid.size))
             z[rows] = self.unscaled_model(window_features(scalars, xs, zs, half, rows=rows, form=form))
         y = self.y_scaler.inverse(z) * 1e3  # kN -> N
         return np.interp(t, grid, y[:, 0]), np.interp(t, grid, y[:, 1])

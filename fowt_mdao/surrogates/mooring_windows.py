@@ -19,7 +19,7 @@ def window_features(
     x_f: np.ndarray,
     z_f: np.ndarray,
     half_width: int,
-    rows: np.ndarray | None = None,
+    rows: np.ndarray | slice | None = None,
     form: str = "absolute",
 ) -> np.ndarray:
     """Feature rows [d, l, z, R, x_F window, z_F window] of one record at the time indices ``rows``.
@@ -30,6 +30,8 @@ def window_features(
     are filled column by column into one array (a 1 h record at 10 Hz and Delta = 8 s is 36,000
     rows of 326 features).
     """
+    if isinstance(rows, slice):
+        rows = range(*rows.indices(x_f.size))
     n = x_f.size if rows is None else len(rows)
     width = 2 * half_width + 1
     out = np.empty((n, len(scalars) + 2 * width), order="F")
@@ -47,9 +49,13 @@ def window_features(
     return out
 
 
-def _shifted(padded: np.ndarray, j: int, n: int, rows: np.ndarray | None) -> np.ndarray:
-    """Window column ``j`` (sample t - half_width + j) of every row."""
-    return padded[j : j + n] if rows is None else padded[np.asarray(rows) + j]
+def _shifted(padded: np.ndarray, j: int, n: int, rows: np.ndarray | range | None) -> np.ndarray:
+    """Window column ``j`` (sample t - half_width + j) of every row (a view for all rows or a range)."""
+    if rows is None:
+        return padded[j : j + n]
+    if isinstance(rows, range) and rows.step == 1:
+        return padded[rows.start + j : rows.stop + j]
+    return padded[np.asarray(rows) + j]
 
 
 def line_scalars(

@@ -46,7 +46,8 @@ class CaseRunner:
     """The cases of one command on as few problems as their structure allows, set up once each.
 
     Cases share a problem when their case groups are built alike: waves, wind, fatigue damage (for
-    a fatigue case of ``fatigue``'s probabilities), JONSWAP gamma and phase seed. The problem's
+    a fatigue case of ``fatigue``'s probabilities), JONSWAP gamma and phase seed; a case without
+    fatigue damage also runs on a problem that computes it, which it then ignores. The problem's
     one case group is named after the first case that needed it (its *slot*); a later case sets its
     sea state and wind there and runs again. Results are read at the slot:
     ``prob.get_val(f"cases.{case_group_name(slot)}.<name>")``.
@@ -85,6 +86,9 @@ class CaseRunner:
 
     def _problem(self, cid: str) -> tuple[om.Problem, str]:
         key = self._structure(cid)
+        with_fatigue = (*key[:2], True, *key[3:])
+        if not key[2] and with_fatigue in self._problems:
+            key = with_fatigue  # fatigue damage computed and left unread costs less than a set-up
         if key not in self._problems:
             fatigue = None
             if key[2]:

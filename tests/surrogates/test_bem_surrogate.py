@@ -117,6 +117,11 @@ def test_report_writes_tables_and_figures(tiny_model, tmp_path):
     res = bem_report(path, path.parent / "data", tmp_path / "report.md", tmp_path / "fig")
     text = (tmp_path / "report.md").read_text()
     assert "| R2 |" in text and set(res["by_mode"]) == {"surge", "heave", "pitch", "surge-pitch"}
-    for name in ("bem_true_vs_predicted", "bem_residuals_B33", "bem_residuals_X3_im", "bem_nrmse_vs_draft",
-                 "bem_nrmse_vs_waterline_radius"):
+    for name in (
+        "bem_true_vs_predicted",
+        "bem_residuals_B33",
+        "bem_residuals_X3_im",
+        "bem_nrmse_vs_draft",
+        "bem_nrmse_vs_waterline_radius",
+    ):
         assert (tmp_path / "fig" / f"{name}.png").stat().st_size > 5_000

@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 
 from fowt_mdao.io.files import atomic_write
-from fowt_mdao.io.result_plots import read_columns
+from fowt_mdao.io.result_tables import read_columns
 
 DOFS = ("Surge", "Heave", "Pitch")
 PAIRS = {"11": (0, 0), "15": (0, 2), "33": (1, 1), "55": (2, 2)}

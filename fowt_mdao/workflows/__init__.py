@@ -12,6 +12,7 @@ from fowt_mdao.config import load_cases, load_design
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.io.netcdf import responses_dataset, write_netcdf
+from fowt_mdao.io.result_tables import spectra_columns
 from fowt_mdao.model import (
     build_design_problem,
     build_hydro_problem,
@@ -245,8 +246,6 @@ def case_statistics(prob: om.Problem, cid: str, case, series: dict[str, np.ndarr
 
 def _case_results(prob: om.Problem, slot: str, case, out_dir: Path, cid: str | None = None) -> dict:
     """Statistics of case ``cid`` (default ``slot``), read at ``slot``; writes its time series and spectra (CSV)."""
-    from fowt_mdao.io.result_plots import spectra_columns
-
     cid = slot if cid is None else cid
     get = _getter(prob, slot)
     series = case_series(prob, slot, case)

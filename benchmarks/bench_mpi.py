@@ -1,6 +1,7 @@
-"""Benchmark of ``fowt-mdao run`` on the 12 verification cases: serial against ``mpiexec -n 2`` (BEM cached).
+"""Benchmark of ``fowt-mdao run`` (12 cases) or ``evaluate`` (13 conditions): serial against ``mpiexec -n 2``.
 
-Run ``.venv/bin/python benchmarks/bench_mpi.py [--repeats 3] [--ranks 2]`` (needs the ``mpi`` extra).
+Run ``.venv/bin/python benchmarks/bench_mpi.py [--command run|evaluate] [--repeats 3] [--ranks 2]`` (needs
+the ``mpi`` extra; BEM cached; ``evaluate`` on ``inputs/oc3_9radii.yaml`` with C2 by default).
 Each timed run is the whole command in a fresh process (imports, set-up, run, CSVs and plots);
 serial and MPI runs alternate so that a changing background load hits both alike. Every process
 reports its own wall time, CPU time, peak memory (``resource.getrusage``) and the time of the
@@ -8,8 +9,10 @@ command after its imports (each process pays about 2.5 s of imports, OpenMDAO's 
 which no parallel split can share). The MPI summary
 is checked against the serial one (largest relative difference). A contention probe then runs
 each rank's share of the cases as an independent serial command, alone and side by side: the
-CPU-time slowdown side by side is the machine's own, whatever the code does. Results are printed and written to
-``benchmarks/results_mpi.json``. Not a test.
+CPU-time slowdown side by side is the machine's own, whatever the code does; the model time of the
+slower half side by side (``timing_s.total`` of its result file) sets the ceiling that the MPI
+run's model time is measured against. Results are printed and written to
+``benchmarks/results_mpi_<command>.json``. Not a test.
 """
 
 import os
@@ -77,6 +80,11 @@ def _concurrent(jobs: list[tuple[Path, list[str]]]) -> list[dict]:
     return [json.loads(report.read_text())["ranks"][0] for report, _ in jobs]
 
 
+def _model_s(folder: Path) -> float:
+    """``timing_s.total`` of the result file in a results folder."""
+    return json.loads(next(Path(folder).glob("*.json")).read_text())["timing_s"]["total"]
+
+
 def contention_probe(tmp: Path, cases: str, args, shares: list[list[str]]) -> dict:
     """The machine's own limit: each rank's share of the cases as an independent serial run, alone and side by side.
 
@@ -91,13 +99,20 @@ def contention_probe(tmp: Path, cases: str, args, shares: list[list[str]]) -> di
     files = []
     for r, ids in enumerate(shares):
         part = tmp / f"share{r}.yaml"
-        part.write_text(yaml.safe_dump(doc | {"cases": {cid: doc["cases"][cid] for cid in ids}}))
+        share = {cid: dict(doc["cases"][cid]) for cid in ids}
+        total = sum(c.get("probability", 0.0) for c in share.values())
+        for c in share.values():  # a load-case file's fatigue probabilities must sum to 1; the probe only times
+            if "probability" in c:
+                c["probability"] /= total
+        part.write_text(yaml.safe_dump(doc | {"cases": share}))
         files.append(str(part))
     alone = [_concurrent([(tmp / f"a{r}.json", args(tmp / f"alone{r}", f))])[0] for r, f in enumerate(files)]
     together = _concurrent([(tmp / f"t{r}.json", args(tmp / f"together{r}", f)) for r, f in enumerate(files)])
     return {
         "alone_command_s": [a["command_s"] for a in alone],
         "side_by_side_command_s": [t["command_s"] for t in together],
+        "alone_model_s": [_model_s(tmp / f"alone{r}") for r in range(len(files))],
+        "side_by_side_model_s": [_model_s(tmp / f"together{r}") for r in range(len(files))],
         "alone_cpu_s": [a["cpu_s"] for a in alone],
         "side_by_side_cpu_s": [t["cpu_s"] for t in together],
         "slowdown_side_by_side": [t["cpu_s"] / a["cpu_s"] for a, t in zip(alone, together, strict=True)],
@@ -133,17 +148,26 @@ def max_relative_difference(a, b) -> float:
     return 0.0
 
 
-def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
-    """Serial and ``ranks``-rank runs of ``fowt-mdao run``, alternating, after one warm-up that fills the cache."""
+def bench(command: str, cases: str, design: str, model: str, repeats: int, ranks: int) -> dict:
+    """Serial and ``ranks``-rank runs of the command, alternating, after one warm-up that fills the cache."""
     runs: dict[str, list[dict]] = {"serial": [], "mpi": []}
+    result_file = "summary.json" if command == "run" else "evaluation.json"
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        args = lambda out, c=cases: ["--cache-dir", str(tmp / "cache"), "run", c, "--design", design, "--out", str(out)]  # noqa: E731
+
+        def args(out: Path, c: str = cases) -> list[str]:
+            head = ["--cache-dir", str(tmp / "cache")]
+            if command == "run":
+                return [*head, "run", c, "--design", design, "--out", str(out)]
+            return [*head, "evaluate", design, "--dlc", c, "--model", model, "--out", str(out)]
+
         _launch(1, tmp / "warm.json", args(tmp / "warm"))  # BEM solve, Capytaine and matplotlib caches
         for i in range(repeats):
             runs["serial"].append(_launch(1, tmp / f"s{i}.json", args(tmp / f"serial{i}")))
+            runs["serial"][-1]["model_s"] = _model_s(tmp / f"serial{i}")
             runs["mpi"].append(_launch(ranks, tmp / f"m{i}.json", args(tmp / f"mpi{i}")))
-        serial, mpi = (json.loads((tmp / f"{k}0" / "summary.json").read_text()) for k in ("serial", "mpi"))
+            runs["mpi"][-1]["model_s"] = _model_s(tmp / f"mpi{i}")
+        serial, mpi = (json.loads((tmp / f"{k}0" / result_file).read_text()) for k in ("serial", "mpi"))
         probe = contention_probe(tmp, cases, args, mpi["parallel"]["cases_per_rank"])
     if mpi.get("parallel", {}).get("ranks") != ranks:
         raise RuntimeError(f"the MPI run did not share the cases over {ranks} ranks: {mpi.get('parallel')}")
@@ -159,14 +183,18 @@ def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
         for r in range(ranks)
     ]
     serial_cpu = statistics.median(run["ranks"][0]["cpu_s"] for run in runs["serial"])
-    command = {
+    model = {k: statistics.median(r["model_s"] for r in v) for k, v in runs.items()}
+    compared = ("cases",) if command == "run" else ("fatigue", "ultimate", "serviceability")
+    command_s = {
         "serial_median": statistics.median(run["ranks"][0]["command_s"] for run in runs["serial"]),
         "mpi_median": statistics.median(max(r["command_s"] for r in run["ranks"]) for run in runs["mpi"]),
     }
+    ceiling = model["serial"] / max(probe["side_by_side_model_s"])
     return {
         "machine": f"{platform.processor() or platform.machine()}, {os.cpu_count()} cores",
         "python": platform.python_version(),
-        "cases": len(serial["cases"]),
+        "command": command,
+        "cases": sum(len(c) for c in mpi["parallel"]["cases_per_rank"]),
         "ranks": ranks,
         "repeats": repeats,
         "wall_s": {
@@ -175,9 +203,13 @@ def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
             "serial_min": best["serial"],
             "mpi_min": best["mpi"],
         },
-        "command_s": command,  # main() alone: after the imports, MPI start-up included
+        "command_s": command_s,  # main() alone: after the imports, MPI start-up included
+        "model_s": {"serial_median": model["serial"], "mpi_median": model["mpi"]},
+        "model_speedup": model["serial"] / model["mpi"],
+        "model_speedup_ceiling": ceiling,
+        "model_speedup_share_of_ceiling": model["serial"] / model["mpi"] / ceiling,
         "speedup": med["serial"] / med["mpi"],
-        "speedup_after_imports": command["serial_median"] / command["mpi_median"],
+        "speedup_after_imports": command_s["serial_median"] / command_s["mpi_median"],
         "speedup_of_min": best["serial"] / best["mpi"],
         "cpu_bound_speedup": serial_cpu / max(r["cpu_s_median"] for r in per_rank),
         "serial": {
@@ -185,9 +217,9 @@ def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
             "cpu_s_median": serial_cpu,
         },
         "mpi_ranks": per_rank,
-        "max_relative_difference": max_relative_difference(serial["cases"], mpi["cases"]),
+        "max_relative_difference": max(max_relative_difference(serial[k], mpi[k]) for k in compared),
         "contention_probe": probe,
-        "independent_halves_speedup": command["serial_median"] / max(probe["side_by_side_command_s"]),
+        "independent_halves_speedup": command_s["serial_median"] / max(probe["side_by_side_command_s"]),
         "load_1min_before_runs": [round(r["load_1min_before"], 2) for v in runs.values() for r in v],
         "runs": runs,
     }
@@ -195,19 +227,25 @@ def bench(cases: str, design: str, repeats: int, ranks: int) -> dict:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--cases", default="cases/verification.yaml")
-    parser.add_argument("--design", default="inputs/oc3_reference.yaml")
+    parser.add_argument("--command", choices=("run", "evaluate"), default="run")
+    parser.add_argument("--cases", default=None, help="cases (run) or load-case (evaluate) file")
+    parser.add_argument("--design", default=None)
+    parser.add_argument("--model", default="C2", help="evaluate's model")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--ranks", type=int, default=2)
-    parser.add_argument("--out", default=str(ROOT / "benchmarks" / "results_mpi.json"))
+    parser.add_argument("--out", default=None, help="default benchmarks/results_mpi_<command>.json")
     parser.add_argument("--worker", default=None, help=argparse.SUPPRESS)
     args, rest = parser.parse_known_args()
     if args.worker:
         return worker(Path(args.worker), [a for a in rest if a != "--"])
     if not MPIEXEC.exists():
         sys.exit(f"no {MPIEXEC}: pip install 'fowt_mdao[mpi]'")
-    r = bench(args.cases, args.design, args.repeats, args.ranks)
-    Path(args.out).write_text(json.dumps(r, indent=2) + "\n")
+    run = args.command == "run"
+    cases = args.cases or ("cases/verification.yaml" if run else "cases/design_load_cases.yaml")
+    design = args.design or ("inputs/oc3_reference.yaml" if run else "inputs/oc3_9radii.yaml")
+    r = bench(args.command, cases, design, args.model, args.repeats, args.ranks)
+    out = args.out or ROOT / "benchmarks" / f"results_mpi_{args.command}.json"
+    Path(out).write_text(json.dumps(r, indent=2) + "\n")
     w = r["wall_s"]
     print(
         f"{r['cases']} cases, whole command: serial {w['serial_median']:.1f} s, {r['ranks']} ranks "
@@ -220,6 +258,12 @@ def main() -> int:
         + ", ".join(f"rank {p['rank']} {p['max_rss_mb']:.0f} MB ({len(p['cases'])} cases)" for p in r["mpi_ranks"])
     )
     print(f"largest relative difference serial vs MPI: {r['max_relative_difference']:.3g}")
+    m = r["model_s"]
+    print(
+        f"model time (timing_s.total): serial {m['serial_median']:.2f} s, {r['ranks']} ranks {m['mpi_median']:.2f} s "
+        f"-> {r['model_speedup']:.2f}x; ceiling (serial / slower independent half side by side) "
+        f"{r['model_speedup_ceiling']:.2f}x; share of the ceiling {r['model_speedup_share_of_ceiling']:.0%}"
+    )
     c = r["contention_probe"]
     print(
         "each rank's share as its own serial run: alone "

@@ -47,6 +47,11 @@ import numpy as np
 import yaml
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO_ROOT))  # the package's RAFT mapping needs only numpy: no install in the RAFT venv
+from fowt_mdao.io.raft_export import line_properties as studless_chain  # noqa: E402
+from fowt_mdao.io.raft_export import raft_mooring as reference_mooring  # noqa: E402
+from fowt_mdao.io.raft_export import rna_mass_cg  # noqa: E402
+
 DEFAULT_YAML = REPO_ROOT / "benchmarks" / "data" / "raft_OC3spar.yaml"
 DESIGN_YAML = REPO_ROOT / "inputs" / "oc3_reference.yaml"
 
@@ -76,90 +81,6 @@ def load_ours(design_yaml: Path) -> dict[str, Any]:
     """
     with open(design_yaml, encoding="utf-8") as fh:
         return yaml.safe_load(fh)
-
-
-def rna_mass_cg(ours: dict[str, Any]) -> tuple[float, float, float]:
-    """RNA mass [kg], CG x downwind of the tower axis [m] and CG height [m] of our design.
-
-    As ``fowt_mdao.config.schema.Rna``: the parts' total and mass-weighted CG, else the lumped values.
-    """
-    rna = ours["turbine"]["rna"]
-    parts = rna.get("parts")
-    if parts:
-        mass = sum(float(p["mass_kg"]) for p in parts)
-        return (
-            mass,
-            sum(float(p["mass_kg"]) * float(p["x_m"]) for p in parts) / mass,
-            sum(float(p["mass_kg"]) * float(p["z_m"]) for p in parts) / mass,
-        )
-    return float(rna["mass_kg"]), float(rna.get("cg_x_m") or 0.0), float(rna["cg_z_m"])
-
-
-def studless_chain(chain: dict[str, Any]) -> dict[str, float]:
-    """Return MoorPy-convention properties of our design's studless chain.
-
-    Parameters
-    ----------
-    chain : dict
-        ``mooring.chain`` of our design (nominal diameter, mass and EA coefficients of Eqs (25)-(26),
-        ``volumetric_diameter_ratio``).
-
-    Returns
-    -------
-    dict of str to float
-        ``d_nom`` nominal diameter [m], ``d_vol`` volume-equivalent (buoyancy and drag) diameter
-        = ratio x nominal [m], ``m`` mass per length [kg/m] and ``EA`` axial stiffness [N].
-    """
-    d = float(chain["nominal_diameter_m"])
-    return {
-        "d_nom": d,
-        "d_vol": float(chain["volumetric_diameter_ratio"]) * d,
-        "m": float(chain["mass_per_d2_kg_m3"]) * d**2,
-        "EA": float(chain["ea_per_d2_N_m2"]) * d**2 + float(chain["ea_per_d3_N_m3"]) * d**3,
-    }
-
-
-def reference_mooring(ours: dict[str, Any]) -> dict[str, Any]:
-    """Return our design's mooring as a RAFT/MoorPy ``mooring`` dictionary.
-
-    Line ``i`` (1-based, the order of ``mooring.line_headings_deg``) is ``line{i}`` with its anchor at
-    that heading, so RAFT's ``lineList[i - 1]`` is our line ``i``.
-    """
-    m = ours["mooring"]
-    chain = m["chain"]
-    props = studless_chain(chain)
-    points: list[dict[str, Any]] = []
-    lines: list[dict[str, Any]] = []
-    for i, heading in enumerate(m["line_headings_deg"], start=1):
-        c, s = np.cos(np.radians(heading)), np.sin(np.radians(heading))
-        r_a, r_f = float(m["anchor_radius_m"]), float(m["fairlead_radius_m"])
-        points.append(
-            {"name": f"line{i}_anchor", "type": "fixed", "location": [r_a * c, r_a * s, float(m["anchor_z_m"])]}
-        )
-        points.append(
-            {"name": f"line{i}_vessel", "type": "vessel", "location": [r_f * c, r_f * s, float(m["fairlead_z_m"])]}
-        )
-        lines.append(
-            {
-                "name": f"line{i}",
-                "endA": f"line{i}_anchor",
-                "endB": f"line{i}_vessel",
-                "type": "chain",
-                "length": float(m["unstretched_length_m"]),
-            }
-        )
-    line_type = {
-        "name": "chain",
-        "diameter": props["d_vol"],
-        "mass_density": props["m"],
-        "stiffness": props["EA"],
-        "transverse_drag": float(chain["normal_drag_coefficient"]),
-        "tangential_drag": float(chain["axial_drag_coefficient"]),
-        "transverse_added_mass": float(chain["normal_added_mass_coefficient"]),
-        "tangential_added_mass": float(chain["axial_added_mass_coefficient"]),
-    }
-    depth = float(ours["environment"]["water_depth_m"])
-    return {"water_depth": depth, "points": points, "lines": lines, "line_types": [line_type]}
 
 
 def apply_rna(design: dict[str, Any], ours: dict[str, Any]) -> dict[str, float]:

@@ -216,6 +216,24 @@ def _cmd_mooring_tension(args) -> int:
     return 0
 
 
+def _cmd_import_raft(args) -> int:
+    from fowt_mdao.workflows.raft import import_raft
+
+    log.info(f"fowt-mdao import-raft {args.raft} -> {args.out}")
+    written = import_raft(args.raft, args.out, aero_table=args.aero_table, echo=log.info)
+    log.info("wrote " + ", ".join(str(p) for p in written.values()))
+    return 0
+
+
+def _cmd_export_raft(args) -> int:
+    from fowt_mdao.workflows.raft import export_raft
+
+    log.info(f"fowt-mdao export-raft {args.design} -> {args.out}")
+    export_raft(args.design, args.out, cases_path=args.cases, echo=log.info)
+    log.info(f"wrote {args.out}")
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -312,6 +330,16 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--out", required=True)
     m.set_defaults(func=_cmd_mooring_tension)
     add_surrogate_parsers(sub)
+    r = sub.add_parser("import-raft", help="a RAFT design file as our design, rotor and cases YAML")
+    r.add_argument("raft", help="RAFT 2.0 design YAML (one vertical spar, catenary lines)")
+    r.add_argument("--out", required=True, help="folder for design.yaml, rotor.yaml, cases.yaml")
+    r.add_argument("--aero-table", default=None, help="shipped table name or .npz for the rotor (default: to build)")
+    r.set_defaults(func=_cmd_import_raft)
+    x = sub.add_parser("export-raft", help="a design (and its cases) as a RAFT 2.0 input file")
+    x.add_argument("design")
+    x.add_argument("--cases", default=None, help="cases file to include as RAFT's cases table")
+    x.add_argument("--out", required=True, help="RAFT YAML to write")
+    x.set_defaults(func=_cmd_export_raft)
     a = sub.add_parser("aero-precompute", help="precompute the rotor aero table (CCBlade + pyconturb)")
     a.add_argument("--rotor", default="inputs/nrel5mw_rotor.yaml")
     a.add_argument("--hub-height", type=float, default=90.0)

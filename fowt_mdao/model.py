@@ -1,6 +1,7 @@
 """Model factory: validated config objects -> a set-up ``om.Problem`` with the design's values."""
 
 import warnings
+from pathlib import Path
 
 import numpy as np
 import openmdao.api as om
@@ -60,7 +61,17 @@ def supported_cases(cases: CasesFile | DesignLoadCases) -> tuple[dict, dict]:
 def load_aero(design: Design, cases: dict, analysis, cases_path: str = "<cases>") -> tuple[Rotor, AeroTable]:
     """Rotor file and aero table of a design, checked against the wind cases (no extrapolation)."""
     rotor = load_rotor(design.turbine.rotor_file)
-    table = read_aero_table(design.turbine.aero_table)
+    path = Path(design.turbine.aero_table)
+    if not path.is_file():
+        raise InputError(
+            path,
+            "turbine.aero_table",
+            str(path),
+            f"the wind cases of {cases_path} need the rotor's aero table; build it with `fowt-mdao "
+            f"aero-precompute --rotor {design.turbine.rotor_file} --hub-height {design.turbine.hub_height_m:g} "
+            f"--out {path}`",
+        )
+    table = read_aero_table(path)
     prov = provenance(table)
     if abs(prov["hub_height"] - design.turbine.hub_height_m) > 1e-6:
         raise InputError(

@@ -231,7 +231,11 @@ def load_design(path: str | Path) -> Design:
 
 
 def _resolve_turbine_files(path: Path, design: Design) -> Design:
-    """Make rotor_file and aero_table absolute (relative to the design file / the shipped data)."""
+    """Make rotor_file and aero_table absolute (relative to the design file / the shipped data).
+
+    A ``.npz`` table that does not exist yet is accepted here: only wind cases need it, and they
+    refuse it when they load it (:func:`fowt_mdao.model.load_aero`).
+    """
     t = design.turbine
     rotor = (path.parent / t.rotor_file).resolve()
     if not rotor.is_file():
@@ -240,12 +244,12 @@ def _resolve_turbine_files(path: Path, design: Design) -> Design:
         table = (path.parent / t.aero_table).resolve()
     else:
         table = Path(__file__).resolve().parents[1] / "data" / f"{t.aero_table}.npz"
-    if not table.is_file():
+    if not table.is_file() and not t.aero_table.endswith(".npz"):
         raise InputError(
             path,
             "turbine.aero_table",
             t.aero_table,
-            f"no aero table at {table}; run `fowt-mdao aero-precompute` or give a .npz path",
+            f"no shipped aero table at {table}; run `fowt-mdao aero-precompute` or give a .npz path",
         )
     update = {"rotor_file": str(rotor), "aero_table": str(table)}
     h, m = design.hydro, design.mooring_loads

@@ -57,6 +57,18 @@ def write_npz(path: Path, compressed: bool = False, **arrays) -> Path:
     return atomic_write(path, write)
 
 
+def write_yaml(path: Path, data: dict, header: str = "") -> Path:
+    """Atomically write ``data`` as block-style YAML (keys in order) under a ``#`` comment header."""
+    import textwrap
+
+    import yaml
+
+    comment = "".join(f"# {line}\n" for part in header.splitlines() for line in textwrap.wrap(part, 96) or [""])
+    plain = json.loads(json.dumps(data, default=_jsonable))  # numpy scalars and arrays as Python numbers
+    text = comment + yaml.safe_dump(plain, sort_keys=False, default_flow_style=None, width=110)
+    return atomic_write(path, lambda p: p.write_text(text, encoding="utf-8"))
+
+
 def write_json(path: Path, data: dict) -> Path:
     """Atomically write ``data`` as indented JSON."""
     return atomic_write(path, lambda p: p.write_text(json.dumps(data, indent=2, default=_jsonable) + "\n"))

@@ -141,10 +141,14 @@ def warn_band(table: AeroTable, grid: FftGrid, cid: str, case, cases_path: str) 
     dropped = band_dropped_variance(pt.thrust_fft, grid.k_lo, grid.k_hi)
     if dropped > BAND_WARNING_FRACTION:
         lo, hi = grid.k_lo * grid.d_omega, (grid.k_hi - 1) * grid.d_omega
+        hint = (
+            "a longer analysis.duration_s reaches lower frequencies"
+            if grid.k_lo <= 1
+            else "unset analysis.omega_min_rad_s to start at the record's fundamental"
+        )
         warnings.warn(
             f"{cases_path}: case {cid}: the response band {lo:.4g}-{hi:.4g} rad/s leaves out "
-            f"{dropped:.1%} of the turbulent-thrust variance (unset analysis.omega_min_rad_s to start "
-            "at the record's fundamental)",
+            f"{dropped:.1%} of the turbulent-thrust variance ({hint})",
             BandWarning,
             stacklevel=2,
         )

@@ -177,3 +177,23 @@ def test_export_then_import_gives_back_the_design(tmp_path):
             w.wind_speed_m_s,
             w.turbulence_intensity,
         )
+
+
+def test_aero_precompute_builds_the_imported_rotors_table_for_its_wind_cases(tmp_path, cache_dir, capsys):
+    """Without --aero-table a wind case names the command that builds the table; built, the case runs."""
+    assert _import(RAFT_OC3, tmp_path / "in") == 0
+    design = tmp_path / "in" / "design.yaml"
+    cases = tmp_path / "cases.yaml"
+    analysis = {"duration_s": 120.0, "time_step_s": 0.5}
+    wind = {"hs_m": 1.0, "tp_s": 8.0, "wind_speed_m_s": 8.0, "turbulence_intensity": 0.14}
+    cases.write_text(yaml.safe_dump({"name": "short", "analysis": analysis, "cases": {"w": wind}}))
+    run = ["-q", "--cache-dir", str(cache_dir), "run", str(cases), "--design", str(design)]
+    assert main([*run, "--out", str(tmp_path / "r0")]) == 2
+    assert "fowt-mdao aero-precompute --rotor" in capsys.readouterr().err
+    table = tmp_path / "in" / "aero_table.npz"
+    pre = ["-q", "aero-precompute", "--rotor", str(tmp_path / "in" / "rotor.yaml"), "--hub-height", "90"]
+    pre += ["--out", str(table), "--work", str(tmp_path / "work"), "--wind", "7,9", "--duration", "120"]
+    assert main([*pre, "--dt", "0.5", "--n-grid", "3"]) == 0
+    assert main([*run, "--out", str(tmp_path / "r1")]) == 0
+    summary = json.loads((tmp_path / "r1" / "summary.json").read_text())
+    assert summary["cases"]["w"]["mean"]["aero_thrust_kN"] > 100.0

@@ -5,6 +5,9 @@ operating-point table and drag coefficient) on RAFT's default 0.005 Hz grid, wit
 tuning of the peer comparison: ``raft.Model``, ``analyzeUnloaded``, ``analyzeCases``. Run with the
 python of a virtualenv holding ``openraft==2.0.4 pyyaml``; ``benchmarks/bench_speed.py`` times the
 whole process. Prints the time of ``analyzeCases`` [s] on its last line.
+
+``raft_process.py FILE`` runs a RAFT file as it is instead (``fowt-mdao export-raft``'s, say) and
+first prints RAFT's platform mass [kg] and CG height [m].
 """
 
 import sys
@@ -24,13 +27,19 @@ def main() -> None:
     """Build the 12-case RAFT design and analyse it once."""
     import raft
 
-    cases = yaml.safe_load(CASES_YAML.read_text(encoding="utf-8"))["cases"]
-    design = build_cases_design(DEFAULT_YAML, load_ours(DESIGN_YAML), cases, RAFT_MIN_FREQ_HZ)
+    if len(sys.argv) > 1:
+        design = yaml.safe_load(Path(sys.argv[1]).read_text(encoding="utf-8"))
+    else:
+        cases = yaml.safe_load(CASES_YAML.read_text(encoding="utf-8"))["cases"]
+        design = build_cases_design(DEFAULT_YAML, load_ours(DESIGN_YAML), cases, RAFT_MIN_FREQ_HZ)
     with silenced():
         model = raft.Model(design)
         model.analyzeUnloaded()
+        fowt = model.fowtList[0]
         t0 = time.perf_counter()
         model.analyzeCases()
+    if len(sys.argv) > 1:
+        print(f"platform mass {fowt.m_sub:.6g} kg, CG {fowt.rCG_sub[2]:.3f} m; {len(design['cases']['data'])} cases")
     print(f"{time.perf_counter() - t0:.3f}")
 
 

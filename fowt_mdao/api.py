@@ -25,6 +25,8 @@ from fowt_mdao.physics.errors import (
 )
 from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.workflows import case_series, case_statistics, run_model_named
+from fowt_mdao.workflows.case_runner import CaseRunner
+from fowt_mdao.workflows.raft import export_raft, import_raft
 
 __all__ = [
     "BEMError",
@@ -33,6 +35,7 @@ __all__ = [
     "C1Group",
     "C2Group",
     "CaseGroup",
+    "CaseRunner",
     "CapytaineBEM",
     "DesignGroup",
     "EquilibriumError",
@@ -56,6 +59,8 @@ __all__ = [
     "build_problem",
     "case_series",
     "case_statistics",
+    "export_raft",
+    "import_raft",
     "load_cases",
     "load_design",
     "run_model_named",

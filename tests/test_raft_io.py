@@ -61,6 +61,8 @@ def test_raft_oc3_imports_to_the_reference_hydrostatics_tower_and_raft_mass(impo
     rotor, ours = load_rotor(imported / "rotor.yaml"), load_rotor(ROOT / "inputs" / "nrel5mw_rotor.yaml")
     assert rotor.blade == ours.blade and rotor.airfoils.keys() == ours.airfoils.keys()
     assert (rotor.precone_deg, rotor.shaft_tilt_deg, rotor.overhang_m) == (2.5, 5.0, 5.0)  # CCBlade's signs
+    # median CCBlade power of the pitched table points: NREL 5 MW's 5.297 MW mechanical less 5.4 %
+    assert rotor.control.rated_electrical_power_W == pytest.approx(5.0087e6, rel=1e-4)
     cases = load_cases(imported / "cases.yaml")
     assert list(cases.cases) == ["1", "3"]  # RAFT's row 2 is a 'unit' spectrum: left out, said in the file
     assert "Left out: cases.data[1].wave_spectrum" in (imported / "cases.yaml").read_text()
@@ -147,6 +149,9 @@ def test_export_then_import_gives_back_the_design(tmp_path):
     raft_file = tmp_path / "exported.yaml"
     cases = ROOT / "cases" / "verification.yaml"
     assert main(["-q", "export-raft", str(REFERENCE), "--cases", str(cases), "--out", str(raft_file)]) == 0
+    assert "follows the geometry: 3.644e+09 kg m^2 about the CG (ours 4.23e+09)" in " ".join(
+        line.lstrip("# ") for line in raft_file.read_text().splitlines()[:6]
+    )
     assert _import(raft_file, tmp_path / "back", "--aero-table", "aero_nrel5mw") == 0
     back, ref = load_design(tmp_path / "back" / "design.yaml"), load_design(REFERENCE)
     assert back.platform.hull == ref.platform.hull

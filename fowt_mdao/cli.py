@@ -234,6 +234,22 @@ def _cmd_export_raft(args) -> int:
     return 0
 
 
+def _cmd_schema(args) -> int:
+    import json
+
+    from fowt_mdao.config.published import all_reference_markdown, json_schema, reference_markdown
+
+    if args.kind == "all":
+        if not args.markdown:
+            raise InputError("<command line>", "kind", "all", "all needs --markdown (JSON Schema: one kind at a time)")
+        print(all_reference_markdown())
+    elif args.markdown:
+        print(reference_markdown(args.kind))
+    else:
+        print(json.dumps(json_schema(args.kind), indent=2))
+    return 0
+
+
 def _cmd_aero_precompute(args) -> int:
     from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
@@ -330,6 +346,10 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("--out", required=True)
     m.set_defaults(func=_cmd_mooring_tension)
     add_surrogate_parsers(sub)
+    sc = sub.add_parser("schema", help="JSON Schema of an input file (a description and a unit on every field)")
+    sc.add_argument("kind", choices=["design", "cases", "rotor", "dlc", "optimization", "all"])
+    sc.add_argument("--markdown", action="store_true", help="the README's reference table instead")
+    sc.set_defaults(func=_cmd_schema)
     r = sub.add_parser("import-raft", help="a RAFT design file as our design, rotor and cases YAML")
     r.add_argument("raft", help="RAFT 2.0 design YAML (one vertical spar, catenary lines)")
     r.add_argument("--out", required=True, help="folder for design.yaml, rotor.yaml, cases.yaml")
@@ -376,6 +396,9 @@ def main(argv: list[str] | None = None) -> int:
         return _fail(exc, f"physics failure ({type(exc).__name__}): {exc}", 3)
     except MissingDependencyError as exc:
         return _fail(exc, f"error: {exc}", 2)
+    except BrokenPipeError:  # the reader stopped reading (``| head``): the rest of the output is not wanted
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     finally:
         log.removeHandler(handler)
 

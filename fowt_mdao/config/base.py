@@ -4,6 +4,9 @@ from pydantic import BaseModel, ConfigDict
 
 
 class StrictModel(BaseModel):
-    """Forbid unknown keys and non-finite numbers; freeze validated objects."""
+    """Forbid unknown keys and non-finite numbers; freeze validated objects.
 
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+    A field's docstring (the string under it) is its description in the published JSON Schema.
+    """
+
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, use_attribute_docstrings=True)

@@ -11,7 +11,9 @@ class Bounds(StrictModel):
     """Lower and upper bound of a design variable."""
 
     lower: float
+    """Lower bound, in the variable's unit."""
     upper: float
+    """Upper bound, in the variable's unit."""
 
 
 class DesignVariables(StrictModel):
@@ -19,7 +21,9 @@ class DesignVariables(StrictModel):
 
     alpha_moor: Bounds = Field(description="line-shape parameter (0 chord length, 1 span + height)")
     chain_diameter_m: Bounds
+    """Nominal chain diameter."""
     anchor_radius_m: Bounds
+    """Anchor radius."""
     fairlead_depth_ratio: Bounds = Field(description="fairlead depth below the waterline over the draft, -z_F / T")
 
 
@@ -27,8 +31,11 @@ class Cost(StrictModel):
     """Chain cost rate calibrated so that a reference line costs a reference price."""
 
     reference_cost_usd: float = Field(gt=0)
+    """Price of the reference line."""
     reference_diameter_m: float = Field(gt=0)
+    """Nominal diameter of the reference line."""
     reference_length_m: float = Field(gt=0)
+    """Length of the reference line."""
 
 
 class Constraints(StrictModel):
@@ -45,31 +52,44 @@ class DriverSettings(StrictModel):
     """IPOPT settings shared by the pyOptSparse and the cyipopt drivers; finite-difference totals."""
 
     optimizer: Literal["IPOPT"] = "IPOPT"
+    """Optimiser (IPOPT)."""
     backend: Literal["auto", "pyoptsparse", "cyipopt"] = "auto"
+    """pyOptSparse when importable (auto), else cyipopt; or either explicitly."""
     tol: float = Field(1e-4, gt=0)
+    """IPOPT convergence tolerance."""
     acceptable_tol: float = Field(1e-3, gt=0)
+    """IPOPT acceptable tolerance."""
     acceptable_iter: int = Field(15, ge=0, description="IPOPT: consecutive acceptable iterations to stop")
     acceptable_obj_change_tol: float = Field(
         1e20, gt=0, description="IPOPT: relative objective change below which an iterate is acceptable"
     )
     max_iter: int = Field(40, ge=1)
+    """IPOPT iteration limit."""
     print_level: int = Field(0, ge=0, le=12)
+    """IPOPT output level."""
     fd_step: float = Field(1e-2, gt=0, lt=1, description="relative finite-difference step")
     fd_form: Literal["forward", "central", "backward"] = "forward"
+    """Finite-difference form of the total derivatives."""
 
 
 class OptimizationFile(StrictModel):
     """A mooring-cost optimisation: design, rated case, variables, constraints, driver."""
 
     name: str
+    """Name of the optimisation."""
     design: str = Field(description="design file, relative to this file")
     cases: str = Field(description="cases file holding the rated case, relative to this file")
     case: str = Field(description="id of the rated case in the cases file")
     model: Literal["C1", "C2"] = "C2"
+    """C1 or C2."""
     cost: Cost
+    """Chain cost calibration."""
     design_variables: DesignVariables
+    """Design variables and bounds."""
     constraints: Constraints = Constraints()
+    """Constraint limits."""
     driver: DriverSettings = DriverSettings()
+    """IPOPT settings."""
     restrict_to_surrogate_domain: bool = Field(
         True,
         description="narrow alpha_moor and the line length to the mooring surrogate's trained domain (both models)",

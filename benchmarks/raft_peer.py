@@ -48,9 +48,9 @@ import yaml
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO_ROOT))  # the package's RAFT mapping needs only numpy: no install in the RAFT venv
+from fowt_mdao.io.raft_export import CASE_KEYS, rna_mass_cg  # noqa: E402
 from fowt_mdao.io.raft_export import line_properties as studless_chain  # noqa: E402
 from fowt_mdao.io.raft_export import raft_mooring as reference_mooring  # noqa: E402
-from fowt_mdao.io.raft_export import rna_mass_cg  # noqa: E402
 
 DEFAULT_YAML = REPO_ROOT / "benchmarks" / "data" / "raft_OC3spar.yaml"
 DESIGN_YAML = REPO_ROOT / "inputs" / "oc3_reference.yaml"
@@ -165,18 +165,7 @@ def build_design(
     design["platform"]["potModMaster"] = pot_mod_master
     design["turbine"]["aeroServoMod"] = 0  # aerodynamics off
     design["cases"] = {
-        "keys": [
-            "wind_speed",
-            "wind_heading",
-            "turbulence",
-            "turbine_status",
-            "yaw_misalign",
-            "wave_spectrum",
-            "wave_period",
-            "wave_height",
-            "wave_heading",
-            "wave_gamma",
-        ],
+        "keys": list(CASE_KEYS),
         "data": [[0.0, 0.0, 0.0, "parked", 0.0, "JONSWAP", tp, hs, 0.0, gamma]],
     }
     return design

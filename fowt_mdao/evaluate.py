@@ -11,17 +11,16 @@ from fowt_mdao.components.fatigue import LOCATIONS, SPECTRAL
 from fowt_mdao.config import load_design, load_dlc
 from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
-from fowt_mdao.model import build_problem, check_sea_states, fatigue_options
+from fowt_mdao.model import check_sea_states, fatigue_options
 from fowt_mdao.physics.fatigue import lifetime_damage
 from fowt_mdao.workflows import (
     SUMMARY_SERIES,
     Timer,
-    attach_recorder,
     finish_recording,
     loaded_line,
     model_choice,
     prime_bem,
-    run_problem,
+    run_recorded,
 )
 from fowt_mdao.workflows.case_runner import CaseRunner
 
@@ -171,20 +170,9 @@ def _evaluate_share(
     cases, damages = {}, {k: {} for k in keys}
     if not mine:
         return {"cases": {}, "lifetime": dict.fromkeys(keys, 0.0), "seconds": {}}
-    if record:  # the whole model as one problem, recorded as the optimiser would see it
-        prob = build_problem(
-            design,
-            dlc,
-            mine,
-            model=model,
-            cache_dir=cache_dir,
-            progress=timer,
-            cases_path=dlc_path,
-            fatigue=fat | {"probabilities": probs},
-            comm=w.local_comm,
-        )
-        attach_recorder(prob, out_dir, w)
-        run_problem(prob, timer)
+    if record:
+        fatigue = fat | {"probabilities": probs}
+        prob = run_recorded(design, dlc, mine, model, cache_dir, dlc_path, timer, out_dir, w, fatigue)
         runs = ((cid, prob, cid) for cid in mine)
     else:
         runs = CaseRunner(design, dlc, model, cache_dir, dlc_path, fat, w.local_comm).run_all(mine)

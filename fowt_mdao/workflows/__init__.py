@@ -79,6 +79,35 @@ def attach_recorder(prob: om.Problem, out_dir: Path, w: parallel.World) -> Path:
     return path
 
 
+def run_recorded(
+    design,
+    cases,
+    case_ids: list[str],
+    model,
+    cache_dir,
+    cases_path: str,
+    timer: "Timer",
+    out_dir: Path,
+    w,
+    fatigue=None,
+) -> om.Problem:
+    """The whole model as one problem (as the optimiser sees it) with a recorder attached, run."""
+    prob = build_problem(
+        design,
+        cases,
+        case_ids,
+        model=model,
+        cache_dir=cache_dir,
+        progress=timer,
+        cases_path=cases_path,
+        fatigue=fatigue,
+        comm=w.local_comm,
+    )
+    attach_recorder(prob, out_dir, w)
+    run_problem(prob, timer)
+    return prob
+
+
 def finish_recording(prob: om.Problem) -> None:
     """Record the final case (readable with ``om.CaseReader``, case name ``final``) and close the file."""
     prob.record("final")
@@ -132,19 +161,8 @@ def run_cases(
         t0 = time.perf_counter()
         timer.restart()
         results = {}
-        if record:  # the whole model as one problem, recorded as the optimiser would see it
-            prob = build_problem(
-                design,
-                cases,
-                mine,
-                model=model,
-                cache_dir=cache_dir,
-                progress=timer,
-                cases_path=str(cases_path),
-                comm=w.local_comm,
-            )
-            attach_recorder(prob, out_dir, w)
-            run_problem(prob, timer)
+        if record:
+            prob = run_recorded(design, cases, mine, model, cache_dir, str(cases_path), timer, out_dir, w)
             finish_recording(prob)
             results = {cid: _case_results(prob, cid, ok[cid], out_dir) for cid in mine}
         else:

@@ -17,6 +17,12 @@ import numpy as np
 KILL_AT = "FOWT_MDAO_KILL_AT"
 
 
+def file_version(path: str | Path) -> tuple[str, int, int]:
+    """(absolute path, modification time [ns], size) of a file: a cache key that changes when it is rewritten."""
+    st = os.stat(path)
+    return str(Path(path).resolve()), st.st_mtime_ns, st.st_size
+
+
 def atomic_write(path: Path, write: Callable[[Path], None]) -> Path:
     """Call ``write(tmp_path)`` then move the temporary file onto ``path``."""
     path = Path(path)

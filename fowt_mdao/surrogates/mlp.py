@@ -1,12 +1,14 @@
 """Fully connected network evaluated with numpy (no PyTorch needed to predict) and standard scalers."""
 
+import copy
+import functools
 import json
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from fowt_mdao.io.files import write_npz
+from fowt_mdao.io.files import file_version, write_npz
 
 FORMAT_VERSION = 1
 
@@ -82,11 +84,20 @@ def save_network(path: str | Path, model: Mlp, x_scaler: Scaler, y_scaler: Scale
 
 
 def load_network(path: str | Path) -> tuple[Mlp, Scaler, Scaler, dict]:
-    """Read a file written by :func:`save_network`."""
+    """Read a file written by :func:`save_network` (once per file version in a process)."""
+    model, x_scaler, y_scaler, meta = _load_network(*file_version(path))
+    return model, x_scaler, y_scaler, copy.deepcopy(meta)
+
+
+@functools.lru_cache(maxsize=8)
+def _load_network(path: str, _mtime_ns: int, _size: int) -> tuple[Mlp, Scaler, Scaler, dict]:
     with np.load(Path(path)) as f:
         meta = json.loads(str(f["metadata"]))
         if meta.get("format_version") != FORMAT_VERSION:
             raise ValueError(f"{path}: network format {meta.get('format_version')}, expected {FORMAT_VERSION}")
         n = meta["n_layers"]
-        model = Mlp([f[f"w{k}"] for k in range(n)], [f[f"b{k}"] for k in range(n)], meta["activation"])
-        return model, Scaler(f["x_mean"], f["x_std"]), Scaler(f["y_mean"], f["y_std"]), meta
+        arrays = {k: f[k] for k in f.files if k != "metadata"}
+        for array in arrays.values():
+            array.setflags(write=False)  # one network per file, shared by every reader
+        model = Mlp([arrays[f"w{k}"] for k in range(n)], [arrays[f"b{k}"] for k in range(n)], meta["activation"])
+        return model, Scaler(arrays["x_mean"], arrays["x_std"]), Scaler(arrays["y_mean"], arrays["y_std"]), meta

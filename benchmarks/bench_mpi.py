@@ -225,6 +225,28 @@ def bench(command: str, cases: str, design: str, model: str, repeats: int, ranks
     }
 
 
+def render(results: dict[str, dict]) -> str:
+    """The README's MPI table from the results of ``--command run`` and ``--command evaluate``."""
+    labels = {
+        "run": "`run`, 12 cases, C1",
+        "evaluate": "`evaluate inputs/oc3_9radii.yaml --model C2`, 13 conditions",
+    }
+    rows = [
+        "| command | model time serial | 2 ranks | speed-up | ceiling | share of the ceiling | whole process "
+        "| peak memory serial / per rank |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for kind, x in results.items():
+        rss = max(q["max_rss_mb"] for q in x["mpi_ranks"])
+        rows.append(
+            f"| {labels[kind]} | {x['model_s']['serial_median']:.2f} s | {x['model_s']['mpi_median']:.2f} s | "
+            f"{x['model_speedup']:.2f}× | {x['model_speedup_ceiling']:.2f}× | "
+            f"{x['model_speedup_share_of_ceiling']:.0%} | {x['wall_s']['serial_median']:.1f} → "
+            f"{x['wall_s']['mpi_median']:.1f} s | {x['serial']['max_rss_mb']:.0f} / {rss:.0f} MB |"
+        )
+    return "\n".join(rows)
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--command", choices=("run", "evaluate"), default="run")
@@ -235,7 +257,12 @@ def main() -> int:
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--out", default=None, help="default benchmarks/results_mpi_<command>.json")
     parser.add_argument("--worker", default=None, help=argparse.SUPPRESS)
+    parser.add_argument("--render", action="store_true", help="print the README table of the saved results")
     args, rest = parser.parse_known_args()
+    if args.render:
+        files = {k: ROOT / "benchmarks" / f"results_mpi_{k}.json" for k in ("run", "evaluate")}
+        print(render({k: json.loads(f.read_text()) for k, f in files.items()}))
+        return 0
     if args.worker:
         return worker(Path(args.worker), [a for a in rest if a != "--"])
     if not MPIEXEC.exists():

@@ -4,7 +4,8 @@ Run ``.venv/bin/python benchmarks/bench_speed.py --raft-python PATH [--repeats 3
 of a virtualenv with ``openraft==2.0.4 pyyaml``; without it the RAFT column is left out). Each
 timing is a fresh process as the user starts it, from launch to exit, with its peak resident
 memory (``os.wait4``); the commands alternate within each repeat so that a changing background
-load hits all alike, and medians are reported. Our commands run with one BLAS thread.
+load hits all alike, and medians are reported. Every process runs in the caller's environment, as
+a user starts it (numpy's BLAS then uses both cores of this machine for matrix products).
 
 - ``run``: ``fowt-mdao run cases/verification.yaml`` on the OC3 reference (12 cases, C1, BEM cached);
 - ``evaluate C2``: ``fowt-mdao evaluate inputs/oc3_9radii.yaml --model C2`` (13 conditions);
@@ -12,8 +13,9 @@ load hits all alike, and medians are reported. Our commands run with one BLAS th
 - RAFT: ``benchmarks/raft_process.py``, the 12 cases at RAFT's default 0.005 Hz step.
 
 The model time beside each (``timing_s.total`` of the result file) is what the command spends after
-loading its inputs. Results are printed and written to ``benchmarks/results_speed.json``; the
-README's speed table quotes them. Not a test.
+loading its inputs. Results are printed and written to ``benchmarks/results_speed.json``;
+``--render`` prints the README's speed table from them (``tests/test_readme_numbers.py`` checks the
+README against it). Not a test.
 """
 
 import argparse
@@ -46,9 +48,8 @@ def timed(cmd: list[str], env: dict | None = None) -> dict:
 
 def ours(args: list[str], out: Path, cache: Path) -> dict:
     """One fowt-mdao command in a fresh process; adds the model time of its result file."""
-    env = os.environ | {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
     cmd = [str(Path(sys.executable).parent / "fowt-mdao"), "--cache-dir", str(cache), *args, "--out", str(out)]
-    res = timed(cmd, env)
+    res = timed(cmd)
     result = json.loads(next(out.glob("*.json")).read_text())
     res["model_s"] = result["timing_s"]["total"]
     del res["stdout"]
@@ -60,13 +61,40 @@ def median(runs: list[dict], key: str) -> float:
     return statistics.median(r[key] for r in runs)
 
 
+LABELS = {
+    "run": "`fowt-mdao run cases/verification.yaml`: 12 cases, C1, BEM cached",
+    "evaluate_c2": "`fowt-mdao evaluate inputs/oc3_9radii.yaml --model C2`: 13 conditions",
+    "evaluate_c1_new_hull": "`evaluate inputs/oc3_9radii.yaml --model C1` on a new hull (Capytaine runs)",
+    "raft": "RAFT 2.0.4, the 12 cases at its stock 0.005 Hz step (`benchmarks/raft_process.py`)",
+}
+
+
+def render(result: dict) -> str:
+    """The README's speed table from a results file."""
+    rows = [
+        "| command | whole process | model time | peak memory | target (whole process) |",
+        "|---|---|---|---|---|",
+    ]
+    for name, e in result["commands"].items():
+        model = e.get("model_s", e.get("analyze_cases_s"))
+        target = f"≤ {e['target_s']:g} s" if "target_s" in e else "—"
+        rows.append(f"| {LABELS[name]} | {e['wall_s']:.2f} s | {model:.2f} s | {e['max_rss_mb']:.0f} MB | {target} |")
+    if "run_over_raft" in result:
+        rows.append(f"| `run` / RAFT, whole process | {result['run_over_raft']:.2f} | | | ≤ 0.5 |")
+    return "\n".join(rows)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--raft-python", default=None, help="python of a venv with openraft==2.0.4 pyyaml")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--c1-repeats", type=int, default=2, help="repeats of the C1 new-hull evaluation")
     parser.add_argument("--out", default=str(ROOT / "benchmarks" / "results_speed.json"))
+    parser.add_argument("--render", action="store_true", help="print the README table of the saved results")
     a = parser.parse_args()
+    if a.render:
+        print(render(json.loads(Path(a.out).read_text())))
+        return
     commands = {
         "run": ["run", "cases/verification.yaml", "--design", "inputs/oc3_reference.yaml"],
         "evaluate_c2": ["evaluate", "inputs/oc3_9radii.yaml", "--model", "C2"],

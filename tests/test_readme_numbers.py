@@ -1,0 +1,24 @@
+"""README tables that quote benchmark results are the benchmarks' own renderings of their JSON files."""
+
+import importlib.util
+import json
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _module(name: str):
+    spec = importlib.util.spec_from_file_location(name, ROOT / "benchmarks" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_speed_table_is_rendered_from_results_speed_json():
+    result = json.loads((ROOT / "benchmarks" / "results_speed.json").read_text())
+    assert _module("bench_speed").render(result) in (ROOT / "README.md").read_text()
+
+
+def test_mpi_table_is_rendered_from_the_mpi_results():
+    results = {k: json.loads((ROOT / "benchmarks" / f"results_mpi_{k}.json").read_text()) for k in ("run", "evaluate")}
+    assert _module("bench_mpi").render(results) in (ROOT / "README.md").read_text()

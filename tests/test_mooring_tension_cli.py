@@ -41,8 +41,9 @@ def test_quasi_static_and_moordyn(tmp_path):
     assert np.allclose(np.hypot(a["fx_kN"], a["fz_kN"]), a["tension_kN"], rtol=2e-5)  # 6 significant digits in the CSV
     late = a["time_s"] > 60.0
     # the means agree (slow motion dominates); the wave-frequency part adds dynamic tension in MoorDyn
-    assert abs(b["tension_kN"][late].mean() / a["tension_kN"][late].mean() - 1) < 0.02
-    assert b["tension_kN"][late].std() > 1.2 * a["tension_kN"][late].std()
+    assert abs(b["tension_kN"][late].mean() / a["tension_kN"][late].mean() - 1) < 1.6e-3
+    # measured: std ratio 1.80, mean difference 7.8e-4
+    assert b["tension_kN"][late].std() > 1.6 * a["tension_kN"][late].std()
 
 
 @pytest.mark.parametrize(

@@ -87,16 +87,16 @@ def test_heave_rao_tends_to_static_f_over_c(wave_case):
     c33 = wave_case.get_val("c33")[0]
     static = c33 / (c33 + wave_case.get_val(base + "k_moor_33")[0])
     assert wave_case.get_val(base + "omega")[0] < 0.011
-    assert_near_equal(abs(rao0), static, 0.005)
+    assert_near_equal(abs(rao0), static, 2e-5)  # measured 9.1e-6 at omega < 0.011 rad/s (inertia ~ omega^2)
 
 
 def test_time_series_variance_equals_spectral_variance(wave_case):
     base = "cases.case_1_1."
     for dof in ("surge", "heave", "pitch"):
         ts = wave_case.get_val(base + f"{dof}_ts")
-        assert_near_equal(ts.std(), wave_case.get_val(base + f"std_{dof}")[0], 0.02)
+        assert_near_equal(ts.std(), wave_case.get_val(base + f"std_{dof}")[0], 1e-6)  # Parseval, measured 3.5e-7
     acc = wave_case.get_val(base + "nacelle_acc_ts")
-    assert_near_equal(acc.std(), wave_case.get_val(base + "std_nacelle_acc")[0], 0.02)
+    assert_near_equal(acc.std(), wave_case.get_val(base + "std_nacelle_acc")[0], 1e-6)
 
 
 def test_wave_response_scales_with_wave_height_within_drag_nonlinearity(design, cases, cache_dir, wave_case):

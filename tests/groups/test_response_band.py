@@ -49,10 +49,10 @@ def test_fixed_platform_thrust_std_equals_the_tables(table):
     amp = lookup(table, U, TI, 0.0).thrust_fft
     table_std = np.sqrt(np.sum(np.abs(amp) ** 2) / 2.0)
     full = fixed_platform_thrust(table, None)
-    assert_near_equal(full.std(), table_std, 0.01)
+    assert_near_equal(full.std(), table_std, 6e-4)  # measured 2.9e-4 (the 0.06 % of variance above 2.5 rad/s)
     cut = fixed_platform_thrust(table, 0.01)
     dropped = band_dropped_variance(amp, fft_grid(3600.0, 0.05, 0.01, 2.5).k_lo, len(amp) + 1)
-    assert_near_equal(cut.var() / full.var(), 1.0 - dropped, 2e-3)
+    assert_near_equal(cut.var() / full.var(), 1.0 - dropped, 4.5e-4)  # measured 2.1e-4
     assert 0.2 < dropped < 0.35
 
 

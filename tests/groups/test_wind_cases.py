@@ -50,7 +50,8 @@ def test_mean_tower_base_moment_by_hand(wind_cases, design):
         + 9.80665 * weight_arm * np.sin(pitch)
         + 9.80665 * rna.total_mass * rna.cg_x * np.cos(pitch)
     )
-    assert_near_equal(get(wind_cases, "2.3", "tower_base_my_ts").mean(), hand, 0.01)
+    # measured 2.9e-5: the hand sum uses the mean offsets, the record's mean includes second-order terms
+    assert_near_equal(get(wind_cases, "2.3", "tower_base_my_ts").mean(), hand, 6e-5)
 
 
 def test_quasi_static_tension_mean_is_close_to_the_statics(wind_cases):

@@ -20,11 +20,11 @@ def test_volume_matches_closed_form_frustums(profile):
 
 def test_c33_matches_table1(profile):
     # Table 1: 3.33e5 N/m; rho g pi 3.25^2 = 3.3355e5 N/m
-    assert_near_equal(hydrostatics(profile, RHO, G).c33, 3.33e5, 0.01)
+    assert_near_equal(hydrostatics(profile, RHO, G).c33, 3.33e5, 3.3e-3)  # measured 1.65e-3 (Table 1: 3 figures)
 
 
 def test_c55_hydrostatic_matches_table1(profile):
-    assert_near_equal(hydrostatics(profile, RHO, G).c55_hydrostatic, -4.99e9, 0.02)
+    assert_near_equal(hydrostatics(profile, RHO, G).c55_hydrostatic, -4.99e9, 7.4e-3)  # measured 3.7e-3
 
 
 def test_centre_of_buoyancy_matches_table1(profile):

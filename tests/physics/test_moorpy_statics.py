@@ -78,7 +78,7 @@ def test_stiffness_matches_central_differences(mooring):
         dp[j] += h[j]
         dm[j] -= h[j]
         col = -(mooring.state(dp).force - mooring.state(dm).force) / (2 * h[j])
-        assert_near_equal(k[:, j], col, 5e-3)
+        assert_near_equal(k[:, j], col, 3e-6)  # central differences' truncation: measured 1.4e-6
 
 
 @pytest.mark.parametrize("eta", [[120.0, 0.0, 0.0], [0.0, -300.0, 0.0]])

@@ -44,7 +44,8 @@ def test_region3_holds_rated_power_and_matches_the_table_pitch(rotor, u):
     lim = schedule_limits(r)
     op = operating_point(u, power(rotor), lim)
     assert op.region == 3
-    assert_near_equal(rotor.loads(u, op.rotor_speed_rpm, op.pitch_deg).power, r.control.rated_mechanical_power, 0.02)
+    # measured at most 2.9e-6 (25 m/s): the pitch root's tolerance; 1e-5 allows 3x
+    assert_near_equal(rotor.loads(u, op.rotor_speed_rpm, op.pitch_deg).power, r.control.rated_mechanical_power, 1e-5)
     ops = r.operating_points
     if u <= ops.wind_speed_m_s[-1]:
         assert abs(op.pitch_deg - np.interp(u, ops.wind_speed_m_s, ops.pitch_deg)) < 1.0

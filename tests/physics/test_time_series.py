@@ -20,7 +20,8 @@ def test_variance_equals_spectrum_integral():
     grid = fft_grid(3600.0, 0.05, 0.01, 2.5)
     psd = jonswap(grid.omega, 2.0, 8.0)
     x = synthesize(grid, complex_amplitudes(psd, grid.d_omega, random_phases(psd.size, 3)))
-    assert_near_equal(x.var(), np.sum(psd) * grid.d_omega, 0.02)
+    # Parseval: a record of exactly the band's frequencies has the spectrum's variance (measured 1e-16)
+    assert_near_equal(x.var(), np.sum(psd) * grid.d_omega, 1e-12)
 
 
 def test_phases_are_reproducible():

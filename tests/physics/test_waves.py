@@ -10,12 +10,14 @@ from fowt_mdao.physics.waves import dnv_peak_enhancement, jonswap, wavenumber
 @pytest.mark.parametrize(("hs", "tp"), [(1.0, 8.0), (2.68, 7.63), (1.0, 32.0)])
 def test_jonswap_zeroth_moment_is_hs_squared_over_16(hs, tp):
     w = np.linspace(1e-3, 30.0, 400_001)
-    assert_near_equal(np.trapezoid(jonswap(w, hs, tp), w), hs**2 / 16.0, 1e-3)
+    # trapezoid on this grid: measured at most 6.3e-7 (Tp 7.63 s); 1.5e-6 is twice that plus round-off
+    assert_near_equal(np.trapezoid(jonswap(w, hs, tp), w), hs**2 / 16.0, 1.5e-6)
 
 
 def test_jonswap_peaks_at_tp():
     w = np.linspace(0.2, 3.0, 28_001)
-    assert_near_equal(w[np.argmax(jonswap(w, 2.0, 8.0))], 2 * np.pi / 8.0, 1e-3)
+    # the grid step is 1e-4 rad/s = 1.3e-4 of the peak frequency: the peak lies within half a step
+    assert_near_equal(w[np.argmax(jonswap(w, 2.0, 8.0))], 2 * np.pi / 8.0, 6.4e-5)
 
 
 def test_dnv_gamma_limits():

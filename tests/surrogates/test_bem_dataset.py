@@ -54,7 +54,7 @@ def test_mass_rule_reproduces_the_reference_platform_mass():
     cfg = BemDatasetConfig.model_validate(tiny())
     # a 9-station spar close to OC3: 4.7 m below, 3.25 m at the waterline
     mass, cb = design_features(cfg, 120.0, np.array([4.7] * 8 + [3.25]))
-    assert_near_equal(mass, 7.47e6, 0.01)
+    assert_near_equal(mass, 7.47e6, 6.7e-4)  # measured 1.2e-4; Table 1's three figures stand for +-6.7e-4
     assert -65 < cb < -55
 
 

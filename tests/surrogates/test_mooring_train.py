@@ -130,7 +130,7 @@ def test_residual_target_learns_only_the_dynamics(tmp_path):
     rest = np.zeros(40), np.full(40, -70.0)
     fx_rest, _ = sur.predict(layouts[k], *rest, dt)
     fx_static, _ = quasi_static_loads(layouts[k], *rest, PHYSICS.rho, PHYSICS.g)
-    assert_near_equal(fx_rest.mean(), fx_static.mean(), 0.02)  # residual ~0 at rest: the catenary's pretension
+    assert_near_equal(fx_rest.mean(), fx_static.mean(), 4.1e-3)  # residual ~0 at rest; measured 2.0e-3
 
 
 @pytest.mark.parametrize(

@@ -27,3 +27,7 @@ class BEMError(PhysicsError):
 
 class LinearisationError(PhysicsError):
     """The Borgman viscous-drag linearisation did not converge."""
+
+
+class BallastError(PhysicsError):
+    """No ballast floats the spar at its draft: the shell alone is too heavy, or the ballast reaches the waterline."""

@@ -11,9 +11,12 @@ integrated in thin slices (midpoint rule): a slice of radii r_o > r_i and mass d
 dm (r_o^2 + r_i^2) / 4 + dm z^2 to the pitch inertia about the waterline.
 """
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
+
+from fowt_mdao.physics.errors import BallastError
 
 _SLICES_PER_M = 50  # midpoint-rule slices per metre of member
 
@@ -117,3 +120,50 @@ def total(parts: dict[str, MassProperties]) -> MassProperties:
     for p in values[1:]:
         out = out + p
     return out
+
+
+def float_with_ballast(
+    member: VerticalMember, ballast_density: float, platform_mass: float
+) -> tuple[VerticalMember, dict[str, MassProperties]]:
+    """The member filled from the keel with ballast of one density until it weighs ``platform_mass`` [kg].
+
+    ``platform_mass`` is what floats the system at its draft (the BEM dataset's rule: rho V minus
+    the turbine's mass and the mooring's vertical load over g). The member's own fill is replaced;
+    the fill height is found by bisection (to 1e-9 m) on the monotonic ballast mass.
+
+    Raises
+    ------
+    BallastError
+        If the shell and caps alone outweigh ``platform_mass``, or the ballast would have to rise
+        to the waterline (z = 0) or the member's top.
+
+    """
+    z = np.asarray(member.z, float)
+    empty = dataclasses.replace(member, fill_length=np.zeros(z.size - 1), fill_density=np.zeros(z.size - 1))
+    dry = total(member_mass(empty))
+    if dry.mass >= platform_mass:
+        raise BallastError(
+            f"negative ballast: the shell and caps weigh {dry.mass:.4g} kg, the spar may weigh {platform_mass:.4g} kg"
+        )
+    top = min(0.0, float(z[-1])) - float(z[0])  # the ballast stays below the waterline
+
+    def filled(height: float) -> VerticalMember:
+        lengths = np.clip(height - (z[:-1] - z[0]), 0.0, np.diff(z))
+        return dataclasses.replace(
+            member, fill_length=lengths, fill_density=np.where(lengths > 0.0, ballast_density, 0.0)
+        )
+
+    def mass(height: float) -> float:
+        return total(member_mass(filled(height))).mass
+
+    if mass(top) < platform_mass:
+        raise BallastError(
+            f"ballast above the waterline: filled to the waterline at {ballast_density:g} kg/m^3 the spar weighs "
+            f"{mass(top):.4g} kg of the {platform_mass:.4g} kg it must"
+        )
+    lo, hi = 0.0, top
+    while hi - lo > 1e-9:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if mass(mid) < platform_mass else (lo, mid)
+    out = filled(0.5 * (lo + hi))
+    return out, member_mass(out)

@@ -3,7 +3,8 @@
 import numpy as np
 import pytest
 
-from fowt_mdao.physics.spar_mass import VerticalMember, member_mass, total
+from fowt_mdao.physics.errors import BallastError
+from fowt_mdao.physics.spar_mass import VerticalMember, float_with_ballast, member_mass, total
 
 
 def _cylinder(fill: float = 0.0) -> VerticalMember:
@@ -43,3 +44,40 @@ def test_inconsistent_members_are_refused():
     )
     with pytest.raises(ValueError, match="wall thickness"):
         member_mass(bad)
+
+
+def _oc3(wall: float = 0.027) -> VerticalMember:
+    """OC3's spar as RAFT describes it: 9.4 m to -12 m, taper to 6.5 m at -4 m, up to 10 m; keel plate."""
+    return VerticalMember(
+        z=np.array([-120.0, -12.0, -4.0, 10.0]),
+        outer_diameter=np.array([9.4, 9.4, 6.5, 6.5]),
+        wall_thickness=np.full(4, wall),
+        shell_density=8500.0,
+        fill_length=np.zeros(3),
+        fill_density=np.zeros(3),
+        caps=((-120.0, 0.2, 0.0),),
+    )
+
+
+def test_ballast_floats_the_oc3_spar_at_table1_mass_and_cg():
+    """0.027 m steel at 8,500 kg/m^3 (RAFT's OC3) and 1,800 kg/m^3 ballast, floating at its 120 m draft."""
+    from fowt_mdao.physics.hydrostatics import hydrostatics
+    from fowt_mdao.physics.spar_geometry import make_profile
+
+    hs = hydrostatics(
+        make_profile(np.array([4.7, 4.7, 3.25, 3.25]), 120.0, np.array([-120.0, -12.0, -4.0, 0.0])), 1025.0, 9.80665
+    )
+    target = 1025.0 * hs.volume - 599646.0 - 1.685e6 / 9.80665  # datasets/bem_dataset.yaml's rule and reference
+    member, parts = float_with_ballast(_oc3(), 1800.0, target)
+    spar = total(parts)
+    assert spar.mass == pytest.approx(target, rel=1e-9)
+    assert member.fill_length[0] == pytest.approx(52.65, abs=0.01)  # RAFT's OC3 file: 52.9 m
+    assert spar.mass == pytest.approx(7.47e6, rel=3.2e-3)  # Table 1; measured -0.16 %
+    assert spar.cg_z == pytest.approx(-89.92, rel=2e-3)  # Table 1; measured +0.10 %
+
+
+def test_spars_that_cannot_float_at_their_draft_are_named():
+    with pytest.raises(BallastError, match="negative ballast"):
+        float_with_ballast(_oc3(wall=0.5), 1800.0, 7.46e6)
+    with pytest.raises(BallastError, match="above the waterline"):
+        float_with_ballast(_oc3(), 150.0, 7.46e6)

@@ -1,0 +1,61 @@
+"""The shipped BEM surrogate on four spars it never saw, against Capytaine (``tests/data/bem_holdout.npz``).
+
+NRMSE of a coefficient: RMS error over the 113 frequencies over the coefficient's peak |value| in
+Capytaine's solution, per design and per coefficient (never pooled across coefficients of
+different units). The hold-out set comes from ``benchmarks/bem_holdout.py`` (its own seed, checked
+against the 600 dataset designs). Each coefficient's worst NRMSE may grow by at most half its
+measured value, so a retrained or damaged model file that is worse on any coefficient fails here.
+"""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
+from fowt_mdao.surrogates.bem_dataset import TARGETS
+from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
+
+ROOT = Path(__file__).resolve().parents[2]
+# worst NRMSE over the four designs, measured with the shipped model
+MEASURED_WORST = {
+    "A11": 0.0124, "A15": 0.0169, "A33": 0.0501, "A55": 0.0117,
+    "B11": 0.0228, "B15": 0.0272, "B33": 0.4253, "B55": 0.0221,
+    "X1_re": 0.0239, "X1_im": 0.0116, "X3_re": 0.0461, "X3_im": 0.1054, "X5_re": 0.0270, "X5_im": 0.0110,
+}  # fmt: skip
+MEASURED_MEDIAN = 0.0121
+
+
+@pytest.fixture(scope="module")
+def holdout():
+    data = np.load(ROOT / "tests" / "data" / "bem_holdout.npz")
+    assert json.loads(str(data["metadata"]))["seed"] != 20261213  # not the training dataset's draw
+    sur = BemSurrogate.load(ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz")
+    nrmse, predictions = np.empty((data["draft"].size, len(TARGETS))), []
+    for k, (draft, radii) in enumerate(zip(data["draft"], data["radii"], strict=True)):
+        h = sur.predict(float(draft), radii, data["omega"])
+        cols = [h.added_mass[:, i, j] for i, j in RADIATION_PAIRS] + [h.damping[:, i, j] for i, j in RADIATION_PAIRS]
+        for m in range(3):
+            cols += [h.excitation[:, m].real, h.excitation[:, m].imag]
+        pred, true = np.column_stack(cols), data["targets"][k]
+        nrmse[k] = np.sqrt(np.mean((pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
+        predictions.append(h)
+    return nrmse, predictions
+
+
+def test_nrmse_per_coefficient_on_unseen_spars(holdout):
+    nrmse, _ = holdout
+    assert np.median(nrmse) < 1.5 * MEASURED_MEDIAN
+    worst = dict(zip(TARGETS, nrmse.max(axis=0), strict=True))
+    bad = {k: round(v, 4) for k, v in worst.items() if v > 1.5 * MEASURED_WORST[k]}
+    assert not bad, f"coefficients worse than 1.5x their measured worst NRMSE: {bad}"
+
+
+@pytest.mark.xfail(strict=True, reason="the shipped network predicts B33 down to -18 % of its peak on these spars")
+def test_predicted_radiation_damping_is_not_negative(holdout):
+    _, predictions = holdout
+    for h in predictions:
+        for i in range(3):
+            b = h.damping[:, i, i]
+            assert b.min() >= -1e-3 * np.abs(b).max()

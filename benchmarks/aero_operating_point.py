@@ -21,10 +21,10 @@ import numpy as np
 
 from fowt_mdao.adapters.ccblade_rotor import CCBladeRotor
 from fowt_mdao.adapters.turbulence import rotor_effective_wind, rotor_turbulence
-from fowt_mdao.aero_precompute import operating_point_of, schedule_limits
 from fowt_mdao.config import load_rotor
 from fowt_mdao.io.aero_table_file import provenance, read_aero_table
 from fowt_mdao.physics.aero import lookup
+from fowt_mdao.workflows.aero_precompute import operating_point_of, schedule_limits
 
 ROOT = Path(__file__).resolve().parents[1]
 WIND = (11.4, 15.1)

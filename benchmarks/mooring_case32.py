@@ -2,7 +2,7 @@
 
 The 1 h C1 platform motion of each case (``inputs/oc3_reference.yaml``, ``cases/verification.yaml``)
 is written as a motion CSV (the columns ``fowt-mdao run`` writes, full precision) and passed to
-:func:`fowt_mdao.mooring_tension.mooring_tension` with each method: quasi-static MoorPy, MoorDyn,
+:func:`fowt_mdao.workflows.tension_records.mooring_tension` with each method: quasi-static MoorPy, MoorDyn,
 surrogate. Statistics, rainflow DELs (m = 3, 3,600 reference cycles, half cycles 0.5) and the chain
 stress damage (studless-chain S-N curve, corroded diameter, no R_mu) go to
 ``benchmarks/results_mooring_case32.json``; figures to ``docs/figures/mooring_case32_*.png``.
@@ -33,13 +33,13 @@ from fowt_mdao.config import load_cases, load_design, load_dlc  # noqa: E402
 from fowt_mdao.io.files import write_csv  # noqa: E402
 from fowt_mdao.io.mooring_plots import CycleCurves, TensionRecords, plot_cycle_methods, plot_tension_methods  # noqa: E402
 from fowt_mdao.model import build_problem, fatigue_options  # noqa: E402
-from fowt_mdao.mooring_tension import METHODS, mooring_tension  # noqa: E402
 from fowt_mdao.physics.fatigue import (  # noqa: E402
     cumulative_cycle_curve,
     damage_equivalent_load,
     miner_damage,
 )
 from fowt_mdao.physics.stresses import chain_stress, corroded_chain_diameter  # noqa: E402
+from fowt_mdao.workflows.tension_records import METHODS, mooring_tension  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 DESIGN = ROOT / "inputs" / "oc3_reference.yaml"

@@ -35,12 +35,12 @@ from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads  # noqa: E402
 from fowt_mdao.adapters.mooring_table import MooringTable  # noqa: E402
 from fowt_mdao.config import load_cases, load_design  # noqa: E402
 from fowt_mdao.model import build_problem  # noqa: E402
-from fowt_mdao.mooring_tension import _surrogate_loads  # noqa: E402
 from fowt_mdao.options import mooring_layout  # noqa: E402
 from fowt_mdao.physics.mooring import fairlead_positions, line_fairlead_motion  # noqa: E402
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads  # noqa: E402
 from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate  # noqa: E402
 from fowt_mdao.surrogates.mooring_windows import layout_scalars, window_features  # noqa: E402
+from fowt_mdao.workflows.tension_records import _surrogate_loads  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 DESIGN = ROOT / "inputs" / "oc3_reference.yaml"

@@ -1,6 +1,6 @@
 """Soak test of the Python API: consecutive ``evaluate`` runs in one process keep memory and file handles flat.
 
-Runs ``fowt_mdao.evaluate.evaluate`` on the reference design and the 13 design load cases N times
+Runs ``fowt_mdao.workflows.evaluate.evaluate`` on the reference design and the 13 design load cases N times
 (default 200) in this process, with the BEM cached after the first run, and records after each run
 the resident memory (``/proc/self/status`` VmRSS) and the number of open file descriptors. Writes
 ``benchmarks/results_soak.json``: the growth of memory after the first ten runs (target < 5 %)
@@ -19,7 +19,7 @@ import tempfile  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
-from fowt_mdao.evaluate import evaluate  # noqa: E402
+from fowt_mdao.workflows.evaluate import evaluate  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -166,7 +166,7 @@ def _cmd_optimize_report(args) -> int:
 
 
 def _cmd_evaluate(args) -> int:
-    from fowt_mdao.evaluate import evaluate
+    from fowt_mdao.workflows.evaluate import evaluate
 
     if world().root:
         log.info(f"fowt-mdao evaluate {args.design} (load cases {args.dlc}, model {args.model})")
@@ -205,7 +205,7 @@ def _cmd_evaluate(args) -> int:
 
 
 def _cmd_mooring_tension(args) -> int:
-    from fowt_mdao.mooring_tension import mooring_tension
+    from fowt_mdao.workflows.tension_records import mooring_tension
 
     cols = mooring_tension(args.motion, args.design, args.method, args.out)
     t = cols["tension_kN"]
@@ -251,9 +251,9 @@ def _cmd_schema(args) -> int:
 
 
 def _cmd_aero_precompute(args) -> int:
-    from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
     from fowt_mdao.io.aero_table_file import provenance
+    from fowt_mdao.workflows.aero_precompute import precompute
 
     rotor = load_rotor(args.rotor)
     wind = tuple(float(v) for v in args.wind.split(",")) if args.wind else None

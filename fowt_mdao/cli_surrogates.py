@@ -50,7 +50,7 @@ def _cmd_bem_train(args) -> int:
 
 
 def _cmd_bem_report(args) -> int:
-    from fowt_mdao.reports import bem_report
+    from fowt_mdao.workflows.reports import bem_report
 
     res = bem_report(Path(args.model), Path(args.data), Path(args.out), Path(args.figures))
     worst = min(v["R2"] for v in res["by_column"].values())
@@ -92,8 +92,8 @@ def _cmd_mooring_train(args) -> int:
 
 
 def _cmd_mooring_report(args) -> int:
-    from fowt_mdao.reports import mooring_report
     from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+    from fowt_mdao.workflows.reports import mooring_report
 
     trained_on = MooringSurrogate.load(args.model).metadata.get("data", SHIPPED_MOORING_DATA)
     data = [Path(d) for d in args.data or trained_on]

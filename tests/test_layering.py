@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "fowt_mdao"
-WORKFLOWS = {"workflows", "evaluate", "mooring_tension", "aero_precompute", "reports", "optimize"}
+WORKFLOWS = {"workflows", "optimize"}
 ABOVE = {"components", "groups", "model", *WORKFLOWS}
 FORBIDDEN = {
     "adapters": ABOVE,

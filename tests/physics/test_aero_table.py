@@ -71,9 +71,9 @@ def test_precompute_tiny_grid_and_resume(tmp_path):
     pytest.importorskip("wisdem")
     from pathlib import Path
 
-    from fowt_mdao.aero_precompute import precompute
     from fowt_mdao.config import load_rotor
     from fowt_mdao.io.aero_table_file import provenance, read_aero_table
+    from fowt_mdao.workflows.aero_precompute import precompute
 
     rotor = load_rotor(Path(__file__).resolve().parents[2] / "inputs" / "nrel5mw_rotor.yaml")
     kw = dict(

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
-from fowt_mdao.aero_precompute import operating_point_of, schedule_limits
 from fowt_mdao.config import load_rotor
+from fowt_mdao.workflows.aero_precompute import operating_point_of, schedule_limits
 
 ROOT = Path(__file__).resolve().parents[2]
 pytest.importorskip("wisdem")

@@ -17,8 +17,8 @@ from openmdao.utils.assert_utils import assert_near_equal
 from fowt_mdao.adapters.rainflow import rainflow_cycles
 from fowt_mdao.io.files import write_csv
 from fowt_mdao.model import build_problem
-from fowt_mdao.mooring_tension import METHODS, mooring_tension
 from fowt_mdao.physics.fatigue import damage_equivalent_load
+from fowt_mdao.workflows.tension_records import METHODS, mooring_tension
 
 DESIGN = Path(__file__).resolve().parents[2] / "inputs" / "oc3_reference.yaml"
 

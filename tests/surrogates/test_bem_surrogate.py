@@ -111,7 +111,7 @@ def test_unequal_stations_are_refused(tiny_model):
 
 
 def test_report_writes_tables_and_figures(tiny_model, tmp_path):
-    from fowt_mdao.reports import bem_report
+    from fowt_mdao.workflows.reports import bem_report
 
     path, _ = tiny_model
     res = bem_report(path, path.parent / "data", tmp_path / "report.md", tmp_path / "fig")

@@ -90,7 +90,7 @@ def test_train_and_predict(tmp_path):
 
 
 def test_report(tmp_path):
-    from fowt_mdao.reports import mooring_report
+    from fowt_mdao.workflows.reports import mooring_report
 
     _shards(tmp_path / "data")
     cfg = _config(delta_s=[1.0], width=[16], max_epochs=10, patience=5, row_stride=4)

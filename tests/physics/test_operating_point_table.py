@@ -74,7 +74,7 @@ def test_shipped_aero_table_uses_the_table(ops):
 
 def test_the_shard_cache_key_holds_the_choice(tmp_path, monkeypatch):
     pytest.importorskip("wisdem")
-    from fowt_mdao import aero_precompute
+    from fowt_mdao.workflows import aero_precompute
 
     calls = []
 

@@ -34,7 +34,7 @@ from fowt_mdao.groups.c1 import case_group_name  # noqa: E402
 from fowt_mdao.model import build_problem  # noqa: E402
 from fowt_mdao.physics.hydro_coefficients import HydroCoefficients  # noqa: E402
 from fowt_mdao.registry import disciplines  # noqa: E402
-from fowt_mdao.surrogates.bem_surrogate import BemSurrogate  # noqa: E402
+from fowt_mdao.surrogates.bem_surrogate import BemPredictor  # noqa: E402
 from fowt_mdao.workflows import SUMMARY_SERIES, Timer, run_problem  # noqa: E402  (summary.json's keys and scales)
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -68,7 +68,7 @@ def run_c1(
     if hydro is not None:
         design = with_solver(design, "surrogate")
     with (
-        mock.patch.object(BemSurrogate, "predict", lambda *_: hydro) if hydro is not None else contextlib.nullcontext()
+        mock.patch.object(BemPredictor, "predict", lambda *_: hydro) if hydro is not None else contextlib.nullcontext()
     ):
         prob = build_problem(design, cases, list(case_ids), model="C1", cache_dir=cache_dir, progress=timer)
         t0 = time.perf_counter()
@@ -141,7 +141,7 @@ def attribution(design: Design, cases, cap: HydroCoefficients, sur: HydroCoeffic
     """Relative std differences (%) when only one coefficient group comes from the surrogate.
 
     The surrogate path of the chain is fed Capytaine's coefficients with one group replaced (a
-    patched :meth:`BemSurrogate.predict`), so the difference each group causes is isolated.
+    patched :meth:`BemPredictor.predict`), so the difference each group causes is isolated.
     """
     ref = run_c1(design, cases, CASE_IDS, cache_dir, hydro=cap)["cases"]
     out = {}

@@ -5,7 +5,7 @@ Run ``.venv/bin/python benchmarks/bem_inference.py [--capytaine-reps 2]``. The d
 one frequency, (b) one design at 75 frequencies evenly spaced over the model's training-domain range
 (endpoints included). Three levels are timed per scenario:
 
-- ``predict``: :meth:`BemSurrogate.predict` end to end (domain check, feature construction with the
+- ``predict``: :meth:`BemPredictor.predict` end to end (domain check, feature construction with the
   hydrostatics of the dependent mass and CB, the extra top-frequency row for A_inf, scaling, network,
   inverse scaling, assembly of the 3x3 matrices);
 - ``features_and_network``: feature construction + scaling + network + inverse scaling;
@@ -35,7 +35,7 @@ import numpy as np  # noqa: E402
 from machine import cpu_name  # noqa: E402  (benchmarks/machine.py, beside this script)
 
 from fowt_mdao.config import load_design  # noqa: E402
-from fowt_mdao.surrogates.bem_surrogate import BemSurrogate  # noqa: E402
+from fowt_mdao.surrogates.bem_surrogate import BemPredictor  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 MODEL = ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz"
@@ -74,7 +74,7 @@ def stats(seconds: np.ndarray, n_examples: int) -> dict:
     }
 
 
-def levels(sur: BemSurrogate, draft: float, radii: np.ndarray, omega: np.ndarray) -> dict[str, Callable]:
+def levels(sur: BemPredictor, draft: float, radii: np.ndarray, omega: np.ndarray) -> dict[str, Callable]:
     """The three timed levels for one design at ``omega``."""
     x = sur.features(draft, radii, omega)
     return {
@@ -87,7 +87,7 @@ def levels(sur: BemSurrogate, draft: float, radii: np.ndarray, omega: np.ndarray
 
 
 def bench_surrogate(
-    sur: BemSurrogate, draft: float, radii: np.ndarray, omegas: dict[str, np.ndarray], n_calls: dict[str, int]
+    sur: BemPredictor, draft: float, radii: np.ndarray, omegas: dict[str, np.ndarray], n_calls: dict[str, int]
 ) -> dict:
     """Every scenario and level, interleaved in rounds so that load changes on the machine hit all alike."""
     fns = {(sc, lv): fn for sc, om in omegas.items() for lv, fn in levels(sur, draft, radii, om).items()}
@@ -201,7 +201,7 @@ def main() -> None:
     args = parser.parse_args()
     load_start = os.getloadavg()[0]
     design = load_design(DESIGN)
-    sur = BemSurrogate.load(MODEL)
+    sur = BemPredictor.load(MODEL)
     hull = design.platform.hull
     draft, radii = float(hull.draft_m), np.array(hull.radii_m, float)
     lo, hi = sur.metadata["domain"]["omega_rad_s"]

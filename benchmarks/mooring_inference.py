@@ -2,7 +2,7 @@
 
 The record is the case 3.2 C1 motion of ``inputs/oc3_reference.yaml``. Timed on one core:
 
-- the surrogate (``fowt_mdao/data/mooring_surrogate.npz``): ``MooringSurrogate.predict`` alone and the
+- the surrogate (``fowt_mdao/data/mooring_surrogate.npz``): ``MooringPredictor.predict`` alone and the
   whole path of ``mooring-tension --method surrogate`` after the CSV (model load, fairlead kinematics,
   predict), best and median of ``--repeat`` runs; target <= 0.5 s; plus a stage-by-stage profile;
 - MoorDyn on the same record (one run);
@@ -38,7 +38,7 @@ from fowt_mdao.model import build_problem  # noqa: E402
 from fowt_mdao.options import mooring_layout  # noqa: E402
 from fowt_mdao.physics.mooring import fairlead_positions, line_fairlead_motion  # noqa: E402
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads  # noqa: E402
-from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate  # noqa: E402
+from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor  # noqa: E402
 from fowt_mdao.surrogates.mooring_windows import layout_scalars, window_features  # noqa: E402
 from fowt_mdao.workflows.tension_records import _surrogate_loads  # noqa: E402
 
@@ -80,8 +80,8 @@ def surrogate_inputs(layout, motion: dict) -> tuple[np.ndarray, np.ndarray]:
     return line_fairlead_motion(layout, motion["surge"], motion["heave"], motion["pitch"], layout.upwind_line)
 
 
-def profile_predict(sur: MooringSurrogate, layout, x_f, z_f, dt: float, repeat: int) -> dict:
-    """Median time of each stage of ``MooringSurrogate.predict`` (same operations, timed one by one)."""
+def profile_predict(sur: MooringPredictor, layout, x_f, z_f, dt: float, repeat: int) -> dict:
+    """Median time of each stage of ``MooringPredictor.predict`` (same operations, timed one by one)."""
     scalars = layout_scalars(layout)
     stages: dict[str, list[float]] = {}
 
@@ -180,7 +180,7 @@ def main() -> None:
 
     # surrogate: predict alone, and the whole mooring-tension path after reading the CSV
     model_path = Path(design.mooring_loads.surrogate_model)
-    sur = MooringSurrogate.load(model_path)
+    sur = MooringPredictor.load(model_path)
     x_f, z_f = surrogate_inputs(layout, motion)
     sur.predict(layout, x_f, z_f, dt)  # warm-up
     t_pred, (fx, fz) = timed(lambda: sur.predict(layout, x_f, z_f, dt), args.repeat)

@@ -23,13 +23,16 @@ from fowt_mdao.physics.errors import (
     PhysicsError,
     UnstableDesignError,
 )
+from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.errors import SurrogateDomainError
+from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
 from fowt_mdao.workflows import case_series, case_statistics, run_model_named
 from fowt_mdao.workflows.case_runner import CaseRunner
 from fowt_mdao.workflows.raft import export_raft, import_raft
 
 __all__ = [
     "BEMError",
+    "BemPredictor",
     "BandWarning",
     "BEMSurrogate",
     "C1Group",
@@ -44,6 +47,7 @@ __all__ = [
     "InputError",
     "LinearisationError",
     "MooringError",
+    "MooringPredictor",
     "MooringStatics",
     "MooringTensionQuasiStatic",
     "MooringTensionSurrogate",

@@ -92,10 +92,10 @@ def _cmd_mooring_train(args) -> int:
 
 
 def _cmd_mooring_report(args) -> int:
-    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+    from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
     from fowt_mdao.workflows.reports import mooring_report
 
-    trained_on = MooringSurrogate.load(args.model).metadata.get("data", SHIPPED_MOORING_DATA)
+    trained_on = MooringPredictor.load(args.model).metadata.get("data", SHIPPED_MOORING_DATA)
     data = [Path(d) for d in args.data or trained_on]
     m = mooring_report(Path(args.model), data, Path(args.out), Path(args.figures))
     log.info(f"written {args.out}; test R2 of per-sample std: Fx {m['fx_std']['R2']:.3f}, Fz {m['fz_std']['R2']:.3f}")

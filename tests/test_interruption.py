@@ -147,7 +147,7 @@ def test_aero_precompute(tmp_path):
 def test_mooring_train(tmp_path):
     """Killed while writing the model file: no model is left half-written; the re-run writes a loadable one."""
     pytest.importorskip("torch")
-    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+    from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
 
     helpers = _test_module("surrogates/test_mooring_train.py")
     helpers._shards(tmp_path / "data")
@@ -159,13 +159,13 @@ def test_mooring_train(tmp_path):
     args += ["--dataset-config", str(ROOT / "datasets" / "mooring_dataset.yaml")]
     _killed_while_writing(args, tmp_path, "model.npz")
     _resumed(args, tmp_path)
-    assert MooringSurrogate.load(model).metadata["delta_s"] == 0.1
+    assert MooringPredictor.load(model).metadata["delta_s"] == 0.1
 
 
 def test_bem_train(tmp_path):
     """Killed while writing the model file (the shipped dataset, a 5-epoch network): the re-run writes it whole."""
     pytest.importorskip("torch")
-    from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
+    from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
     cfg = tmp_path / "train.yaml"
     small = dict(depth=[1], width=[8], activation=["relu"], learning_rate=[0.01], max_epochs=5, batch_size=512)
@@ -175,4 +175,4 @@ def test_bem_train(tmp_path):
     _killed_while_writing(args, tmp_path, "model.npz")
     _plant_stale(tmp_path, "metrics.json")
     _resumed(args, tmp_path)
-    assert BemSurrogate.load(model).metadata["chosen"]["width"] == 8
+    assert BemPredictor.load(model).metadata["chosen"]["width"] == 8

@@ -50,12 +50,12 @@ def test_short_c2_run(tmp_path, cache_dir):
 def _narrowed_surrogate_design(tmp_path, lower_d: float) -> Path:
     """The nine-radius design with a copy of the shipped mooring surrogate whose domain starts at ``lower_d``."""
     from fowt_mdao.config import load_design
-    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+    from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
 
-    sur = MooringSurrogate.load(load_design(ROOT / "inputs" / "oc3_9radii.yaml").mooring_loads.surrogate_model)
+    sur = MooringPredictor.load(load_design(ROOT / "inputs" / "oc3_9radii.yaml").mooring_loads.surrogate_model)
     meta = copy.deepcopy(sur.metadata)
     meta["domain"]["chain_diameter_m"][0] = lower_d
-    MooringSurrogate(sur.model, sur.x_scaler, sur.y_scaler, meta).save(tmp_path / "narrow.npz")
+    MooringPredictor(sur.model, sur.x_scaler, sur.y_scaler, meta).save(tmp_path / "narrow.npz")
     doc = yaml.safe_load((ROOT / "inputs" / "oc3_9radii.yaml").read_text())
     doc["mooring_loads"] = {"method": "surrogate", "surrogate_model": str(tmp_path / "narrow.npz")}
     doc["turbine"]["rotor_file"] = str(ROOT / "inputs" / doc["turbine"]["rotor_file"])

@@ -6,7 +6,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.bem import CapytaineBEM, write_bem_outputs
-from fowt_mdao.surrogates.bem_surrogate import BemSurrogate, SurrogateDomainError
+from fowt_mdao.surrogates.bem_surrogate import BemPredictor, SurrogateDomainError
 
 
 class BEMSurrogate(CapytaineBEM):
@@ -23,7 +23,7 @@ class BEMSurrogate(CapytaineBEM):
 
     def setup(self):
         super().setup()  # the same inputs and outputs as CapytaineBEM
-        self._surrogate = BemSurrogate.load(self.options["model_path"])
+        self._surrogate = BemPredictor.load(self.options["model_path"])
 
     def compute(self, inputs, outputs):
         z, r = inputs["hull_stations_z"], inputs["hull_radii"]

@@ -8,7 +8,7 @@ import openmdao.api as om
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.surrogates.errors import SurrogateDomainError
-from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
 from fowt_mdao.surrogates.mooring_windows import layout_scalars
 
 
@@ -32,7 +32,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
 
     def setup(self):
         super().setup()  # the quasi-static component's contract
-        self._surrogate = MooringSurrogate.load(self.options["model_path"])
+        self._surrogate = MooringPredictor.load(self.options["model_path"])
 
     def compute(self, inputs, outputs):
         layout = self.layout(inputs)

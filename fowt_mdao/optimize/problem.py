@@ -49,9 +49,9 @@ def effective_bounds(opt: OptimizationFile, design: Design) -> tuple[dict, tuple
     c = opt.constraints.line_length_m
     length = (c.lower, c.upper) if c is not None else None
     if opt.restrict_to_surrogate_domain:
-        from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+        from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
 
-        dom = MooringSurrogate.load(design.mooring_loads.surrogate_model).metadata["domain"]
+        dom = MooringPredictor.load(design.mooring_loads.surrogate_model).metadata["domain"]
         lo, hi = bounds["alpha_moor"]
         bounds["alpha_moor"] = (max(lo, dom["alpha_moor"][0]), min(hi, dom["alpha_moor"][1]))
         lo, hi = length or dom["line_length_m"]

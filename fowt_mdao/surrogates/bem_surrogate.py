@@ -15,12 +15,16 @@ from fowt_mdao.physics.spar_geometry import make_profile
 from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 
-__all__ = ["BemSurrogate", "SurrogateDomainError"]
+__all__ = ["BemPredictor", "SurrogateDomainError"]
 
 
 @dataclass(frozen=True)
-class BemSurrogate:
-    """A trained network, its scalers and its metadata (domain, mass rule, dataset, metrics)."""
+class BemPredictor:
+    """The BEM surrogate's predictor: a trained network, its scalers and metadata (domain, mass rule, dataset, metrics).
+
+    Loaded from a model file and queried with :meth:`predict`; the OpenMDAO component around it is
+    :class:`fowt_mdao.components.bem_surrogate.BEMSurrogate`.
+    """
 
     model: Mlp
     x_scaler: Scaler
@@ -28,7 +32,7 @@ class BemSurrogate:
     metadata: dict
 
     @classmethod
-    def load(cls, path: str | Path) -> "BemSurrogate":
+    def load(cls, path: str | Path) -> "BemPredictor":
         """Read a model file written by :meth:`save`."""
         return cls(*load_network(path))
 

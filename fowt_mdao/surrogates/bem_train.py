@@ -12,7 +12,7 @@ from fowt_mdao.config import InputError
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.io.files import remove_stale_temporaries, write_json
 from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, load_dataset
-from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
+from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
 from fowt_mdao.surrogates.training import Hyper, search
 
@@ -101,7 +101,7 @@ def train_bem_surrogate(
         "torch": importlib.metadata.version("torch"),
         "training_time_s": time.perf_counter() - t0,
     }
-    BemSurrogate(res.chosen.model, res.x_scaler, res.y_scaler, meta).save(out)
+    BemPredictor(res.chosen.model, res.x_scaler, res.y_scaler, meta).save(out)
     worst = min(v["R2"] for v in by_col.values())
     echo(f"chosen: {meta['chosen']}; test R2 min over targets {worst:.5f}; written {out}")
     return meta

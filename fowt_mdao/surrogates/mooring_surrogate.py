@@ -84,8 +84,11 @@ def support_distance(scalars: np.ndarray, box: dict[str, list[float]], support: 
 
 
 @dataclass(frozen=True)
-class MooringSurrogate:
-    """Network, scalers and metadata (window half-width, sampling step, target, training domain, metrics)."""
+class MooringPredictor:
+    """The mooring surrogate's predictor: network, scalers and metadata (window, step, target, domain, metrics).
+
+    The OpenMDAO component around it is :class:`fowt_mdao.components.mooring_surrogate.MooringTensionSurrogate`.
+    """
 
     model: Mlp
     x_scaler: Scaler
@@ -93,7 +96,7 @@ class MooringSurrogate:
     metadata: dict
 
     @classmethod
-    def load(cls, path: str | Path) -> "MooringSurrogate":
+    def load(cls, path: str | Path) -> "MooringPredictor":
         """Read a model file."""
         return cls(*load_network(path))
 

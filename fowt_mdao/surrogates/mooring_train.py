@@ -11,7 +11,7 @@ from fowt_mdao.surrogates.bem_train import grid_from
 from fowt_mdao.surrogates.metrics import load_statistics, table15
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads, sample_layout
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES
-from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate, sample_support, shape_coverage
+from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, sample_support, shape_coverage
 from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features
 from fowt_mdao.surrogates.training import search, select
 
@@ -118,7 +118,7 @@ def train_mooring_surrogate(
     delta, half, res = next(b for b in best if b[2].chosen is chosen_trial)
     test = np.unique(groups[res.split[2]])  # the rows' records are the same for every Delta
     first = {"half_width": half, "delta_s": delta, "sample_dt_s": sample_dt, "target": target, "window_form": form}
-    sur = MooringSurrogate(res.chosen.model, res.x_scaler, res.y_scaler, first | {"baseline": physics.to_dict()})
+    sur = MooringPredictor(res.chosen.model, res.x_scaler, res.y_scaler, first | {"baseline": physics.to_dict()})
     stats, truth = [], []
     for k in test:
         given = None if baselines is None else (baselines[0][k], baselines[1][k])
@@ -137,7 +137,7 @@ def train_mooring_surrogate(
         "domain": domain | {"alpha_moor": shape_coverage(scalars)},
         "support": sample_support(scalars[np.isin(np.arange(scalars.shape[0]), test, invert=True)], domain),
     }
-    MooringSurrogate(sur.model, sur.x_scaler, sur.y_scaler, meta).save(out)
+    MooringPredictor(sur.model, sur.x_scaler, sur.y_scaler, meta).save(out)
     echo(
         f"chosen Delta {delta:g} s, {meta['chosen']}; test R2 of per-sample std: Fx "
         f"{table['fx_std']['R2']:.3f}, Fz {table['fz_std']['R2']:.3f}; written {out}"

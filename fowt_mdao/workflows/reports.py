@@ -7,7 +7,7 @@ import numpy as np
 from fowt_mdao.io.files import atomic_write
 from fowt_mdao.io.surrogate_plots import plot_nrmse_trend, plot_residual_diagnostics, plot_true_vs_predicted
 from fowt_mdao.surrogates.bem_dataset import TARGETS, feature_table, load_dataset
-from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
+from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.metrics import (
     LOAD_STATISTICS,
     load_statistics,
@@ -30,7 +30,7 @@ def _table(by: dict[str, dict], heads: list[str], rows: tuple[str, ...] = _ROWS)
 
 def bem_report(model_path: Path, data_dir: Path, out_md: Path, figures: Path) -> dict:
     """Predict the held-out test designs, write the markdown report and the figures; returns the metrics."""
-    sur = BemSurrogate.load(model_path)
+    sur = BemPredictor.load(model_path)
     data = load_dataset(data_dir)
     test_ids = np.array(sur.metadata["dataset"]["test_sample_ids"])
     keep = np.isin(data["sample_id"], test_ids)
@@ -89,10 +89,10 @@ def mooring_report(
     """Table 15 of the shipped mooring surrogate and time series / PSDs of a few test samples (Figs 35-36)."""
     from fowt_mdao.io.surrogate_plots import plot_series_and_psd
     from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics
-    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+    from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
     from fowt_mdao.surrogates.mooring_train import load_records, record_baselines, record_layouts
 
-    sur = MooringSurrogate.load(model_path)
+    sur = MooringPredictor.load(model_path)
     recs = load_records(data_dir)
     physics = BaselinePhysics.from_dict(sur.metadata["baseline"])
     layouts = record_layouts(recs["variables"], physics.chain)

@@ -95,10 +95,10 @@ def _surrogate_loads(args: tuple, motion: dict, pitch: np.ndarray, line: int, se
     with ``fallback: quasi-static`` warns and returns the quasi-static loads, as the C2 component does.
     """
     from fowt_mdao.surrogates.errors import SurrogateDomainError
-    from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate
+    from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
     from fowt_mdao.surrogates.mooring_windows import layout_scalars
 
-    sur = MooringSurrogate.load(settings.surrogate_model)
+    sur = MooringPredictor.load(settings.surrogate_model)
     layout = args[0]
     try:
         sur.check_domain(layout_scalars(layout))

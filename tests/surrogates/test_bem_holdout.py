@@ -15,7 +15,7 @@ import pytest
 
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
 from fowt_mdao.surrogates.bem_dataset import TARGETS
-from fowt_mdao.surrogates.bem_surrogate import BemSurrogate
+from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
 ROOT = Path(__file__).resolve().parents[2]
 # worst NRMSE over the four designs, measured with the shipped model
@@ -31,7 +31,7 @@ MEASURED_MEDIAN = 0.0121
 def holdout():
     data = np.load(ROOT / "tests" / "data" / "bem_holdout.npz")
     assert json.loads(str(data["metadata"]))["seed"] != 20261213  # not the training dataset's draw
-    sur = BemSurrogate.load(ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz")
+    sur = BemPredictor.load(ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz")
     nrmse, predictions = np.empty((data["draft"].size, len(TARGETS))), []
     for k, (draft, radii) in enumerate(zip(data["draft"], data["radii"], strict=True)):
         h = sur.predict(float(draft), radii, data["omega"])

@@ -7,7 +7,7 @@ import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
 from fowt_mdao.surrogates.errors import SurrogateDomainError
-from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate, sample_support, support_distance
+from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, sample_support, support_distance
 
 BOX = {"chain_diameter_m": [0.05, 0.09], "line_length_m": [700.0, 1100.0], "height_m": [170.0, 280.0]}
 BOX["span_m"] = [660.0, 930.0]
@@ -26,7 +26,7 @@ def test_support_of_a_lattice():
     assert support["k"] == 5 and 0.125 - 1e-9 <= support["radius"] <= np.hypot(0.125, 0.125) + 1e-9
     centre = np.full(4, 0.0625)  # 16 lattice points at 0.125
     assert_near_equal(support_distance(_scalars(centre)[0], BOX, support), 0.125, 1e-9)
-    sur = MooringSurrogate(None, None, None, {"domain": BOX, "support": support})
+    sur = MooringPredictor(None, None, None, {"domain": BOX, "support": support})
     sur.check_domain(_scalars(centre)[0])
     with pytest.raises(SurrogateDomainError, match="support radius"):
         sur.check_domain(_scalars(np.full(4, 0.9))[0])

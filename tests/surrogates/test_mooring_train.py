@@ -12,7 +12,7 @@ from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES
 
 pytest.importorskip("torch")
-from fowt_mdao.surrogates.mooring_surrogate import MooringSurrogate  # noqa: E402
+from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor  # noqa: E402
 from fowt_mdao.surrogates.mooring_train import train_mooring_surrogate  # noqa: E402
 
 #: OC3's chain (Table 11, ``inputs/oc3_reference.yaml``) and sea water: the quasi-static baseline's constants
@@ -74,7 +74,7 @@ def test_train_and_predict(tmp_path):
     assert meta["delta_s"] == 4.0  # a 2 s lag of broadband motion needs the wider window
     assert set(meta["test_metrics"]) == {"fx_mean", "fx_std", "fz_mean", "fz_std"}
     assert meta["test_metrics"]["fx_std"]["R2"] > 0.9
-    sur = MooringSurrogate.load(tmp_path / "m.npz")
+    sur = MooringPredictor.load(tmp_path / "m.npz")
     layout = sample_layout(dict(zip(VARIABLES, [0.07, 5.2, -70.0, 845.2, -320.0, 900.0], strict=False)), PHYSICS.chain)
     fx, fz = sur.predict(layout, np.zeros(50), np.full(50, -70.0), 0.05)
     assert fx.shape == (50,) and np.allclose(fz, 0.8 * fx, rtol=0.05)
@@ -121,7 +121,7 @@ def test_residual_target_learns_only_the_dynamics(tmp_path):
     assert meta["target"] == "residual"
     assert BaselinePhysics.from_dict(meta["baseline"]) == PHYSICS
     assert meta["test_metrics"]["fx_std"]["R2"] > 0.9 and meta["test_metrics"]["fx_mean"]["R2"] > 0.99
-    sur = MooringSurrogate.load(tmp_path / "m.npz")
+    sur = MooringPredictor.load(tmp_path / "m.npz")
     k = int(meta["test_sample_ids"][0])
     given = sur.predict(layouts[k], x_f[k], z_f[k], dt, qs[k])
     own = sur.predict(layouts[k], x_f[k], z_f[k], dt)

@@ -130,11 +130,20 @@ def _edit(raft: dict, what: str) -> tuple[dict, str]:
     if what == "wave heading":
         raft["cases"]["data"][0][8] = 30
         return raft, "cases.data[0].wave_heading"
+    if what == "wind heading":
+        raft["cases"]["data"][0][1] = 15
+        return raft, "cases.data[0].wind_heading"
+    if what == "rectangular":
+        raft["platform"]["members"][0]["shape"] = "rect"
+        return raft, "platform.members[0].shape"
     raft["cases"]["data"][0][4] = 10  # yaw
     return raft, "cases.data[0].yaw_misalign"
 
 
-@pytest.mark.parametrize("what", ["members", "inclined", "multi-segment", "unequal", "mixed", "wave heading", "yaw"])
+@pytest.mark.parametrize(
+    "what",
+    ["members", "inclined", "rectangular", "multi-segment", "unequal", "mixed", "wave heading", "wind heading", "yaw"],
+)
 def test_what_the_spar_model_cannot_represent_is_one_line_naming_the_raft_key(tmp_path, capsys, what):
     raft, key = _edit(yaml.safe_load(RAFT_OC3.read_text()), what)
     path = tmp_path / "raft.yaml"

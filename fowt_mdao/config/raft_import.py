@@ -53,13 +53,13 @@ class _Reader:
             raise self.refuse(f"{where}.{key}", value, "a number") from None
 
 
-def _per_station(reader: _Reader, value: Any, n: int, key: str) -> np.ndarray:
-    """A scalar or a list of one value per station as an array of n."""
+def _per_station(reader: _Reader, value: Any, n: int, key: str, per: str = "station") -> np.ndarray:
+    """A scalar or a list of one value per station (or per segment) as an array of n."""
     arr = np.atleast_1d(np.asarray(value, dtype=object))
     if arr.size == 1:
         arr = np.repeat(arr, n)
     if arr.size != n or any(isinstance(v, list | tuple) for v in arr):
-        raise reader.refuse(key, value, f"a number or one number per station ({n}); circular sections only")
+        raise reader.refuse(key, value, f"a number or one number per {per} ({n}); circular sections only")
     return arr.astype(float)
 
 
@@ -80,7 +80,7 @@ def _vertical_member(reader: _Reader, m: dict, key: str) -> tuple[np.ndarray, di
 
 def _mass(reader: _Reader, z: np.ndarray, m: dict, key: str) -> VerticalMember:
     n = z.size
-    fill = lambda name: _per_station(reader, m.get(name, 0.0), n - 1, f"{key}.{name}")  # noqa: E731 - per segment
+    fill = lambda name: _per_station(reader, m.get(name, 0.0), n - 1, f"{key}.{name}", "segment")  # noqa: E731
     caps = m.get("cap_stations") or []
     s = np.asarray(m["stations"], float)
     cap_z = [z[0] + (c - s[0]) / (s[-1] - s[0]) * (z[-1] - z[0]) for c in np.atleast_1d(caps)]

@@ -66,8 +66,7 @@ class StaticsGroup(om.Group):
         """
         self._converged = [0.0, 0.0, 0.0]  # last converged (surge, heave, pitch): still water until a solve
         self._from_still_water = True
-        if self._problem_meta is not None:  # solvers exist once set up
-            self.nonlinear_solver._recompute_jacobian = True
+        self.nonlinear_solver._recompute_jacobian = True
 
     def guess_nonlinear(self, inputs, outputs, residuals):
         """Start from the last converged state; after a failed solve, from the one before it.

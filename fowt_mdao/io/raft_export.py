@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from fowt_mdao.physics.spar_mass import VerticalMember, member_mass, total
+from fowt_mdao.physics.spar_mass import MassProperties, VerticalMember, keel_filled, member_mass, total
 
 CASE_KEYS = [
     "wind_speed",
@@ -101,38 +101,27 @@ def _spar_stations(hull: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
 
 def _ballast(z, d, t, rho_shell, mass, cg_z) -> tuple[np.ndarray, np.ndarray, dict]:
     """Per-segment fill lengths and one density that give the member ``mass`` [kg] and ``cg_z`` [m]."""
-    shell = total(
-        member_mass(VerticalMember(z, d, np.full(z.size, t), rho_shell, np.zeros(z.size - 1), np.zeros(z.size - 1)))
-    )
+    empty = VerticalMember(z, d, np.full(z.size, t), rho_shell, np.zeros(z.size - 1), np.zeros(z.size - 1))
+    shell = total(member_mass(empty))
     m_b = mass - shell.mass
     if m_b <= 0.0:
         raise ValueError(f"the shell alone ({shell.mass:.4g} kg) outweighs the platform ({mass:.4g} kg)")
     z_b = (mass * cg_z - shell.mass * shell.cg_z) / m_b  # the ballast's CG
 
-    def fill(height: float) -> np.ndarray:
-        return np.clip(height - (z[:-1] - z[0]), 0.0, np.diff(z))
-
-    def ballast_cg(height: float) -> float:
-        parts = member_mass(VerticalMember(z, d, np.full(z.size, t), rho_shell, fill(height), np.ones(z.size - 1)))
-        return parts["ballast"].cg_z
+    def ballast(height: float) -> MassProperties:  # at unit density: its CG does not depend on the density
+        return member_mass(keel_filled(empty, height, 1.0))["ballast"]
 
     lo, hi = 1e-6, float(-z[0])  # the ballast stays below the waterline
-    if not ballast_cg(lo) <= z_b <= ballast_cg(hi):
+    if not ballast(lo).cg_z <= z_b <= ballast(hi).cg_z:
         raise ValueError(f"no keel ballast puts the CG at {cg_z:.3f} m with this shell (ballast CG {z_b:.3f} m)")
     for _ in range(60):  # bisection: the ballast CG rises with its height
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if ballast_cg(mid) < z_b else (lo, mid)
-    lengths = fill(0.5 * (lo + hi))
-    unit = member_mass(VerticalMember(z, d, np.full(z.size, t), rho_shell, lengths, np.ones(z.size - 1)))["ballast"]
-    density = m_b / unit.mass
-    check = total(
-        member_mass(VerticalMember(z, d, np.full(z.size, t), rho_shell, lengths, np.where(lengths > 0, density, 0.0)))
-    )
-    return (
-        lengths,
-        np.where(lengths > 0, density, 0.0),
-        {"mass": check.mass, "cg_z": check.cg_z, "pitch_inertia_cg": check.pitch_inertia_cg},
-    )
+        lo, hi = (mid, hi) if ballast(mid).cg_z < z_b else (lo, mid)
+    height = 0.5 * (lo + hi)
+    member = keel_filled(empty, height, m_b / ballast(height).mass)
+    check = total(member_mass(member))
+    props = {"mass": check.mass, "cg_z": check.cg_z, "pitch_inertia_cg": check.pitch_inertia_cg}
+    return member.fill_length, member.fill_density, props
 
 
 def raft_platform(design: dict[str, Any], shell_thickness_m: float, shell_density_kg_m3: float) -> tuple[dict, dict]:

@@ -122,6 +122,13 @@ def total(parts: dict[str, MassProperties]) -> MassProperties:
     return out
 
 
+def keel_filled(member: VerticalMember, height: float, density: float) -> VerticalMember:
+    """The member with ballast of one density [kg/m^3] filling it from the keel up to ``height`` [m] above it."""
+    z = np.asarray(member.z, float)
+    lengths = np.clip(height - (z[:-1] - z[0]), 0.0, np.diff(z))
+    return dataclasses.replace(member, fill_length=lengths, fill_density=np.where(lengths > 0.0, density, 0.0))
+
+
 def float_with_ballast(
     member: VerticalMember, ballast_density: float, platform_mass: float
 ) -> tuple[VerticalMember, dict[str, MassProperties]]:
@@ -139,22 +146,15 @@ def float_with_ballast(
 
     """
     z = np.asarray(member.z, float)
-    empty = dataclasses.replace(member, fill_length=np.zeros(z.size - 1), fill_density=np.zeros(z.size - 1))
-    dry = total(member_mass(empty))
+    dry = total(member_mass(keel_filled(member, 0.0, 0.0)))
     if dry.mass >= platform_mass:
         raise BallastError(
             f"negative ballast: the shell and caps weigh {dry.mass:.4g} kg, the spar may weigh {platform_mass:.4g} kg"
         )
     top = min(0.0, float(z[-1])) - float(z[0])  # the ballast stays below the waterline
 
-    def filled(height: float) -> VerticalMember:
-        lengths = np.clip(height - (z[:-1] - z[0]), 0.0, np.diff(z))
-        return dataclasses.replace(
-            member, fill_length=lengths, fill_density=np.where(lengths > 0.0, ballast_density, 0.0)
-        )
-
     def mass(height: float) -> float:
-        return total(member_mass(filled(height))).mass
+        return total(member_mass(keel_filled(member, height, ballast_density))).mass
 
     if mass(top) < platform_mass:
         raise BallastError(
@@ -165,5 +165,5 @@ def float_with_ballast(
     while hi - lo > 1e-9:
         mid = 0.5 * (lo + hi)
         lo, hi = (mid, hi) if mass(mid) < platform_mass else (lo, mid)
-    out = filled(0.5 * (lo + hi))
+    out = keel_filled(member, 0.5 * (lo + hi), ballast_density)
     return out, member_mass(out)

@@ -79,6 +79,23 @@ def attach_recorder(prob: om.Problem, out_dir: Path, w: parallel.World) -> Path:
     return path
 
 
+def start_share(
+    w: parallel.World, design, case_ids: list[str], out: str, model, cache_dir, echo: Callable[[str], None]
+) -> tuple[list[str], Path, "Timer"]:
+    """The common start of ``run`` and ``evaluate``: this rank's cases, the results folder and its timer.
+
+    Rank 0 removes the temporaries an interrupted earlier run left in the folder, then runs the
+    design step (filling the BEM cache) before the other ranks, and the timer reports it.
+    """
+    mine, out_dir = parallel.share(case_ids, w), Path(out)
+    if w.root:  # before any rank writes
+        remove_stale_temporaries(out_dir)
+    timer = Timer(len(mine), parallel.rank_echo(w, echo))
+    parallel.root_first(w, lambda: prime_bem(design, model, cache_dir, w.local_comm))
+    timer("design")
+    return mine, out_dir, timer
+
+
 def run_recorded(
     design,
     cases,
@@ -148,12 +165,7 @@ def run_cases(
         echo(f"  case {cid}: not supported by this model; skipped")
     if not ok:
         raise PhysicsError("none of the cases is supported by this model yet")
-    mine, out_dir = parallel.share(list(ok), w), Path(out)
-    if w.root:  # before any rank writes: temporaries of an interrupted earlier run
-        remove_stale_temporaries(out_dir)
-    timer = Timer(len(mine), parallel.rank_echo(w, echo))
-    parallel.root_first(w, lambda: prime_bem(design, model, cache_dir, w.local_comm))
-    timer("design")
+    mine, out_dir, timer = start_share(w, design, list(ok), out, model, cache_dir, echo)
 
     def run_share() -> dict:
         if not mine:

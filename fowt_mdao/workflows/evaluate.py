@@ -10,7 +10,7 @@ from fowt_mdao import parallel
 from fowt_mdao.components.fatigue import LOCATIONS, SPECTRAL
 from fowt_mdao.config import load_design, load_dlc
 from fowt_mdao.groups.c1 import case_group_name
-from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
+from fowt_mdao.io.files import write_csv, write_json
 from fowt_mdao.model import check_sea_states, fatigue_options
 from fowt_mdao.physics.fatigue import lifetime_damage
 from fowt_mdao.workflows import (
@@ -19,8 +19,8 @@ from fowt_mdao.workflows import (
     finish_recording,
     loaded_line,
     model_choice,
-    prime_bem,
     run_recorded,
+    start_share,
 )
 from fowt_mdao.workflows.case_runner import CaseRunner
 
@@ -67,12 +67,7 @@ def evaluate(
     check_sea_states(design, dlc.cases, str(dlc_path))  # before any computation
     fat = fatigue_options(design, dlc)
     w = parallel.world()
-    mine, out_dir = parallel.share(list(dlc.cases), w), Path(out)
-    if w.root:  # before any rank writes: temporaries of an interrupted earlier run
-        remove_stale_temporaries(out_dir)
-    timer = Timer(len(mine), parallel.rank_echo(w, echo))
-    parallel.root_first(w, lambda: prime_bem(design, model, cache_dir, w.local_comm))
-    timer("design")
+    mine, out_dir, timer = start_share(w, design, list(dlc.cases), out, model, cache_dir, echo)
 
     def run_share() -> dict:
         return _evaluate_share(
@@ -165,11 +160,10 @@ def _evaluate_share(
 ) -> dict:
     """One rank's cases: per-case fatigue values and peaks, its part of Eq. (18); writes their CSVs if asked."""
     timer.restart()
-    keys = [f"{loc}{s}" for loc in LOCATIONS for s in ("",) + tuple(f"_{k}" for k in SPECTRAL)]
     probs = {cid: p for cid, p in fat["probabilities"].items() if cid in mine}
-    cases, damages = {}, {k: {} for k in keys}
+    cases = {}
     if not mine:
-        return {"cases": {}, "lifetime": dict.fromkeys(keys, 0.0), "seconds": {}}
+        return {"cases": {}, "lifetime": _lifetime({}, {}, dlc), "seconds": {}}
     if record:
         fatigue = fat | {"probabilities": probs}
         prob = run_recorded(design, dlc, mine, model, cache_dir, dlc_path, timer, out_dir, w, fatigue)
@@ -191,8 +185,6 @@ def _evaluate_share(
                 c["damage_1h"][loc] = get(f"damage_1h_{loc}").item()
                 c["del"][loc] = get(_DEL[loc][0]).item() * _DEL[loc][1]
                 c["spectral_damage_1h"][loc] = {k: get(f"damage_1h_{loc}_{k}").item() for k in SPECTRAL}
-            for k in keys:
-                damages[k][cid] = get(f"damage_1h_{k}").item()
         if save_timeseries:
             cols = {"time_s": get("time")}
             for col, (src, scale) in _COLUMNS.items():
@@ -204,12 +196,22 @@ def _evaluate_share(
             timer(cid)
     if record:
         finish_recording(prob)
-    years, hours = dlc.fatigue.design_life_years, dlc.fatigue.hours_per_year
-    lifetime = {
-        k: lifetime_damage([damages[k][c] for c in probs], [probs[c] for c in probs], years, hours) if probs else 0.0
-        for k in keys
-    }
-    return {"cases": cases, "lifetime": lifetime, "seconds": timer.seconds}
+    return {"cases": cases, "lifetime": _lifetime(cases, probs, dlc), "seconds": timer.seconds}
+
+
+def _lifetime(cases: dict, probs: dict[str, float], dlc) -> dict[str, float]:
+    """One rank's part of Eq. (18) per location, rainflow (``loc``) and spectral (``loc_method``)."""
+    ids, years, hours = list(probs), dlc.fatigue.design_life_years, dlc.fatigue.hours_per_year
+
+    def part(damage_1h: list[float]) -> float:
+        return lifetime_damage(damage_1h, [probs[c] for c in ids], years, hours) if ids else 0.0
+
+    out = {}
+    for loc in LOCATIONS:
+        out[loc] = part([cases[c]["damage_1h"][loc] for c in ids])
+        for k in SPECTRAL:
+            out[f"{loc}_{k}"] = part([cases[c]["spectral_damage_1h"][loc][k] for c in ids])
+    return out
 
 
 def _peak(series: np.ndarray, absolute: bool) -> float:

@@ -30,8 +30,8 @@ from machine import cpu_name  # noqa: E402  (benchmarks/machine.py, beside this 
 from fowt_mdao.components.bem import bem_variables, read_bem_inputs  # noqa: E402
 from fowt_mdao.config import load_cases, load_design  # noqa: E402
 from fowt_mdao.config.schema import Design  # noqa: E402
-from fowt_mdao.groups.c1 import case_group_name  # noqa: E402
 from fowt_mdao.model import build_problem  # noqa: E402
+from fowt_mdao.options import case_group_name  # noqa: E402
 from fowt_mdao.physics.hydro_coefficients import HydroCoefficients  # noqa: E402
 from fowt_mdao.registry import disciplines  # noqa: E402
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor  # noqa: E402

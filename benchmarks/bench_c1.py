@@ -88,7 +88,7 @@ def bench_verification(design, cases, cache_dir: str) -> dict:
 def bench_evaluation(design, cache_dir: str) -> dict:
     """One design evaluation (13 conditions with fatigue): model run, and the full command with its files."""
     from fowt_mdao.config import load_dlc
-    from fowt_mdao.model import fatigue_options
+    from fowt_mdao.options import fatigue_options
     from fowt_mdao.workflows.evaluate import evaluate
 
     dlc_path = ROOT / "cases" / "design_load_cases.yaml"

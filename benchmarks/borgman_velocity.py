@@ -12,8 +12,8 @@ import json
 from pathlib import Path
 
 from fowt_mdao.config import load_cases, load_design
-from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.model import build_problem
+from fowt_mdao.options import case_group_name
 from fowt_mdao.workflows import run_model_named
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -32,7 +32,8 @@ from fowt_mdao.adapters.rainflow import rainflow_cycles  # noqa: E402
 from fowt_mdao.config import load_cases, load_design, load_dlc  # noqa: E402
 from fowt_mdao.io.files import write_csv  # noqa: E402
 from fowt_mdao.io.mooring_plots import CycleCurves, TensionRecords, plot_cycle_methods, plot_tension_methods  # noqa: E402
-from fowt_mdao.model import build_problem, fatigue_options  # noqa: E402
+from fowt_mdao.model import build_problem  # noqa: E402
+from fowt_mdao.options import fatigue_options  # noqa: E402
 from fowt_mdao.physics.fatigue import (  # noqa: E402
     cumulative_cycle_curve,
     damage_equivalent_load,

@@ -10,45 +10,15 @@ from fowt_mdao.config import InputError, load_rotor
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
-from fowt_mdao.groups.c1 import C1Group, C2Group, DesignGroup, HydroGroup, case_group_name
+from fowt_mdao.groups.c1 import C1Group, C2Group, DesignGroup, HydroGroup
 from fowt_mdao.io.aero_table_file import provenance, read_aero_table
+from fowt_mdao.options import DYNAMICS_ONLY, MOORING_ONLY, case_group_name, design_values
 from fowt_mdao.physics.aero import AeroTable, band_dropped_variance, lookup
-from fowt_mdao.physics.fatigue import SNCurve, directionality_factor
 from fowt_mdao.physics.time_series import FftGrid, fft_grid
 from fowt_mdao.physics.waves import wavenumber
 from fowt_mdao.registry import disciplines
 
 MODELS = {"C1": C1Group, "C2": C2Group}
-
-
-def design_values(d: Design) -> dict[str, tuple[object, str]]:
-    """Promoted input name -> (value, units) for a design."""
-    hull, plat, tur, moor = d.platform.hull, d.platform, d.turbine, d.mooring
-    stations = hull.stations_z_m or list(np.linspace(-hull.draft_m, 0.0, len(hull.radii_m)))
-    damp = plat.additional_damping
-    return {
-        "hull_stations_z": (stations, "m"),
-        "hull_radii": (hull.radii_m, "m"),
-        "platform_mass": (plat.mass_kg, "kg"),
-        "platform_cg_z": (plat.cg_z_m, "m"),
-        "platform_pitch_inertia": (plat.pitch_inertia_cg_kg_m2, "kg*m**2"),
-        "rna_mass": (tur.rna.total_mass, "kg"),
-        "rna_cg_x": (tur.rna.cg_x, "m"),
-        "rna_cg_z": (tur.rna.cg_z, "m"),
-        "rna_pitch_inertia": (tur.rna.pitch_inertia_cg_kg_m2, "kg*m**2"),
-        "tower_stations_z": (tur.tower.stations_z_m, "m"),
-        "tower_outer_diameter": (tur.tower.outer_diameter_m, "m"),
-        "tower_wall_thickness": (tur.tower.wall_thickness_m, "m"),
-        "tower_density": (tur.tower.material_density_kg_m3, "kg/m**3"),
-        "chain_diameter": (moor.chain.nominal_diameter_m, "m"),
-        "fairlead_radius": (moor.fairlead_radius_m, "m"),
-        "fairlead_z": (moor.fairlead_z_m, "m"),
-        "anchor_radius": (moor.anchor_radius_m, "m"),
-        "line_length": (moor.unstretched_length_m, "m"),
-        "additional_damping_surge": (damp.surge_N_s_m, "N*s/m"),
-        "additional_damping_heave": (damp.heave_N_s_m, "N*s/m"),
-        "additional_damping_pitch": (damp.pitch_N_m_s_rad, "N*m*s/rad"),
-    }
 
 
 def supported_cases(cases: CasesFile | DesignLoadCases) -> tuple[dict, dict]:
@@ -154,11 +124,8 @@ def warn_band(table: AeroTable, grid: FftGrid, cid: str, case, cases_path: str) 
         )
 
 
-_DYNAMICS_ONLY = {"additional_damping_surge", "additional_damping_heave", "additional_damping_pitch"}
-_MOORING_ONLY = {"chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"}
-
-
-def _set_design(prob: om.Problem, design: Design, skip: frozenset = frozenset()) -> None:
+def set_design_values(prob: om.Problem, design: Design, skip: frozenset = frozenset()) -> None:
+    """Set a design's values (:func:`~fowt_mdao.options.design_values`) on a set-up problem, except ``skip``."""
     for name, (value, units) in design_values(design).items():
         if name not in skip:
             prob.set_val(name, value, units=units)
@@ -168,7 +135,7 @@ def build_hydro_problem(design: Design, cache_dir=None) -> om.Problem:
     """Problem for ``fowt-mdao hydro``: hydrostatics, BEM, still-water mooring, natural frequencies."""
     prob = om.Problem(HydroGroup(design=design, cache_dir=cache_dir), reports=False)
     prob.setup()
-    _set_design(prob, design, skip=frozenset(_DYNAMICS_ONLY))
+    set_design_values(prob, design, skip=DYNAMICS_ONLY)
     return prob
 
 
@@ -177,30 +144,8 @@ def build_design_problem(design: Design, model: str | None = None, cache_dir=Non
     hydro = disciplines(design, model)["hydro"]
     prob = om.Problem(DesignGroup(design=design, cache_dir=cache_dir, hydro=hydro), comm=comm, reports=False)
     prob.setup()
-    _set_design(prob, design, skip=frozenset(_DYNAMICS_ONLY | _MOORING_ONLY))
+    set_design_values(prob, design, skip=DYNAMICS_ONLY | MOORING_ONLY)
     return prob
-
-
-def fatigue_options(design: Design, dlc: DesignLoadCases) -> dict:
-    """FatigueDamage / LifetimeFatigue options of a design-load-case file (curves, R_mu, allowances)."""
-    f, a = dlc.fatigue, dlc.analysis
-    curves = {
-        loc: SNCurve(name, f.sn_curves[name].m, f.sn_curves[name].a)
-        for loc, name in (("tower_base", f.tower_base_curve), ("fairlead", f.fairlead_curve))
-    }
-    case = dict(
-        n_tower=len(design.turbine.tower.stations_z_m),
-        dt=a.time_step_s,
-        curves=curves,
-        r_mu=directionality_factor(dlc.wave_rose.directions_deg, dlc.wave_rose.probabilities),
-        scf=f.tower_base_scf,
-        corrosion_allowance=f.chain_corrosion_mm_per_year * 1e-3 * f.design_life_years,
-        half_cycles=f.half_cycles,
-        del_reference_cycles=f.del_reference_cycles_per_hour * a.duration_s / 3600.0,
-        g=design.environment.gravity_m_s2,
-    )
-    probabilities = {cid: c.probability for cid, c in dlc.cases.items() if c.kind == "fatigue"}
-    return dict(case=case, probabilities=probabilities, design_life_hours=f.design_life_years * f.hours_per_year)
 
 
 def build_problem(
@@ -239,7 +184,7 @@ def build_problem(
     )
     prob = om.Problem(group, comm=comm, reports=False)
     prob.setup()
-    _set_design(prob, design)
+    set_design_values(prob, design)
     for cid, case in chosen.items():
         set_case_environment(prob, cid, case)
     return prob

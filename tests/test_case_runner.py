@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.model import build_problem
+from fowt_mdao.options import case_group_name
 from fowt_mdao.workflows.case_runner import CaseRunner, run_model_named
 
 OUTPUTS = ("mean_surge", "mean_pitch", "fairlead_tension_ts", "surge_ts", "tower_base_my_ts")

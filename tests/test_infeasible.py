@@ -14,7 +14,7 @@ import yaml
 
 from fowt_mdao.cli import main
 from fowt_mdao.components.mooring_statics import MooringStatics
-from fowt_mdao.groups.c1 import mooring_options
+from fowt_mdao.options import mooring_options
 
 ROOT = Path(__file__).resolve().parents[1]
 RATED = {"wind_speed_m_s": 11.4, "turbulence_intensity": 0.14, "hs_m": 1.87, "tp_s": 7.48}

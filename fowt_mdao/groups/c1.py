@@ -1,6 +1,5 @@
 """C1Group and C2Group: design-level hydrostatics and BEM, then one CaseGroup per load case."""
 
-import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.bem import bem_variables
@@ -10,8 +9,14 @@ from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.natural_frequencies import NaturalFrequencies
 from fowt_mdao.groups.case import CaseGroup
 from fowt_mdao.groups.statics import StaticsGroup
-from fowt_mdao.options import chain_properties, mooring_layout
-from fowt_mdao.physics.mooring import taut_surge_limits
+from fowt_mdao.options import (
+    bem_options,
+    case_group_name,
+    case_options,
+    hydrostatics_options,
+    mooring_options,
+    statics_bounds,
+)
 from fowt_mdao.physics.time_series import fft_grid
 from fowt_mdao.registry import disciplines, hydro_component
 
@@ -51,30 +56,9 @@ class DesignGroup(om.Group):
 
     def setup(self):
         d, solver = self.options["design"], self.options["hydro"]
-        env = d.environment
-        n_hull, n_tower = len(d.platform.hull.radii_m), len(d.turbine.tower.stations_z_m)
-        self.add_subsystem(
-            "hydrostatics",
-            SparHydrostatics(n_hull=n_hull, n_tower=n_tower, rho=env.rho_water_kg_m3, g=env.gravity_m_s2),
-            promotes=["*"],
-        )
-        surrogate = dict(model_path=d.hydro.surrogate_model, fallback=d.hydro.fallback) if solver == "surrogate" else {}
-        self.add_subsystem(
-            "bem",
-            hydro_component(solver)(
-                **surrogate,
-                n_hull=n_hull,
-                omega=np.asarray(d.hydro.omega_rad_s, float),
-                water_depth=env.water_depth_m,
-                rho=env.rho_water_kg_m3,
-                g=env.gravity_m_s2,
-                max_panel_size=d.hydro.max_panel_size_m,
-                n_azimuth=d.hydro.n_azimuth,
-                cache_dir=self.options["cache_dir"],
-                on_done=self.options["progress"],
-            ),
-            promotes=["*"],
-        )
+        self.add_subsystem("hydrostatics", SparHydrostatics(**hydrostatics_options(d)), promotes=["*"])
+        bem = bem_options(d, solver, self.options["cache_dir"], self.options["progress"])
+        self.add_subsystem("bem", hydro_component(solver)(**bem), promotes=["*"])
 
 
 class HydroGroup(om.Group):
@@ -94,32 +78,6 @@ class HydroGroup(om.Group):
             "statics", StaticsGroup(mooring=mooring_options(d), bounds=statics_bounds(d)), promotes=["*"]
         )
         self.add_subsystem("eigen", NaturalFrequencies(n_bem=len(d.hydro.omega_rad_s)), promotes=["*"])
-
-
-def statics_bounds(d, max_strain: float = 0.02) -> dict:
-    """Bounds on the mean offsets: surge within every line's taut limit at ``max_strain``.
-
-    At those surges a line, stretched by ``max_strain`` (MoorPyMooring's limit), would be straight
-    from anchor to fairlead (:func:`~fowt_mdao.physics.mooring.taut_surge_limits`); beyond them
-    MoorPy fails, so Broyden's steps are kept inside.
-    """
-    return {
-        "surge": taut_surge_limits(mooring_layout(d), max_strain),
-        "heave": (-0.25 * d.platform.hull.draft_m, 0.25 * d.platform.hull.draft_m),
-        "pitch": (-0.3, 0.3),
-    }
-
-
-def mooring_options(d) -> dict:
-    """MooringStatics options of a design."""
-    env = d.environment
-    return dict(
-        headings_deg=tuple(d.mooring.line_headings_deg),
-        water_depth=env.water_depth_m,
-        rho=env.rho_water_kg_m3,
-        g=env.gravity_m_s2,
-        chain=chain_properties(d),
-    )
 
 
 class C1Group(om.Group):
@@ -162,62 +120,28 @@ class C1Group(om.Group):
             promotes=["*"],
         )
         grid = fft_grid(a.duration_s, a.time_step_s, a.omega_min_rad_s, a.omega_max_rad_s)
-        n_bem = len(d.hydro.omega_rad_s)
-        rotor_geo = dict(
-            hub_height=d.turbine.hub_height_m,
-            overhang=rotor.overhang_m if rotor else 0.0,
-            shaft_tilt_deg=rotor.shaft_tilt_deg if rotor else 0.0,
-        )
-        tower = dict(
-            n_tower=len(d.turbine.tower.stations_z_m),
-            rho_air=rotor.air_density_kg_m3 if rotor else 1.225,
-            shear_exponent=rotor.shear_exponent if rotor else 0.2,
-            g=d.environment.gravity_m_s2,
-            **rotor_geo,
-        )
         shared = MOORING_GEOMETRY + DYNAMICS_DESIGN_INPUTS + TOWER_DESIGN_INPUTS
         shared += ["net_buoyancy", "weight_moment_pitch"]
-        shared += [name for name, *_ in bem_variables(n_bem)]
+        shared += [name for name, *_ in bem_variables(len(d.hydro.omega_rad_s))]
         cases = self.add_subsystem("cases", om.ParallelGroup())
         for cid, case in self.options["cases"].items():
-            flags = dict(waves=case.has_waves, wind=case.has_wind)
-            aero = dict(table=self.options["aero_table"], grid=grid, **rotor_geo) if case.has_wind else None
-            dyn = dict(
-                grid=grid,
-                n_bem=n_bem,
-                n_hull=len(d.platform.hull.radii_m),
-                rho=d.environment.rho_water_kg_m3,
-                drag_coefficient=d.platform.drag_coefficient,
-                gamma=case.gamma,
-                viscous_rtol=a.viscous_rtol,
-                borgman_velocity=a.borgman_velocity,
-                **rotor_geo,
-                **flags,
-            )
-            ts = dict(
-                grid=grid,
-                seed=a.seed if case.seed is None else case.seed,
-                hub_height=d.turbine.hub_height_m,
-                label=cid,
-                on_done=progress,
-                **flags,
+            opts = case_options(
+                d,
+                a,
+                grid,
+                cid,
+                case,
+                choice["mooring_loads"],
+                rotor=rotor,
+                aero_table=self.options["aero_table"],
+                fatigue=fatigue,
+                bounds=self.options["bounds"],
+                progress=progress,
             )
             name = case_group_name(cid)
-            fat = fatigue["case"] if fatigue and cid in fatigue["probabilities"] else None
-            cases.add_subsystem(
-                name,
-                CaseGroup(
-                    mooring=mooring_options(d),
-                    aero=aero,
-                    dynamics=dyn,
-                    time_series=ts,
-                    tower=tower,
-                    fatigue=fat,
-                    bounds=self.options["bounds"] or statics_bounds(d),
-                    mooring_loads=mooring_loads_options(d, choice["mooring_loads"], grid.dt),
-                ),
-            )
-            self.promotes("cases", inputs=[(f"{name}.{v}", v) for v in shared + (["tower_mass"] if fat else [])])
+            cases.add_subsystem(name, CaseGroup(**opts))
+            extra = ["tower_mass"] if opts["fatigue"] is not None else []
+            self.promotes("cases", inputs=[(f"{name}.{v}", v) for v in shared + extra])
         if fatigue:
             probs = fatigue["probabilities"]
             self.add_subsystem(
@@ -244,16 +168,3 @@ class C2Group(C1Group):
     """
 
     MODEL = "C2"
-
-
-def mooring_loads_options(d, method: str, dt: float) -> dict:
-    """Options of the time-domain mooring-loads component beyond the mooring geometry."""
-    if method == "quasi-static":
-        return {"method": method}
-    ml = d.mooring_loads
-    return {"method": method, "model_path": ml.surrogate_model, "fallback": ml.fallback, "dt": dt}
-
-
-def case_group_name(case_id: str) -> str:
-    """Subsystem name of a case: '1.1' -> 'case_1_1'."""
-    return "case_" + "".join(ch if ch.isalnum() else "_" for ch in case_id)

@@ -10,9 +10,9 @@ from openmdao.core.driver import Driver
 from fowt_mdao.config import InputError
 from fowt_mdao.config.optimization_schema import DriverSettings, OptimizationFile
 from fowt_mdao.config.schema import CasesFile, Design
-from fowt_mdao.groups.c1 import case_group_name, statics_bounds
 from fowt_mdao.groups.optimization import MooringOptimizationGroup
-from fowt_mdao.model import MODELS, _set_design, load_aero, set_case_environment
+from fowt_mdao.model import MODELS, load_aero, set_case_environment, set_design_values
+from fowt_mdao.options import case_group_name, statics_bounds
 from fowt_mdao.physics.mooring_design import cost_rate, shape_parameter
 from fowt_mdao.physics.time_series import fft_grid
 
@@ -155,7 +155,7 @@ def build_optimization(
     if recorder is not None:
         prob.driver.add_recorder(om.SqliteRecorder(str(recorder)))
     prob.setup()
-    _set_design(prob, design, skip=frozenset({"fairlead_z", "line_length"}))
+    set_design_values(prob, design, skip=frozenset({"fairlead_z", "line_length"}))
     set_case_environment(prob, opt.case, case)
     for key, value in start.items():
         prob.set_val(DESIGN_VARIABLES[key][0], value, units=DESIGN_VARIABLES[key][1])

@@ -10,10 +10,9 @@ from pathlib import Path
 import numpy as np
 
 from fowt_mdao.config.optimization import load_optimization
-from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import atomic_write, write_json
 from fowt_mdao.model import build_problem
-from fowt_mdao.options import mooring_layout
+from fowt_mdao.options import case_group_name, mooring_layout
 from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.physics.mooring_design import chain_mass, cost_rate
 from fowt_mdao.workflows import run_model_named

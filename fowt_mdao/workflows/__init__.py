@@ -9,7 +9,6 @@ import openmdao.api as om
 
 from fowt_mdao import parallel
 from fowt_mdao.config import load_cases, load_design
-from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.io.netcdf import responses_dataset, write_netcdf
 from fowt_mdao.io.result_tables import spectra_columns
@@ -20,6 +19,7 @@ from fowt_mdao.model import (
     check_sea_states,
     supported_cases,
 )
+from fowt_mdao.options import case_group_name
 from fowt_mdao.physics.errors import PhysicsError
 from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.registry import disciplines

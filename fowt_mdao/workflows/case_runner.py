@@ -59,7 +59,7 @@ class CaseRunner:
     model, cache_dir, cases_path, comm
         As for :func:`fowt_mdao.model.build_problem`.
     fatigue : dict, optional
-        :func:`fowt_mdao.model.fatigue_options` of a design-load-case file; its fatigue cases get
+        :func:`fowt_mdao.options.fatigue_options` of a design-load-case file; its fatigue cases get
         1 h damage outputs. The lifetime sum (Eq. 18) is the caller's.
 
     """

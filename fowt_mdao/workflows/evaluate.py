@@ -9,9 +9,9 @@ import numpy as np
 from fowt_mdao import parallel
 from fowt_mdao.components.fatigue import LOCATIONS, SPECTRAL
 from fowt_mdao.config import load_design, load_dlc
-from fowt_mdao.groups.c1 import case_group_name
 from fowt_mdao.io.files import write_csv, write_json
-from fowt_mdao.model import check_sea_states, fatigue_options
+from fowt_mdao.model import check_sea_states
+from fowt_mdao.options import case_group_name, fatigue_options
 from fowt_mdao.physics.fatigue import lifetime_damage
 from fowt_mdao.workflows import (
     SUMMARY_SERIES,

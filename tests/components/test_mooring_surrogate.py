@@ -8,8 +8,7 @@ from openmdao.utils.assert_utils import assert_near_equal
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.mooring_surrogate import MooringTensionSurrogate
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
-from fowt_mdao.groups.c1 import mooring_options
-from fowt_mdao.options import mooring_layout
+from fowt_mdao.options import mooring_layout, mooring_options
 
 DT = 0.05
 N_TIME = 12000  # 600 s

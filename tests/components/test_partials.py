@@ -5,7 +5,7 @@ from openmdao.utils.assert_utils import assert_check_partials
 
 from fowt_mdao.components.equilibrium import StaticEquilibrium
 from fowt_mdao.components.mooring_statics import MooringStatics
-from fowt_mdao.groups.c1 import mooring_options
+from fowt_mdao.options import mooring_options
 
 
 def test_static_equilibrium_partials():

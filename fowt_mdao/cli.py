@@ -17,6 +17,7 @@ from fowt_mdao.cli_surrogates import PARALLEL_SURROGATE_COMMANDS, add_surrogate_
 from fowt_mdao.config import InputError
 from fowt_mdao.parallel import serial_only, world
 from fowt_mdao.physics.errors import PhysicsError
+from fowt_mdao.registry import HYDRO_SOLVER_NAMES, MODEL_NAMES, MOORING_LOADS_NAMES
 
 log = logging.getLogger("fowt_mdao")
 
@@ -302,7 +303,7 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("run", help="run the cases of a cases file")
     r.add_argument("cases")
     r.add_argument("--design", default="inputs/oc3_reference.yaml")
-    r.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the design file's model")
+    r.add_argument("--model", default=None, choices=MODEL_NAMES, help="default: the design file's model")
     r.add_argument("--out", default="results/run")
     r.add_argument("--plots", action="store_true", help="also draw the figures (else: fowt-mdao plot OUT)")
     r.add_argument("--record", action="store_true", help="OpenMDAO recorder of the final case: OUT/cases.sql")
@@ -312,18 +313,18 @@ def build_parser() -> argparse.ArgumentParser:
     pl.set_defaults(func=_cmd_plot)
     h = sub.add_parser("hydro", help="hydrostatics, natural frequencies and BEM coefficients")
     h.add_argument("design")
-    h.add_argument("--solver", default=None, choices=["capytaine", "surrogate"])
+    h.add_argument("--solver", default=None, choices=HYDRO_SOLVER_NAMES)
     h.add_argument("--out", required=True)
     h.set_defaults(func=_cmd_hydro)
     n = sub.add_parser("n2", help="OpenMDAO n2 diagram of the model")
     n.add_argument("design")
-    n.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the design file's model")
+    n.add_argument("--model", default=None, choices=MODEL_NAMES, help="default: the design file's model")
     n.add_argument("--out", default="n2.html")
     n.set_defaults(func=_cmd_n2)
     e = sub.add_parser("evaluate", help="fatigue, ultimate and serviceability over design load cases")
     e.add_argument("design")
     e.add_argument("--dlc", default="cases/design_load_cases.yaml")
-    e.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the design file's model")
+    e.add_argument("--model", default=None, choices=MODEL_NAMES, help="default: the design file's model")
     e.add_argument("--out", default="results/evaluation")
     e.add_argument("--save-timeseries", action="store_true", help="write each case's time series as CSV")
     e.add_argument("--plots", action="store_true", help="also draw the fatigue figures (saves the time series)")
@@ -331,7 +332,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.set_defaults(func=_cmd_evaluate)
     o = sub.add_parser("optimize", help="mooring-cost optimisation with IPOPT (paper Sec. 5)")
     o.add_argument("config")
-    o.add_argument("--model", default=None, choices=["C1", "C2"], help="default: the file's model")
+    o.add_argument("--model", default=None, choices=MODEL_NAMES, help="default: the file's model")
     o.add_argument("--out", default="results/optimization")
     o.set_defaults(func=_cmd_optimize)
     orp = sub.add_parser("optimize-report", help="verify optima with Capytaine + MoorDyn (like Table 17)")
@@ -342,7 +343,7 @@ def build_parser() -> argparse.ArgumentParser:
     m = sub.add_parser("mooring-tension", help="most loaded line's fairlead loads for a motion record (CSV)")
     m.add_argument("motion", help="CSV with time_s, surge_m, heave_m, pitch_deg")
     m.add_argument("--design", default="inputs/oc3_reference.yaml")
-    m.add_argument("--method", default="quasi-static", choices=["quasi-static", "moordyn", "surrogate"])
+    m.add_argument("--method", default="quasi-static", choices=MOORING_LOADS_NAMES)
     m.add_argument("--out", required=True)
     m.set_defaults(func=_cmd_mooring_tension)
     add_surrogate_parsers(sub)

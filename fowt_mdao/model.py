@@ -10,15 +10,13 @@ from fowt_mdao.config import InputError, load_rotor
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
-from fowt_mdao.groups.c1 import C1Group, C2Group, DesignGroup, HydroGroup
+from fowt_mdao.groups.c1 import DesignGroup, HydroGroup
 from fowt_mdao.io.aero_table_file import provenance, read_aero_table
 from fowt_mdao.options import DYNAMICS_ONLY, MOORING_ONLY, case_group_name, design_values
 from fowt_mdao.physics.aero import AeroTable, band_dropped_variance, lookup
 from fowt_mdao.physics.time_series import FftGrid, fft_grid
 from fowt_mdao.physics.waves import wavenumber
-from fowt_mdao.registry import disciplines
-
-MODELS = {"C1": C1Group, "C2": C2Group}
+from fowt_mdao.registry import MODEL_NAMES, disciplines, model_group
 
 
 def supported_cases(cases: CasesFile | DesignLoadCases) -> tuple[dict, dict]:
@@ -165,14 +163,14 @@ def build_problem(
     ``mpiexec``; default OpenMDAO's, which needs petsc4py on more than one rank).
     """
     name = model or design.model
-    if name not in MODELS:
-        raise ValueError(f"unknown model {name!r}; allowed: {', '.join(MODELS)}")
+    if name not in MODEL_NAMES:
+        raise ValueError(f"unknown model {name!r}; allowed: {', '.join(MODEL_NAMES)}")
     ok, _ = supported_cases(cases)
     chosen = {cid: ok[cid] for cid in (case_ids or list(ok))}
     check_sea_states(design, chosen, cases_path)
     windy = {cid: c for cid, c in chosen.items() if c.has_wind}
     rotor, table = load_aero(design, windy, cases.analysis, cases_path) if windy else (None, None)
-    group = MODELS[name](
+    group = model_group(name)(
         design=design,
         cases=chosen,
         analysis=cases.analysis,

@@ -6,6 +6,7 @@ what they return, and the model factory calls them to set values. Nothing here b
 
 import numpy as np
 
+from fowt_mdao.adapters.moordyn_sim import CHAIN_HYDRO_KEYS
 from fowt_mdao.config.schema import Design
 from fowt_mdao.physics.fatigue import SNCurve, directionality_factor
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, taut_surge_limits
@@ -127,6 +128,10 @@ def mooring_loads_options(d: Design, method: str, dt: float) -> dict:
     """Options of the time-domain mooring-loads component beyond the mooring geometry."""
     if method == "quasi-static":
         return {"method": method}
+    if method == "moordyn":
+        chain = d.mooring.chain
+        hydro = {key: getattr(chain, key) for key in CHAIN_HYDRO_KEYS}
+        return {"method": method, "dt": dt, "line_hydro": hydro}
     ml = d.mooring_loads
     return {"method": method, "model_path": ml.surrogate_model, "fallback": ml.fallback, "dt": dt}
 

@@ -1,24 +1,54 @@
-"""Config strings to component classes, and the disciplines each model (C1, C2) uses by default."""
+"""Every configurable choice as data: its names, the class behind each, and each model's defaults.
 
-from fowt_mdao.components.bem import CapytaineBEM
-from fowt_mdao.components.bem_surrogate import BEMSurrogate
-from fowt_mdao.components.mooring_surrogate import MooringTensionSurrogate
-from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
+This is the one source of the names: the schema's allowed values, the command line's choices, the
+groups' option values and the ``mooring-tension`` methods are read from here. Classes are named as
+``module:Class`` and imported on first use, so the config layer reads the names without importing
+a component.
+"""
 
-HYDRO_SOLVERS = {"capytaine": CapytaineBEM, "surrogate": BEMSurrogate}
-MOORING_LOADS = {"quasi-static": MooringTensionQuasiStatic, "surrogate": MooringTensionSurrogate}
+from importlib import import_module
+
+#: model name -> its group (Sec. 4): C1 physics-based, C2 surrogate-augmented
+MODELS = {"C1": "fowt_mdao.groups.c1:C1Group", "C2": "fowt_mdao.groups.c1:C2Group"}
+#: ``hydro.solver`` -> potential-flow component
+HYDRO_SOLVERS = {
+    "capytaine": "fowt_mdao.components.bem:CapytaineBEM",
+    "surrogate": "fowt_mdao.components.bem_surrogate:BEMSurrogate",
+}
+#: ``mooring_loads.method`` -> time-domain fairlead-loads component
+MOORING_LOADS = {
+    "quasi-static": "fowt_mdao.components.mooring_tension:MooringTensionQuasiStatic",
+    "moordyn": "fowt_mdao.components.mooring_moordyn:MooringTensionMoorDyn",
+    "surrogate": "fowt_mdao.components.mooring_surrogate:MooringTensionSurrogate",
+}
+#: what a surrogate does outside its training domain: fail, or run the physics it replaces
+HYDRO_FALLBACKS = ("none", "capytaine")
+MOORING_FALLBACKS = ("none", "quasi-static")
 # Sec. 4.2: C2 keeps MoorPy statics and stiffness and swaps the BEM solver and the time-domain tension.
 MODEL_DEFAULTS = {
     "C1": {"hydro": "capytaine", "mooring_loads": "quasi-static"},
     "C2": {"hydro": "surrogate", "mooring_loads": "surrogate"},
 }
 
+MODEL_NAMES = tuple(MODELS)
+HYDRO_SOLVER_NAMES = tuple(HYDRO_SOLVERS)
+MOORING_LOADS_NAMES = tuple(MOORING_LOADS)
+
 
 def _pick(table: dict, kind: str, name: str) -> type:
     try:
-        return table[name]
+        target = table[name]
     except KeyError:
         raise ValueError(f"unknown {kind} {name!r}; allowed: {', '.join(table)}") from None
+    if isinstance(target, str):
+        module, attr = target.split(":")
+        return getattr(import_module(module), attr)
+    return target
+
+
+def model_group(name: str) -> type:
+    """Group class of a model name (C1Group, C2Group)."""
+    return _pick(MODELS, "model", name)
 
 
 def hydro_component(name: str) -> type:
@@ -34,7 +64,9 @@ def mooring_loads_component(name: str) -> type:
 def disciplines(design, model: str | None = None) -> dict[str, str]:
     """The design's discipline choices: its explicit settings, else the defaults of ``model`` (or design.model)."""
     name = model or design.model
-    defaults = _pick(MODEL_DEFAULTS, "model", name)
+    if name not in MODEL_DEFAULTS:
+        raise ValueError(f"unknown model {name!r}; allowed: {', '.join(MODEL_DEFAULTS)}")
+    defaults = MODEL_DEFAULTS[name]
     return {
         "model": name,
         "hydro": design.hydro.solver or defaults["hydro"],

@@ -6,6 +6,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.bem import CapytaineBEM, write_bem_outputs
+from fowt_mdao.registry import HYDRO_FALLBACKS
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor, SurrogateDomainError
 
 
@@ -19,7 +20,7 @@ class BEMSurrogate(CapytaineBEM):
     def initialize(self):
         super().initialize()
         self.options.declare("model_path", desc="trained surrogate model file (.npz)")
-        self.options.declare("fallback", default="none", values=("none", "capytaine"), desc="out-of-domain action")
+        self.options.declare("fallback", default="none", values=HYDRO_FALLBACKS, desc="out-of-domain action")
 
     def setup(self):
         super().setup()  # the same inputs and outputs as CapytaineBEM

@@ -1,15 +1,13 @@
 """MooringTensionSurrogate: the C2 time-domain fairlead loads from the windowed network (Sec. 4.2)."""
 
-import warnings
-
 import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
+from fowt_mdao.registry import MOORING_FALLBACKS
 from fowt_mdao.surrogates.errors import SurrogateDomainError
-from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
-from fowt_mdao.surrogates.mooring_windows import layout_scalars
+from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, surrogate_fairlead_loads
 
 
 class MooringTensionSurrogate(MooringTensionQuasiStatic):
@@ -27,7 +25,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         self.options.declare("model_path", desc="trained mooring surrogate file (.npz)")
         self.options.declare("dt", types=float, desc="time step of the motion records [s]")
         self.options.declare(
-            "fallback", default="none", values=("none", "quasi-static"), desc="action outside the training domain"
+            "fallback", default="none", values=MOORING_FALLBACKS, desc="action outside the training domain"
         )
 
     def setup(self):
@@ -39,22 +37,18 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         motions = [inputs[name] for name in ("surge_ts", "heave_ts", "pitch_ts")]
         if not all(np.all(np.isfinite(m)) for m in motions):
             raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
-        scalars = layout_scalars(layout)
-        try:
-            self._surrogate.check_domain(scalars)
-        except SurrogateDomainError as exc:
-            if self.options["fallback"] != "quasi-static":
-                raise om.AnalysisError(f"{self.msginfo}: {exc}") from exc
-            warnings.warn(f"{exc}; falling back to the quasi-static mooring loads", stacklevel=2)
-            super().compute(inputs, outputs)
-            return
-        baseline = None
-        if self._surrogate.target == "residual":
-            super().compute(inputs, outputs)  # quasi-static loads: the residual's baseline
-            baseline = (outputs["fairlead_fx_ts"].copy(), outputs["fairlead_fz_ts"].copy())
+
+        def quasi_static():
+            super(MooringTensionSurrogate, self).compute(inputs, outputs)
+            return tuple(outputs[f"fairlead_{k}_ts"].copy() for k in ("tension", "fx", "fz"))
+
         line = most_loaded_line(inputs["fairlead_tension"], layout.headings_deg)
         x_f, z_f = line_fairlead_motion(layout, *motions, line)
-        fx, fz = self._surrogate.predict(layout, x_f, z_f, self.options["dt"], baseline)
-        outputs["fairlead_fx_ts"] = fx
-        outputs["fairlead_fz_ts"] = fz
-        outputs["fairlead_tension_ts"] = np.hypot(fx, fz)
+        try:
+            loads = surrogate_fairlead_loads(
+                self._surrogate, layout, x_f, z_f, self.options["dt"], quasi_static, self.options["fallback"]
+            )
+        except SurrogateDomainError as exc:
+            raise om.AnalysisError(f"{self.msginfo}: {exc}") from exc
+        for key, value in zip(("tension", "fx", "fz"), loads, strict=True):
+            outputs[f"fairlead_{key}_ts"] = value

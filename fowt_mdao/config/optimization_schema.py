@@ -5,6 +5,7 @@ from typing import Literal
 from pydantic import Field
 
 from fowt_mdao.config.base import StrictModel
+from fowt_mdao.registry import MODEL_NAMES
 
 
 class Bounds(StrictModel):
@@ -80,7 +81,7 @@ class OptimizationFile(StrictModel):
     design: str = Field(description="design file, relative to this file")
     cases: str = Field(description="cases file holding the rated case, relative to this file")
     case: str = Field(description="id of the rated case in the cases file")
-    model: Literal["C1", "C2"] = "C2"
+    model: Literal[MODEL_NAMES] = "C2"
     """C1 or C2."""
     cost: Cost
     """Chain cost calibration."""

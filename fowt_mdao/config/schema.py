@@ -5,6 +5,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from fowt_mdao.config.base import StrictModel
+from fowt_mdao.registry import HYDRO_FALLBACKS, HYDRO_SOLVER_NAMES, MODEL_NAMES, MOORING_FALLBACKS, MOORING_LOADS_NAMES
 
 
 class Environment(StrictModel):
@@ -184,11 +185,11 @@ class Mooring(StrictModel):
 class Hydro(StrictModel):
     """Potential-flow settings: solver, BEM frequencies and mesh."""
 
-    solver: Literal["capytaine", "surrogate"] | None = Field(
+    solver: Literal[HYDRO_SOLVER_NAMES] | None = Field(
         None, description="potential-flow solver; unset: the model's (C1 capytaine, C2 surrogate)"
     )
     surrogate_model: str = Field("bem_surrogate", description="shipped model name (fowt_mdao/data) or a .npz path")
-    fallback: Literal["none", "capytaine"] = "none"
+    fallback: Literal[HYDRO_FALLBACKS] = "none"
     """Outside the BEM surrogate's domain: none (an error) or capytaine."""
     omega_rad_s: list[float] = Field(min_length=2)
     """BEM frequencies, increasing; coefficients are interpolated between them."""
@@ -199,13 +200,13 @@ class Hydro(StrictModel):
 
 
 class MooringLoads(StrictModel):
-    """Time-domain fairlead loads of the upwind line: quasi-static MoorPy or the mooring surrogate."""
+    """Time-domain fairlead loads of the most loaded line: quasi-static MoorPy, MoorDyn or the mooring surrogate."""
 
-    method: Literal["quasi-static", "surrogate"] | None = Field(
-        None, description="unset: the model's (C1 quasi-static, C2 surrogate)"
+    method: Literal[MOORING_LOADS_NAMES] | None = Field(
+        None, description="unset: the model's (C1 quasi-static, C2 surrogate); moordyn simulates the line"
     )
     surrogate_model: str = Field("mooring_surrogate", description="shipped model name (fowt_mdao/data) or a .npz path")
-    fallback: Literal["none", "quasi-static"] = "none"
+    fallback: Literal[MOORING_FALLBACKS] = "none"
     """Outside the mooring surrogate's domain: none (an error) or quasi-static."""
 
 
@@ -214,7 +215,7 @@ class Design(StrictModel):
 
     name: str
     """Name of the design."""
-    model: Literal["C1", "C2"] = Field("C1", description="C1 physics-based, C2 surrogate-augmented (Sec. 4)")
+    model: Literal[MODEL_NAMES] = Field("C1", description="C1 physics-based, C2 surrogate-augmented (Sec. 4)")
     environment: Environment
     """Site and fluid constants."""
     platform: Platform

@@ -18,7 +18,7 @@ from fowt_mdao.options import (
     statics_bounds,
 )
 from fowt_mdao.physics.time_series import fft_grid
-from fowt_mdao.registry import disciplines, hydro_component
+from fowt_mdao.registry import HYDRO_SOLVER_NAMES, disciplines, hydro_component
 
 DYNAMICS_DESIGN_INPUTS = [
     "hull_stations_z",
@@ -52,7 +52,7 @@ class DesignGroup(om.Group):
         self.options.declare("design", desc="validated Design")
         self.options.declare("cache_dir", default=None, allow_none=True, desc="BEM cache folder")
         self.options.declare("progress", default=None, allow_none=True, desc="callback(label) when done")
-        self.options.declare("hydro", default="capytaine", values=("capytaine", "surrogate"), desc="BEM solver")
+        self.options.declare("hydro", default="capytaine", values=HYDRO_SOLVER_NAMES, desc="BEM solver")
 
     def setup(self):
         d, solver = self.options["design"], self.options["hydro"]

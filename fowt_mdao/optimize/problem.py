@@ -11,10 +11,11 @@ from fowt_mdao.config import InputError
 from fowt_mdao.config.optimization_schema import DriverSettings, OptimizationFile
 from fowt_mdao.config.schema import CasesFile, Design
 from fowt_mdao.groups.optimization import MooringOptimizationGroup
-from fowt_mdao.model import MODELS, load_aero, set_case_environment, set_design_values
+from fowt_mdao.model import load_aero, set_case_environment, set_design_values
 from fowt_mdao.options import case_group_name, statics_bounds
 from fowt_mdao.physics.mooring_design import cost_rate, shape_parameter
 from fowt_mdao.physics.time_series import fft_grid
+from fowt_mdao.registry import model_group
 
 #: design variable -> (promoted name, units, Table 12 key in the optimisation file)
 DESIGN_VARIABLES = {
@@ -114,7 +115,7 @@ def build_optimization(
     chosen = {opt.case: case}
     rotor, table = load_aero(design, chosen, cases.analysis, opt.cases) if case.has_wind else (None, None)
     bounds = statics_bounds(design) | {"surge": (-opt.statics_surge_bound_m, opt.statics_surge_bound_m)}
-    inner = MODELS[model](
+    inner = model_group(model)(
         design=design,
         cases=chosen,
         analysis=cases.analysis,

@@ -1,5 +1,7 @@
 """The mooring-load surrogate: windowed network from fairlead motion to upwind F_x(t), F_z(t) or their residual."""
 
+import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -181,3 +183,31 @@ class MooringPredictor:
             z[rows] = self.unscaled_model(window_features(scalars, xs, zs, half, rows=rows, form=form))
         y = self.y_scaler.inverse(z) * 1e3  # kN -> N
         return np.interp(t, grid, y[:, 0]), np.interp(t, grid, y[:, 1])
+
+
+def surrogate_fairlead_loads(
+    predictor: MooringPredictor,
+    layout: MooringLayout,
+    x_f: np.ndarray,
+    z_f: np.ndarray,
+    dt: float,
+    quasi_static: Callable[[], tuple[np.ndarray, np.ndarray, np.ndarray]],
+    fallback: str = "none",
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(tension, F_x, F_z) [N] of a line from the surrogate: domain check, fallback, baseline, prediction.
+
+    The one predict path of the C2 component and of ``mooring-tension --method surrogate``.
+    ``quasi_static`` returns the line's quasi-static (tension, F_x, F_z) at the same samples: the
+    residual model's baseline, and the result outside the domain with ``fallback='quasi-static'``
+    (with a warning; with ``'none'`` the :class:`SurrogateDomainError` propagates).
+    """
+    try:
+        predictor.check_domain(layout_scalars(layout))
+    except SurrogateDomainError as exc:
+        if fallback != "quasi-static":
+            raise
+        warnings.warn(f"{exc}; falling back to the quasi-static mooring loads", stacklevel=2)
+        return quasi_static()
+    baseline = quasi_static()[1:] if predictor.target == "residual" else None
+    fx, fz = predictor.predict(layout, x_f, z_f, dt, baseline)
+    return np.hypot(fx, fz), fx, fz

@@ -1,6 +1,5 @@
 """``fowt-mdao mooring-tension``: fairlead loads of the most loaded line for any platform motion record."""
 
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -10,9 +9,10 @@ from fowt_mdao.config import InputError, load_design
 from fowt_mdao.io.files import write_csv
 from fowt_mdao.options import mooring_layout
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
+from fowt_mdao.registry import MOORING_LOADS_NAMES
 
 COLUMNS = ("time_s", "surge_m", "heave_m", "pitch_deg")
-METHODS = ("quasi-static", "moordyn", "surrogate")
+METHODS = MOORING_LOADS_NAMES
 
 
 def read_motion(path: Path) -> dict[str, np.ndarray]:
@@ -88,30 +88,21 @@ def _quasi_static_loads(args: tuple, motion: dict, pitch: np.ndarray, line: int)
 
 
 def _surrogate_loads(args: tuple, motion: dict, pitch: np.ndarray, line: int, settings) -> FairleadLoads:
-    """The design's mooring surrogate on line ``line``'s fairlead motion (a residual model on the quasi-static loads).
+    """The design's mooring surrogate on line ``line``'s fairlead motion, exactly as the C2 component runs it.
 
     ``settings`` is the design's ``mooring_loads``: its model file and fallback. A line outside the
     training domain raises :class:`~fowt_mdao.surrogates.errors.SurrogateDomainError` (exit 3), or
-    with ``fallback: quasi-static`` warns and returns the quasi-static loads, as the C2 component does.
+    with ``fallback: quasi-static`` warns and returns the quasi-static loads.
     """
-    from fowt_mdao.surrogates.errors import SurrogateDomainError
-    from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
-    from fowt_mdao.surrogates.mooring_windows import layout_scalars
+    from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, surrogate_fairlead_loads
 
-    sur = MooringPredictor.load(settings.surrogate_model)
+    def quasi_static():
+        qs = _quasi_static_loads(args, motion, pitch, line)
+        return qs.tension, qs.fx, qs.fz
+
     layout = args[0]
-    try:
-        sur.check_domain(layout_scalars(layout))
-    except SurrogateDomainError as exc:
-        if settings.fallback != "quasi-static":
-            raise
-        warnings.warn(f"{exc}; falling back to the quasi-static mooring loads", stacklevel=2)
-        return _quasi_static_loads(args, motion, pitch, line)
     x_f, z_f = line_fairlead_motion(layout, motion["surge_m"], motion["heave_m"], pitch, line)
     dt = float(motion["time_s"][1] - motion["time_s"][0])
-    baseline = None
-    if sur.target == "residual":
-        qs = _quasi_static_loads(args, motion, pitch, line)
-        baseline = (qs.fx, qs.fz)
-    fx, fz = sur.predict(layout, x_f, z_f, dt, baseline)
-    return FairleadLoads(tension=np.hypot(fx, fz), fx=fx, fz=fz)
+    predictor = MooringPredictor.load(settings.surrogate_model)
+    tension, fx, fz = surrogate_fairlead_loads(predictor, layout, x_f, z_f, dt, quasi_static, settings.fallback)
+    return FairleadLoads(tension=tension, fx=fx, fz=fz)

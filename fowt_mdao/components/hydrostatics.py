@@ -14,6 +14,32 @@ from fowt_mdao.physics.hydrostatics import (
 from fowt_mdao.physics.spar_geometry import SparProfile
 
 
+_HULL = ["hull_stations_z", "hull_radii"]
+_TOWER = ["tower_stations_z", "tower_outer_diameter", "tower_wall_thickness", "tower_density"]
+_MASS = ["platform_mass", "rna_mass", *_TOWER]
+_MOMENT = [*_MASS, "platform_cg_z", "rna_cg_z"]
+_DEPENDS = {  # output -> the inputs it depends on
+    "displaced_volume": _HULL,
+    "cb_z": _HULL,
+    "waterplane_area": ["hull_radii"],
+    "c33": ["hull_radii"],
+    "c55_hydrostatic": _HULL,
+    "c55_gravitational": _MOMENT,
+    "c55_total": _HULL + _MOMENT,
+    "metacentric_height": [*_HULL, "platform_cg_z"],
+    "total_mass": _MASS,
+    "total_cg_z": _MOMENT,
+    "tower_mass": _TOWER,
+    "tower_cg_z": _TOWER[:3],  # the density cancels
+    "m11": _MASS,
+    "m15": _MOMENT,
+    "m33": _MASS,
+    "m55": [*_MOMENT, "platform_pitch_inertia", "rna_pitch_inertia"],
+    "net_buoyancy": _HULL + _MASS,
+    "weight_moment_pitch": ["rna_mass", "rna_cg_x"],
+}
+
+
 class SparHydrostatics(om.ExplicitComponent):
     """Displaced volume, CB, waterplane, C33, C55 (hydrostatic + gravitational) and the mass matrix."""
 
@@ -75,6 +101,10 @@ class SparHydrostatics(om.ExplicitComponent):
             units="N*m",
             desc="pitch moment of the RNA weight about the origin, g m_RNA x_RNA (CG off the tower axis)",
         )
+
+        # pure numpy and complex-step safe (physics/hydrostatics, physics/spar_geometry)
+        for of, wrt in _DEPENDS.items():
+            self.declare_partials(of, wrt, method="cs")
 
     def compute(self, inputs, outputs):
         rho, g = self.options["rho"], self.options["g"]

@@ -59,22 +59,27 @@ def hydrostatics(profile: SparProfile, rho: float, g: float) -> Hydrostatics:
     )
 
 
+def linear_interp(x: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
+    """``np.interp`` inside [xp[0], xp[-1]] that also carries complex steps in x, xp and fp."""
+    i = np.clip(np.searchsorted(xp.real, x.real, side="right") - 1, 0, xp.size - 2)
+    return fp[i] + (x - xp[i]) * (fp[i + 1] - fp[i]) / (xp[i + 1] - xp[i])
+
+
 def tower_mass_item(z: np.ndarray, d: np.ndarray, t: np.ndarray, density: float) -> MassItem:
     """Mass, CG and pitch inertia about the CG of a tapered thin-walled circular tower.
 
     Outer diameter and wall thickness vary linearly between stations; the section's own
     rotary inertia (m (r_o^2 + r_i^2) / 4 per unit length) is included.
     """
-    z = np.asarray(z, float)
+    z = np.asarray(z)
     zz = np.linspace(z[0], z[-1], 2001)
-    dd = np.interp(zz, z, np.asarray(d, float))
-    tt = np.interp(zz, z, np.asarray(t, float))
+    dd, tt = linear_interp(zz, z, np.asarray(d)), linear_interp(zz, z, np.asarray(t))
     ro, ri = dd / 2.0, dd / 2.0 - tt
     mpl = density * np.pi * (ro**2 - ri**2)
     mass = np.trapezoid(mpl, zz)
     cg = np.trapezoid(mpl * zz, zz) / mass
     inertia = np.trapezoid(mpl * ((zz - cg) ** 2 + (ro**2 + ri**2) / 4.0), zz)
-    return MassItem(mass=float(mass), cg_z=float(cg), inertia_cg=float(inertia))
+    return MassItem(mass=mass, cg_z=cg, inertia_cg=inertia)
 
 
 def mass_matrix(items: list[MassItem]) -> np.ndarray:

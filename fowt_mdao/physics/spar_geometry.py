@@ -1,4 +1,7 @@
-"""Axisymmetric spar hull: a piecewise-linear radius profile from the keel to the still waterline."""
+"""Axisymmetric spar hull: a piecewise-linear radius profile from the keel to the still waterline.
+
+The integrals are complex-step safe (no casts to float), so components may differentiate them with ``cs``.
+"""
 
 from dataclasses import dataclass
 
@@ -28,12 +31,12 @@ class SparProfile:
     @property
     def draft(self) -> float:
         """Draft [m]."""
-        return float(-self.z[0])
+        return -self.z[0]
 
     @property
     def waterline_radius(self) -> float:
         """Radius at the still waterline [m]."""
-        return float(self.r[-1])
+        return self.r[-1]
 
 
 def make_profile(radii: np.ndarray, draft: float, stations_z: np.ndarray | None = None) -> SparProfile:
@@ -52,7 +55,7 @@ def _segment_integral(profile: SparProfile, integrand) -> float:
         t = 0.5 * (1.0 + _GAUSS_X)
         zq = z0 + (z1 - z0) * t
         rq = r0 + (r1 - r0) * t
-        total += half * float(np.sum(_GAUSS_W * integrand(zq, rq)))
+        total += half * np.sum(_GAUSS_W * integrand(zq, rq))
     return total
 
 
@@ -68,12 +71,12 @@ def centre_of_buoyancy_z(profile: SparProfile) -> float:
 
 def waterplane_area(profile: SparProfile) -> float:
     """Waterplane area [m^2]."""
-    return float(np.pi * profile.waterline_radius**2)
+    return np.pi * profile.waterline_radius**2
 
 
 def waterplane_inertia(profile: SparProfile) -> float:
     """Second moment of the waterplane area about the y axis [m^4]."""
-    return float(np.pi * profile.waterline_radius**4 / 4.0)
+    return np.pi * profile.waterline_radius**4 / 4.0
 
 
 def drag_strips(profile: SparProfile, max_length: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

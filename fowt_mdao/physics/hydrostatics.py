@@ -60,9 +60,10 @@ def hydrostatics(profile: SparProfile, rho: float, g: float) -> Hydrostatics:
 
 
 def linear_interp(x: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
-    """``np.interp`` inside [xp[0], xp[-1]] that also carries complex steps in x, xp and fp."""
+    """``np.interp`` inside [xp[0], xp[-1]] (its arithmetic, bit for bit) that also carries complex steps."""
     i = np.clip(np.searchsorted(xp.real, x.real, side="right") - 1, 0, xp.size - 2)
-    return fp[i] + (x - xp[i]) * (fp[i + 1] - fp[i]) / (xp[i + 1] - xp[i])
+    slope = (fp[i + 1] - fp[i]) / (xp[i + 1] - xp[i])
+    return np.where(x.real == xp[-1].real, fp[-1], slope * (x - xp[i]) + fp[i])
 
 
 def tower_mass_item(z: np.ndarray, d: np.ndarray, t: np.ndarray, density: float) -> MassItem:

@@ -110,11 +110,33 @@ def solve_bem(
                 cpt.DiffractionProblem(body=body, wave_direction=0.0, omega=w, water_depth=depth, rho=rho, g=g)
             )
     try:
-        with contextlib.redirect_stdout(io.StringIO()):
+        with contextlib.redirect_stdout(io.StringIO()), _seeded_prony():
             results = cpt.BEMSolver().solve_all(problems, progress_bar=False)
     except Exception as exc:  # Capytaine raises many types
         raise BEMError(f"Capytaine failed: {exc}") from exc
     return _collect(results, np.asarray(omega, float), froude_krylov)
+
+
+PRONY_SEED = 20240101  # seed of the jitter in Capytaine's finite-depth Prony fits (any fixed value)
+
+
+@contextlib.contextmanager
+def _seeded_prony():
+    """Make Capytaine's finite-depth Green function reproducible during one solve.
+
+    Capytaine 3 fits the finite-depth Green function with a Prony decomposition whose sample range
+    is jittered by up to 1 % from an unseeded module generator (``prony_decomposition.RNG``), so two
+    runs of the same problem differ by up to 2e-6 of the added mass. A fixed seed per solve makes
+    the coefficients a function of the hull and the frequencies alone; the fits are cached per
+    solver instance, and every solve makes a new one.
+    """
+    prony = require("capytaine.tools.prony_decomposition", "core")
+    saved = prony.RNG
+    prony.RNG = np.random.default_rng(PRONY_SEED)
+    try:
+        yield
+    finally:
+        prony.RNG = saved
 
 
 def _collect(results, omega: np.ndarray, froude_krylov) -> HydroCoefficients:

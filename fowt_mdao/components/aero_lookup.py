@@ -39,9 +39,10 @@ class AeroLookup(om.ExplicitComponent):
                 units="N",
                 desc=f"fluctuating thrust complex amplitudes on the response band, {part} part",
             )
-        self.declare_partials(
-            ["aero_force_surge", "aero_force_heave", "aero_moment_pitch"], "mean_pitch", method="fd", step=1e-4
-        )
+        # a multilinear table lookup: finite differences, declared here (steps well inside a cell); the
+        # statics' Broyden solver starts from the forward-difference pitch slopes
+        self.declare_partials("*", "mean_pitch", method="fd", step=1e-4)
+        self.declare_partials("*", ["wind_speed", "turbulence_intensity"], method="fd", form="central", step=1e-5)
 
     def compute(self, inputs, outputs):
         o = self.options

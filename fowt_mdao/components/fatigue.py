@@ -104,6 +104,13 @@ class LifetimeFatigue(om.ExplicitComponent):
             self.add_output(f"lifetime_damage_{loc}", 0.0, desc=f"{loc} lifetime rainflow damage (Eq. 18)")
             for method in SPECTRAL:
                 self.add_output(f"lifetime_damage_{loc}_{method}", 0.0, desc=f"{loc} lifetime {method} damage")
+        hours = self.options["design_life_hours"]
+        for tag, p in self.options["probabilities"].items():  # linear: constant partials
+            for loc in LOCATIONS:
+                for suffix in ("",) + tuple(f"_{m}" for m in SPECTRAL):
+                    self.declare_partials(
+                        f"lifetime_damage_{loc}{suffix}", f"damage_1h_{loc}{suffix}__{tag}", val=hours * p
+                    )
 
     def compute(self, inputs, outputs):
         hours = self.options["design_life_hours"]

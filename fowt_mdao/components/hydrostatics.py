@@ -13,7 +13,6 @@ from fowt_mdao.physics.hydrostatics import (
 )
 from fowt_mdao.physics.spar_geometry import SparProfile
 
-
 _HULL = ["hull_stations_z", "hull_radii"]
 _TOWER = ["tower_stations_z", "tower_outer_diameter", "tower_wall_thickness", "tower_density"]
 _MASS = ["platform_mass", "rna_mass", *_TOWER]

@@ -20,6 +20,9 @@ class NaturalFrequencies(om.ExplicitComponent):
         add_mass_stiffness_inputs(self)
         for dof in ("surge", "heave", "pitch"):
             self.add_output(f"natural_frequency_{dof}", 0.0, units="Hz", desc=f"{dof} natural frequency")
+        # an eigenvalue problem iterated on A(omega): central differences, declared here
+        wrt = ["A11", "A15", "A33", "A55", "m11", "m15", "m33", "m55", "c33", "c55_total", "k_moor_*"]
+        self.declare_partials("*", wrt, method="fd", form="central", step=1e-6, step_calc="rel_avg")
 
     def compute(self, inputs, outputs):
         hydro = read_bem_inputs(inputs)

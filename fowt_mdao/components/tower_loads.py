@@ -3,7 +3,16 @@
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.physics.tower_loads import tower_base_moment, tower_drag_moment, tower_strips
+from fowt_mdao.physics.tower_loads import (
+    tower_base_moment,
+    tower_base_moment_slopes,
+    tower_drag_moment,
+    tower_strips,
+)
+
+_SERIES = {"thrust": "thrust_ts", "surge_acc": "surge_acc_ts", "pitch_acc": "pitch_acc_ts", "pitch": "pitch_ts"}
+_TOWER = ["tower_stations_z", "tower_outer_diameter", "tower_wall_thickness", "tower_density"]
+_RNA = ["rna_mass", "rna_cg_x", "rna_cg_z", "rna_pitch_inertia"]
 
 
 class TowerBaseLoads(om.ExplicitComponent):
@@ -40,13 +49,40 @@ class TowerBaseLoads(om.ExplicitComponent):
         self.add_input("rna_pitch_inertia", 0.0, units="kg*m**2", desc="RNA pitch inertia about its CG")
         self.add_output("tower_base_my_ts", np.zeros(nt), units="N*m", desc="tower-base fore-aft bending moment")
         self.add_output("tower_drag_moment", 0.0, units="N*m", desc="mean tower-base moment of the tower drag")
+        diagonal = np.arange(nt)
+        self.declare_partials("tower_base_my_ts", list(_SERIES.values()), rows=diagonal, cols=diagonal)
+        # the scalars by complex step (physics/tower_loads is complex-step safe): a column each
+        self.declare_partials("tower_base_my_ts", ["aero_hub_moment", "wind_speed", *_TOWER, *_RNA], method="cs")
+        self.declare_partials("tower_drag_moment", ["wind_speed", *_TOWER[:2]], method="cs")
+
+    def _strips(self, inputs):
+        z = inputs["tower_stations_z"]
+        return tower_strips(
+            z, inputs["tower_outer_diameter"], inputs["tower_wall_thickness"], inputs["tower_density"].item()
+        )
+
+    def compute_partials(self, inputs, partials):
+        o = self.options
+        slopes = tower_base_moment_slopes(
+            inputs["pitch_ts"],
+            self._strips(inputs),
+            inputs["rna_mass"].item(),
+            inputs["rna_cg_x"].item(),
+            inputs["rna_cg_z"].item(),
+            inputs["rna_pitch_inertia"].item(),
+            inputs["tower_stations_z"][0],
+            o["hub_height"],
+            o["overhang"],
+            np.deg2rad(o["shaft_tilt_deg"]),
+            o["g"],
+        )
+        for key, name in _SERIES.items():
+            partials["tower_base_my_ts", name] = slopes[key]
 
     def compute(self, inputs, outputs):
         o = self.options
         z = inputs["tower_stations_z"]
-        strips = tower_strips(
-            z, inputs["tower_outer_diameter"], inputs["tower_wall_thickness"], inputs["tower_density"].item()
-        )
+        strips = self._strips(inputs)
         drag = tower_drag_moment(
             strips, z[0], inputs["wind_speed"].item(), o["hub_height"], o["shear_exponent"], o["rho_air"]
         )

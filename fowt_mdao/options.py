@@ -196,7 +196,7 @@ def case_options(
     )
     dynamics = dict(
         grid=grid,
-        n_bem=len(d.hydro.omega_rad_s),
+        bem_omega=np.asarray(d.hydro.omega_rad_s, float),
         n_hull=len(d.platform.hull.radii_m),
         rho=d.environment.rho_water_kg_m3,
         drag_coefficient=d.platform.drag_coefficient,

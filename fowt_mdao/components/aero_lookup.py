@@ -39,10 +39,11 @@ class AeroLookup(om.ExplicitComponent):
                 units="N",
                 desc=f"fluctuating thrust complex amplitudes on the response band, {part} part",
             )
-        # a multilinear table lookup: finite differences, declared here (steps well inside a cell); the
-        # statics' Broyden solver starts from the forward-difference pitch slopes
+        # a multilinear table lookup: finite differences in the mean pitch, declared here (steps well
+        # inside a cell); the statics' Broyden solver starts from these forward differences. Wind
+        # speed and turbulence intensity are the case's conditions, not design inputs: a step there
+        # would leave the table at its edges (25 m/s), so they have no partials
         self.declare_partials("*", "mean_pitch", method="fd", step=1e-4)
-        self.declare_partials("*", ["wind_speed", "turbulence_intensity"], method="fd", form="central", step=1e-5)
 
     def compute(self, inputs, outputs):
         o = self.options

@@ -45,10 +45,11 @@ def add_bem_outputs(comp: om.ExplicitComponent, n: int) -> None:
         comp.add_output(name, np.zeros(size), units=units, desc=desc)
 
 
-def add_bem_inputs(comp: om.ExplicitComponent, n: int) -> None:
-    """Declare the BEM contract as inputs."""
+def add_bem_inputs(comp: om.ExplicitComponent, n: int, with_grid: bool = True) -> None:
+    """Declare the BEM contract as inputs (without ``bem_omega`` for a component that has the grid as an option)."""
     for name, size, units, desc in bem_variables(n):
-        comp.add_input(name, np.zeros(size), units=units, desc=desc)
+        if with_grid or name != "bem_omega":
+            comp.add_input(name, np.zeros(size), units=units, desc=desc)
 
 
 def write_bem_outputs(outputs, coeffs: HydroCoefficients) -> None:
@@ -64,9 +65,10 @@ def write_bem_outputs(outputs, coeffs: HydroCoefficients) -> None:
         outputs[f"X{2 * i + 1}_im"] = coeffs.excitation[:, i].imag
 
 
-def read_bem_inputs(inputs) -> HydroCoefficients:
-    """Inverse of the contract: rebuild :class:`HydroCoefficients` from the BEM variables."""
-    n = inputs["bem_omega"].size
+def read_bem_inputs(inputs, omega: np.ndarray | None = None) -> HydroCoefficients:
+    """Inverse of the contract: rebuild :class:`HydroCoefficients` from the BEM variables (grid: ``omega`` if given)."""
+    omega = inputs["bem_omega"] if omega is None else omega
+    n = omega.size
     a, b = np.zeros((n, 3, 3)), np.zeros((n, 3, 3))
     a_inf = np.zeros((3, 3))
     for i, j in RADIATION_PAIRS:
@@ -75,9 +77,7 @@ def read_bem_inputs(inputs) -> HydroCoefficients:
         a[:, i, j] = a[:, j, i] = inputs[f"A{tag}"]
         b[:, i, j] = b[:, j, i] = inputs[f"B{tag}"]
     x = np.stack([inputs[f"X{2 * i + 1}_re"] + 1j * inputs[f"X{2 * i + 1}_im"] for i in range(3)], axis=-1)
-    return HydroCoefficients(
-        omega=inputs["bem_omega"].copy(), added_mass=a, damping=b, excitation=x, added_mass_inf=a_inf
-    )
+    return HydroCoefficients(omega=np.array(omega, float), added_mass=a, damping=b, excitation=x, added_mass_inf=a_inf)
 
 
 class CapytaineBEM(om.ExplicitComponent):

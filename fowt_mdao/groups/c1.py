@@ -122,7 +122,7 @@ class C1Group(om.Group):
         grid = fft_grid(a.duration_s, a.time_step_s, a.omega_min_rad_s, a.omega_max_rad_s)
         shared = MOORING_GEOMETRY + DYNAMICS_DESIGN_INPUTS + TOWER_DESIGN_INPUTS
         shared += ["net_buoyancy", "weight_moment_pitch"]
-        shared += [name for name, *_ in bem_variables(len(d.hydro.omega_rad_s))]
+        shared += [name for name, *_ in bem_variables(len(d.hydro.omega_rad_s)) if name != "bem_omega"]
         cases = self.add_subsystem("cases", om.ParallelGroup())
         for cid, case in self.options["cases"].items():
             opts = case_options(

@@ -2,7 +2,7 @@
 
 import openmdao.api as om
 
-from fowt_mdao.components.dynamics import FrequencyDomainDynamics
+from fowt_mdao.components.dynamics import FrequencyDomainDynamics, ViscousDamping
 from fowt_mdao.components.fatigue import FatigueDamage
 from fowt_mdao.components.time_series import TimeSeries
 from fowt_mdao.components.tower_loads import TowerBaseLoads
@@ -11,12 +11,12 @@ from fowt_mdao.registry import mooring_loads_component
 
 
 class CaseGroup(om.Group):
-    """Statics cycle, frequency-domain dynamics, time series, fairlead tension and tower-base moment."""
+    """Statics cycle, Borgman damping, frequency-domain response, time series, fairlead and tower-base loads."""
 
     def initialize(self):
         self.options.declare("mooring", types=dict, desc="MooringStatics options")
         self.options.declare("aero", default=None, allow_none=True, desc="AeroLookup options (wind cases)")
-        self.options.declare("dynamics", types=dict, desc="FrequencyDomainDynamics options")
+        self.options.declare("dynamics", types=dict, desc="ViscousDamping and FrequencyDomainDynamics options")
         self.options.declare("time_series", types=dict, desc="TimeSeries options")
         self.options.declare("tower", types=dict, desc="TowerBaseLoads options")
         self.options.declare("fatigue", default=None, allow_none=True, desc="FatigueDamage options (evaluate)")
@@ -33,6 +33,7 @@ class CaseGroup(om.Group):
         self.add_subsystem(
             "statics", StaticsGroup(mooring=o["mooring"], aero=o["aero"], bounds=o["bounds"]), promotes=["*"]
         )
+        self.add_subsystem("viscous", ViscousDamping(**o["dynamics"]), promotes=["*"])
         self.add_subsystem("dynamics", FrequencyDomainDynamics(**o["dynamics"]), promotes=["*"])
         self.add_subsystem("time_series", TimeSeries(**o["time_series"]), promotes=["*"])
         n_time = o["time_series"]["grid"].n_time

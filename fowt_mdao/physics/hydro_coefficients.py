@@ -58,3 +58,30 @@ class HydroCoefficients:
             excitation=interp(x, True, squared=True),
             added_mass_inf=self.added_mass_inf,
         )
+
+
+def interpolation_weights(omega_new: np.ndarray, omega: np.ndarray) -> dict[str, np.ndarray]:
+    """The linear maps of :meth:`HydroCoefficients.interpolate` from BEM-grid values to ``omega_new``.
+
+    Returns ``added_mass``, ``damping`` and ``excitation`` (n_new, n) with value_new = W @ value
+    for each coefficient entry, and ``long_wave`` (n_new,), the weight of the omega -> 0 excitation
+    limit (rho g A_wp in heave).
+    """
+    n = omega.size
+    w = np.concatenate([[0.0], omega])
+    eye = np.eye(n)
+    hold_a = np.concatenate([eye[:1], eye])  # A(0) = A(omega_1)
+    zero_b = np.concatenate([np.zeros((1, n)), eye])  # B(0) = 0
+
+    def interp(values: np.ndarray, x_new, x_old, right_zero: bool) -> np.ndarray:
+        return np.stack(
+            [np.interp(x_new, x_old, col, right=0.0 if right_zero else col[-1]) for col in values.T], axis=-1
+        )
+
+    x_weights = interp(np.eye(n + 1), omega_new**2, w**2, True)  # columns: the limit, then X
+    return {
+        "added_mass": interp(hold_a, omega_new, w, False),
+        "damping": interp(zero_b, omega_new, w, False),
+        "excitation": x_weights[:, 1:],
+        "long_wave": x_weights[:, 0],
+    }

@@ -90,7 +90,7 @@ def drag_strips(profile: SparProfile, max_length: float = 1.0) -> tuple[np.ndarr
     """
     z_mid, length, diameter = [], [], []
     for z0, z1, r0, r1 in zip(profile.z[:-1], profile.z[1:], profile.r[:-1], profile.r[1:]):
-        n = max(1, int(np.ceil((z1 - z0) / max_length)))
+        n = max(1, int(np.ceil(np.real(z1 - z0) / max_length)))  # real: complex-step safe
         edges = np.linspace(z0, z1, n + 1)
         mids = 0.5 * (edges[:-1] + edges[1:])
         z_mid.append(mids)

@@ -42,22 +42,16 @@ def test_values_are_the_table_on_the_inclined_shaft(prob):
 
 
 def test_partials_against_the_table_slopes(prob):
-    """Inside one table cell the lookup is linear in U and TI: the slope is the cell's difference quotient."""
-    jac = prob.compute_totals(of=["aero_thrust", "aero_force_surge"], wrt=["wind_speed", "mean_pitch"])
+    """Inside one inclination cell the thrust is linear: the declared pitch slopes follow from the cell's ends."""
+    jac = prob.compute_totals(of=["aero_thrust", "aero_force_surge"], wrt=["mean_pitch"])
     t = prob.table
-    iu = np.searchsorted(t.wind_speed, U) - 1
-    lo = lookup(t, t.wind_speed[iu], TI, np.rad2deg(PITCH)).thrust
-    hi = lookup(t, t.wind_speed[iu + 1], TI, np.rad2deg(PITCH)).thrust
-    # central differences of a piecewise-linear lookup, inside a cell: measured 4.6e-11, held at 1e-10
-    assert_near_equal(
-        jac["aero_thrust", "wind_speed"].item(), (hi - lo) / (t.wind_speed[iu + 1] - t.wind_speed[iu]), 1e-10
-    )
-    # surge force T(incl) cos(incl) with T linear in the cell: its slope T' cos - T sin
     incl, deg = np.deg2rad(5.0) + PITCH, np.rad2deg(PITCH)
     ii = np.searchsorted(t.inclination_deg, deg) - 1
     t0, t1 = (lookup(t, U, TI, t.inclination_deg[k]).thrust for k in (ii, ii + 1))
     slope = (t1 - t0) / np.deg2rad(t.inclination_deg[ii + 1] - t.inclination_deg[ii])
     thrust = lookup(t, U, TI, deg).thrust
-    # declared forward differences (step 1e-4 rad): measured 9.3e-5, the step's truncation error
-    # h f''/(2 f') on the cosine; held at 2e-4
+    # a forward difference of a linear function: measured 1.6e-12 (round-off), held at 5e-12
+    assert_near_equal(jac["aero_thrust", "mean_pitch"].item(), slope, 5e-12)
+    # surge force T(incl) cos(incl): declared forward differences (step 1e-4 rad), measured 9.3e-5,
+    # the step's truncation error h f''/(2 f') on the cosine; held at 2e-4
     assert_near_equal(jac["aero_force_surge", "mean_pitch"].item(), slope * np.cos(incl) - thrust * np.sin(incl), 2e-4)

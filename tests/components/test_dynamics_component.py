@@ -108,7 +108,7 @@ def scaled(data: dict) -> dict:
         out[comp] = {}
         for key, v in pairs.items():
             scale = np.abs(v["J_fd"]).max() or 1.0
-            out[comp][key] = {k: (np.asarray(v[k]) / scale if k in ("J_fwd", "J_fd") else v[k]) for k in v}
+            out[comp][key] = {k: (np.asarray(v[k]) / scale if k in ("J_fwd", "J_rev", "J_fd") else v[k]) for k in v}
     return out
 
 

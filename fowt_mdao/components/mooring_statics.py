@@ -1,5 +1,8 @@
 """MooringStatics: MoorPy quasi-static mooring force and stiffness at the current mean offset."""
 
+from dataclasses import replace
+from functools import lru_cache
+
 import numpy as np
 import openmdao.api as om
 
@@ -9,6 +12,34 @@ from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, check_line_reach, line_spans, most_loaded_line
 
 MOORING_GEOMETRY = ["chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"]
+_OFFSETS = ["mean_surge", "mean_heave", "mean_pitch"]
+_FORCES = ["mooring_force_surge", "mooring_force_heave", "mooring_moment_pitch"]
+_STIFFNESS = [entry_name("k_moor", i, j) for i, j in ALL_PAIRS]
+_TENSIONS = ["fairlead_tension", "loaded_fairlead_tension"]
+# central-difference steps: well above MoorPy's catenary tolerance (~1e-4 m), well inside a line's range
+_STEPS = (1e-4, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-4)
+
+
+@lru_cache(maxsize=64)
+def _derivative_model(layout: MooringLayout, water_depth: float, rho: float, g: float) -> MoorPyMooring:
+    """MoorPy systems for the differences: shared by geometry, apart from the components' own."""
+    return MoorPyMooring(layout, water_depth, rho, g)
+
+
+def _moved(layout: MooringLayout, name: str, step: float) -> MooringLayout:
+    field = {
+        "chain_diameter": "nominal_diameter",
+        "fairlead_radius": "fairlead_radius",
+        "fairlead_z": "fairlead_z",
+        "anchor_radius": "anchor_radius",
+        "line_length": "unstretched_length",
+    }[name]
+    return replace(layout, **{field: getattr(layout, field) + step})
+
+
+def _flat(state) -> np.ndarray:
+    """Forces (3), stiffness (9, row-major) and fairlead tensions (one per line) in one vector."""
+    return np.concatenate([state.force, state.stiffness.ravel(), state.fairlead_tension])
 
 
 def layout_from_inputs(options, inputs) -> MooringLayout:
@@ -61,16 +92,42 @@ class MooringStatics(om.ExplicitComponent):
         self._geometry: tuple | None = None
 
     def setup_partials(self):
-        # Only what the Newton/Broyden equilibrium needs: dF/d(eta) = -K, analytic from MoorPy.
-        # Optimisation uses finite-difference totals, so no other partials are declared.
-        forces = ["mooring_force_surge", "mooring_force_heave", "mooring_moment_pitch"]
-        self.declare_partials(forces, ["mean_surge", "mean_heave", "mean_pitch"])
+        # dF/d(eta) = -K, analytic from MoorPy; everything else by central differences of MoorPy
+        # (compute_partials), on models of their own so that the values never depend on them
+        self.declare_partials(_FORCES, _OFFSETS)
+        self.declare_partials(_FORCES, MOORING_GEOMETRY)
+        self.declare_partials(_STIFFNESS + _TENSIONS, MOORING_GEOMETRY + _OFFSETS)
 
     def compute_partials(self, inputs, partials):
-        k = self._model.state(self._eta(inputs)).stiffness
-        for i, f in enumerate(["mooring_force_surge", "mooring_force_heave", "mooring_moment_pitch"]):
-            for j, dof in enumerate(["mean_surge", "mean_heave", "mean_pitch"]):
+        eta = self._eta(inputs)
+        state = self._model.state(eta)
+        k = state.stiffness
+        for i, f in enumerate(_FORCES):
+            for j, dof in enumerate(_OFFSETS):
                 partials[f, dof] = -k[i, j]
+        layout, o = self.layout(inputs), self.options
+        env = (o["water_depth"], o["rho"], o["g"])
+        loaded = most_loaded_line(state.fairlead_tension, layout.headings_deg)
+        for name, step in zip(MOORING_GEOMETRY + _OFFSETS, _STEPS, strict=True):
+            ends = []
+            for sign in (1.0, -1.0):
+                at, moved = eta.copy(), layout
+                if name in _OFFSETS:
+                    at[_OFFSETS.index(name)] += sign * step
+                else:
+                    moved = _moved(layout, name, sign * step)
+                try:
+                    ends.append(_flat(_derivative_model(moved, *env).state(at)))
+                except MooringError as exc:
+                    raise om.AnalysisError(f"{self.msginfo}: derivative step in {name}: {exc}") from exc
+            slope = (ends[0] - ends[1]) / (2.0 * step)
+            if name not in _OFFSETS:
+                for i, f in enumerate(_FORCES):
+                    partials[f, name] = slope[i]
+            for i, k_name in enumerate(_STIFFNESS):
+                partials[k_name, name] = slope[3 + i]
+            partials["fairlead_tension", name] = slope[12:]
+            partials["loaded_fairlead_tension", name] = slope[12 + loaded]
 
     def reset_warm_start(self) -> None:
         """Build a fresh MoorPy system at the next compute (its catenary solves warm-start)."""

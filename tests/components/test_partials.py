@@ -6,6 +6,7 @@ from openmdao.utils.assert_utils import assert_check_partials
 from fowt_mdao.components.equilibrium import StaticEquilibrium
 from fowt_mdao.components.mooring_statics import MooringStatics
 from fowt_mdao.options import mooring_options
+from tests.components.test_dynamics_component import scaled
 
 
 def test_static_equilibrium_partials():
@@ -26,7 +27,8 @@ def test_static_equilibrium_partials():
     assert_check_partials(prob.check_partials(method="cs", out_stream=None), atol=1e-6, rtol=1e-10)
 
 
-def test_mooring_statics_force_partials_are_minus_stiffness(design):
+def test_mooring_statics_partials(design):
+    """Forces against offsets are -K (analytic); stiffness, tensions and geometry by central differences."""
     prob = om.Problem(reports=False)
     prob.model.add_subsystem("m", MooringStatics(**mooring_options(design)), promotes=["*"])
     prob.setup()
@@ -44,8 +46,8 @@ def test_mooring_statics_force_partials_are_minus_stiffness(design):
     prob.run_model()
     # MoorPy solves each catenary to ~1e-4 m, so the finite-difference step must be well above that.
     data = prob.check_partials(method="fd", form="central", step=1e-2, out_stream=None)
-    # Only the force-vs-offset partials are declared (tensions and K have none: FD totals are used).
-    declared = {k: v for k, v in data["m"].items() if k[0].startswith("mooring_") and k[1].startswith("mean_")}
-    assert len(declared) == 9
-    # abs: N per m or N m per rad against entries of 1e4-3e8; MoorPy's FD noise is ~300 N m/m on K53
-    assert_check_partials({"m": declared}, atol=500.0, rtol=5e-3)
+    assert len(data["m"]) == 14 * 8  # every output against every input
+    # per block relative to its largest entry (entries of 1e-2..1e9 in mixed units): the analytic
+    # -K and the component's own central differences against check_partials' 1 cm (and 0.01 rad)
+    # differences, measured at most 4.0e-4 (the wider pitch step's truncation), held at 8e-4
+    assert_check_partials(scaled(data), atol=8e-4, rtol=0.0)

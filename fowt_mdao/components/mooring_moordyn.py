@@ -24,6 +24,12 @@ class MooringTensionMoorDyn(MooringTensionQuasiStatic):
         self.options.declare("dt", types=float, desc="time step of the motion records [s]")
         self.options.declare("line_hydro", types=dict, desc="chain drag and added-mass coefficients (Table 11)")
 
+    def declare_load_partials(self) -> None:
+        """None: a time-domain simulation per motion sample would be needed (the reference, not an optimiser's model)."""
+
+    def compute_partials(self, inputs, partials):
+        """No partials (see :meth:`declare_load_partials`)."""
+
     def compute(self, inputs, outputs):
         from fowt_mdao.adapters.moordyn_sim import simulate_fairlead_loads
 

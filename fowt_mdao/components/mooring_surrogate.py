@@ -32,6 +32,12 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         super().setup()  # the quasi-static component's contract
         self._surrogate = MooringPredictor.load(self.options["model_path"])
 
+    def declare_load_partials(self) -> None:
+        """None yet: the windowed network's products with motion records are still to be written."""
+
+    def compute_partials(self, inputs, partials):
+        """No partials (see :meth:`declare_load_partials`)."""
+
     def compute(self, inputs, outputs):
         layout = self.layout(inputs)
         motions = [inputs[name] for name in ("surge_ts", "heave_ts", "pitch_ts")]

@@ -4,11 +4,13 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.adapters.mooring_table import MooringTable
-from fowt_mdao.components.mooring_statics import layout_from_inputs
+from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY, layout_from_inputs
 from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, most_loaded_line
 
 _MOTIONS = {"surge_ts": "m", "heave_ts": "m", "pitch_ts": "rad"}
+_MOTION_STEPS = (1e-4, 1e-4, 1e-6)  # inside the table's spline, far below its node spacing
+_OUTPUTS = ("fairlead_tension_ts", "fairlead_fx_ts", "fairlead_fz_ts")
 
 
 class MooringTensionQuasiStatic(om.ExplicitComponent):
@@ -21,8 +23,11 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
     MoorPy is tabulated over the record's range of fairlead span and height and interpolated
     (:class:`~fowt_mdao.adapters.mooring_table.MooringTable`, error ~1e-6 of the tension). The table
     is rebuilt when the geometry changes or the record leaves it; its box depends only on the
-    current record, so results do not depend on the order of evaluations. No partials are declared
-    (optimisation uses finite-difference totals, as for :class:`MooringStatics`).
+    current record, so results do not depend on the order of evaluations.
+
+    Partials: the loads at a time step depend on the motion at that step alone (diagonal), by
+    central differences through the same table; the geometry by central differences that rebuild
+    the table; the mean tensions only pick the line (none).
     """
 
     def initialize(self):
@@ -66,6 +71,29 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
             desc="most loaded line's force on the fairlead, vertical, positive down",
         )
         self._table: MooringTable | None = None
+        self.declare_load_partials()
+
+    def declare_load_partials(self) -> None:
+        """The quasi-static loads' partials (subclasses with other loads declare their own)."""
+        diagonal = np.arange(self.options["n_time"])
+        for out in _OUTPUTS:
+            self.declare_partials(out, list(_MOTIONS), rows=diagonal, cols=diagonal)
+            for name in MOORING_GEOMETRY:
+                step = 1e-4 if name == "chain_diameter" else 1e-2  # above MoorPy's ~1e-4 m tolerance
+                self.declare_partials(out, name, method="fd", form="central", step=step, step_calc="abs")
+
+    def compute_partials(self, inputs, partials):
+        if self._table is None:
+            return  # compute failed: nothing to differentiate
+        motions = {name: inputs[name] for name in _MOTIONS}
+        for name, step in zip(_MOTIONS, _MOTION_STEPS, strict=True):
+            ends = []
+            for sign in (1.0, -1.0):
+                moved = dict(motions)
+                moved[name] = motions[name] + sign * step
+                ends.append(self._table(*moved.values()))
+            for out, key in zip(_OUTPUTS, ("tension", "fx", "fz"), strict=True):
+                partials[out, name] = (getattr(ends[0], key) - getattr(ends[1], key)) / (2.0 * step)
 
     def layout(self, inputs) -> MooringLayout:
         """The mooring layout for the current geometry inputs."""

@@ -3,6 +3,7 @@
 import numpy as np
 import openmdao.api as om
 import pytest
+from openmdao.utils.assert_utils import assert_check_partials
 
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
@@ -10,6 +11,7 @@ from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.components.time_series import TimeSeries
 from fowt_mdao.options import mooring_options
 from fowt_mdao.physics.time_series import fft_grid
+from tests.components.test_dynamics_component import scaled
 
 N_TIME = 3000
 OUTPUTS = ["fairlead_tension_ts", "fairlead_fx_ts", "fairlead_fz_ts"]
@@ -138,3 +140,16 @@ def test_wired_after_time_series(design):
     direct = moorpy_direct(design, model.tension)
     state = direct.state(np.array(eta))
     assert abs(tension[7] / state.fairlead_tension[direct.layout.upwind_line] - 1) < 5e-3
+
+
+def test_declared_partials(design):
+    """Diagonal in time against the motions, central differences in the geometry (table rebuilt)."""
+    prob, _ = make_problem(design, n_time=40)
+    set_record(prob, {k: v[:40] for k, v in record(40, 8.0).items()})
+    prob.set_val("fairlead_tension", [1.0, 0.5, 0.5])
+    prob.run_model()
+    data = prob.check_partials(method="fd", form="central", step=1e-3, step_calc="abs", out_stream=None)
+    assert len(data["tension"]) == 3 * (3 + 5)  # the mean tensions only pick the line
+    # per block relative to its largest entry: measured at most 4.2e-4 (the check's wider steps,
+    # 1 mm and 1 mrad, across the table's spline against the component's), held at 8.5e-4
+    assert_check_partials(scaled(data), atol=8.5e-4, rtol=0.0)

@@ -2,7 +2,9 @@
 
 Run ``.venv/bin/python benchmarks/bench_optimize.py``: it runs ``fowt-mdao optimize`` for both
 models (results in ``results/optimization/{C1,C2}``) and writes ``benchmarks/results_optimize.json``.
-The BEM cache is warm after the first run (the hull does not change during the optimisation). Not a test.
+C1 runs twice: with OpenMDAO's exact totals (every component declares its partials) and, for
+comparison, with the finite-difference totals that C2 still takes (``C1-fd``). The BEM cache is warm
+after the first run (the hull does not change during the optimisation). Not a test.
 """
 
 import os
@@ -13,22 +15,28 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 import json  # noqa: E402
 import platform  # noqa: E402
 from pathlib import Path  # noqa: E402
+from unittest import mock  # noqa: E402
 
+from fowt_mdao.optimize import problem  # noqa: E402
 from fowt_mdao.optimize.run import optimize  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "cases" / "mooring_optimization.yaml"
-TARGET_S = {"C1": 600.0, "C2": 120.0}
+TARGET_S = {"C1": 600.0, "C1-fd": 600.0, "C2": 120.0}
 
 
 def main() -> None:
     rows = {}
-    for model in ("C2", "C1"):
-        r = optimize(str(CONFIG), str(ROOT / "results" / "optimization" / model), model=model, echo=lambda _: None)
-        rows[model] = {
+    for label in ("C2", "C1", "C1-fd"):
+        model = label.split("-")[0]
+        exact = (lambda *_: False) if label.endswith("-fd") else problem.exact_totals
+        with mock.patch.object(problem, "exact_totals", exact):
+            r = optimize(str(CONFIG), str(ROOT / "results" / "optimization" / label), model=model, echo=lambda _: None)
+        rows[label] = {
+            "totals": "exact" if problem.exact_totals(r_design(), model) and not label.endswith("-fd") else "fd",
             "wall_time_s": r["wall_time_s"],
             "total_time_s": r["total_time_s"],
-            "target_s": TARGET_S[model],
+            "target_s": TARGET_S[label],
             "iterations": r["iterations"],
             "model_evaluations": r["model_evaluations"],
             "failed_evaluations": r["failed_evaluations"],
@@ -37,9 +45,16 @@ def main() -> None:
             "cost_usd": {"initial": r["initial"]["cost_usd"], "final": r["final"]["cost_usd"]},
             "driver": r["driver"],
         }
-        print(f"{model}: {r['wall_time_s']:.1f} s ({r['iterations']} iterations, {r['model_evaluations']} evaluations)")
+        print(f"{label}: {r['wall_time_s']:.1f} s ({r['iterations']} iterations, {r['model_evaluations']} evaluations)")
     out = {"machine": platform.machine(), "python": platform.python_version(), "threads": 1, "runs": rows}
     (ROOT / "benchmarks" / "results_optimize.json").write_text(json.dumps(out, indent=2) + "\n")
+
+
+def r_design():
+    """The optimisation's design (for the totals label)."""
+    from fowt_mdao.config.optimization import load_optimization
+
+    return load_optimization(str(CONFIG))[1]
 
 
 if __name__ == "__main__":

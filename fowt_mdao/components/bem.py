@@ -104,6 +104,16 @@ class CapytaineBEM(om.ExplicitComponent):
         self.add_input("hull_radii", np.ones(nh), units="m", desc="hull outer radius at the stations")
         add_bem_outputs(self, self.options["omega"].size)
         self.n_panels = 0
+        self.declare_bem_partials()
+
+    def declare_bem_partials(self) -> None:
+        """Forward differences of Capytaine, declared here: one solve (cached) per station and radius.
+
+        Only a hull-design optimisation asks for them; a 1 mm step changes the mesh's panel count
+        only where a hull segment's length is a whole number of panels.
+        """
+        outputs = [name for name, *_ in bem_variables(self.options["omega"].size) if name != "bem_omega"]
+        self.declare_partials(outputs, ["hull_stations_z", "hull_radii"], method="fd", step=1e-3, step_calc="abs")
 
     def compute(self, inputs, outputs):
         opt = self.options

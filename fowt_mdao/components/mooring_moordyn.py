@@ -19,13 +19,15 @@ class MooringTensionMoorDyn(MooringTensionQuasiStatic):
     MoorDyn failures (no initial equilibrium, a blow-up) are ``AnalysisError``.
     """
 
+    DECLARES_PARTIALS = False  # exact totals through this component (optimize/problem.exact_totals)
+
     def initialize(self):
         super().initialize()
         self.options.declare("dt", types=float, desc="time step of the motion records [s]")
         self.options.declare("line_hydro", types=dict, desc="chain drag and added-mass coefficients (Table 11)")
 
     def declare_load_partials(self) -> None:
-        """None: a time-domain simulation per motion sample would be needed (the reference, not an optimiser's model)."""
+        """None: each motion sample would need its own simulation (the reference, not an optimiser's model)."""
 
     def compute_partials(self, inputs, partials):
         """No partials (see :meth:`declare_load_partials`)."""

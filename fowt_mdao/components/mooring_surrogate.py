@@ -20,6 +20,8 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
     ``AnalysisError``, or with ``fallback='quasi-static'`` a warning and the quasi-static loads.
     """
 
+    DECLARES_PARTIALS = False  # exact totals through this component (optimize/problem.exact_totals)
+
     def initialize(self):
         super().initialize()
         self.options.declare("model_path", desc="trained mooring surrogate file (.npz)")

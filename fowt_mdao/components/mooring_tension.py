@@ -30,6 +30,8 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
     the table; the mean tensions only pick the line (none).
     """
 
+    DECLARES_PARTIALS = True  # exact totals through this component (optimize/problem.exact_totals)
+
     def initialize(self):
         self.options.declare("n_time", types=int, desc="number of time steps of the motion records")
         self.options.declare("headings_deg", types=tuple, desc="anchor headings [deg]")

@@ -15,7 +15,7 @@ from fowt_mdao.model import load_aero, set_case_environment, set_design_values
 from fowt_mdao.options import case_group_name, statics_bounds
 from fowt_mdao.physics.mooring_design import cost_rate, shape_parameter
 from fowt_mdao.physics.time_series import fft_grid
-from fowt_mdao.registry import model_group
+from fowt_mdao.registry import disciplines, model_group, mooring_loads_component
 
 #: design variable -> (promoted name, units, Table 12 key in the optimisation file)
 DESIGN_VARIABLES = {
@@ -69,6 +69,15 @@ def check_start(opt: OptimizationFile, design: Design) -> dict[str, float]:
         if not lo <= value <= hi:
             raise InputError(opt.design, key, value, f"the initial design lies outside [{lo:g}, {hi:g}]")
     return start
+
+
+def exact_totals(design: Design, model: str) -> bool:
+    """Whether every component of the problem declares its partials, so OpenMDAO's totals are exact.
+
+    The time-domain mooring loads decide it (``DECLARES_PARTIALS`` of the registered component);
+    the rest of the chain declares them.
+    """
+    return mooring_loads_component(disciplines(design, model)["mooring_loads"]).DECLARES_PARTIALS
 
 
 def has_pyoptsparse() -> bool:
@@ -148,7 +157,9 @@ def build_optimization(
     if length is not None:
         prob.model.add_constraint("line_length", lower=length[0], upper=length[1], units="m", ref=length[1])
     d = opt.driver
-    prob.model.approx_totals(method="fd", step=d.fd_step, form=d.fd_form, step_calc="rel_avg")
+    if not exact_totals(design, model):
+        # a component on the path without partials (the mooring surrogate's loads): finite differences
+        prob.model.approx_totals(method="fd", step=d.fd_step, form=d.fd_form, step_calc="rel_avg")
     prob.driver, name = make_driver(d, opt.cases)
     if work_dir is not None and "output_dir" in prob.driver.options:
         prob.driver.options["output_dir"] = str(work_dir)  # pyOptSparse's IPOPT.out

@@ -11,7 +11,7 @@ import numpy as np
 
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficients
 from fowt_mdao.physics.hydrostatics import hydrostatics
-from fowt_mdao.physics.spar_geometry import make_profile
+from fowt_mdao.physics.spar_geometry import SparProfile, make_profile
 from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 
@@ -69,6 +69,33 @@ class BemPredictor:
         return np.column_stack(
             [np.full(n, draft), np.tile(radii, (n, 1)), np.full(n, mass), np.full(n, hs.cb_z), omega]
         )
+
+    def output_jacobian(self, draft: float, radii: np.ndarray, omega: np.ndarray) -> np.ndarray:
+        """d(network outputs) / d(draft, radii), (n_omega + 1, 14, 1 + n_radii), rows as :meth:`predict`'s.
+
+        Analytic through the network (:meth:`Mlp.jacobian`); the dependent mass and centre of buoyancy
+        of the features by complex step through the hydrostatics.
+        """
+        radii, omega = np.asarray(radii, float), np.asarray(omega, float)
+        top = np.array([self.metadata["domain"]["omega_rad_s"][1]])
+        x = self.features(draft, radii, np.concatenate([omega, top]))
+        net = self.model.jacobian(self.x_scaler.transform(x))  # scaled outputs / scaled inputs
+        net = self.y_scaler.std[None, :, None] * net / self.x_scaler.std[None, None, :]
+        env, h = self.metadata["environment"], 1e-30
+        n_r = radii.size
+        dx = np.zeros((x.shape[1], 1 + n_r))  # features / (draft, radii), the same on every row
+        dx[0, 0] = 1.0
+        dx[1 : 1 + n_r, 1:] = np.eye(n_r)
+        for col in range(1 + n_r):
+            d, r = complex(draft), radii.astype(complex)
+            if col == 0:
+                d += 1j * h
+            else:
+                r[col - 1] += 1j * h
+            hs = hydrostatics(SparProfile(z=np.linspace(-d, 0.0, n_r), r=r), env["rho"], env["g"])
+            dx[1 + n_r, col] = env["rho"] * hs.volume.imag / h
+            dx[2 + n_r, col] = hs.cb_z.imag / h
+        return net @ dx
 
     def predict(self, draft: float, radii: np.ndarray, omega: np.ndarray) -> HydroCoefficients:
         """A, B, X on ``omega`` (same conventions as Capytaine's adapter); A_inf is A at the domain's top frequency."""

@@ -36,6 +36,11 @@ class Scaler:
 
 
 _ACTIVATIONS = {"relu": lambda z: np.maximum(z, 0.0), "sigmoid": lambda z: 1.0 / (1.0 + np.exp(-z))}
+#: their derivatives at the pre-activation z (ReLU's at 0 taken as 0, as torch does)
+_SLOPES = {
+    "relu": lambda z: (z > 0.0).astype(float),
+    "sigmoid": lambda z: np.exp(-z) / (1.0 + np.exp(-z)) ** 2,
+}
 
 
 @dataclass(frozen=True)
@@ -54,6 +59,18 @@ class Mlp:
             if k < len(self.weights) - 1:
                 z = act(z)
         return z
+
+    def jacobian(self, z: np.ndarray) -> np.ndarray:
+        """D outputs / d inputs (n, n_out, n_in) at scaled inputs z (n, n_in): forward-mode products."""
+        tangent = np.broadcast_to(np.eye(z.shape[1]), (z.shape[0],) + (z.shape[1],) * 2)  # d z / d z
+        for k, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
+            z = z @ w.T + b
+            tangent = w @ tangent  # (n, n_out_k, n_in)
+            if k < len(self.weights) - 1:
+                slope = _SLOPES[self.activation](z)
+                z = _ACTIVATIONS[self.activation](z)
+                tangent = slope[:, :, None] * tangent
+        return tangent
 
     def with_input_scaling(self, scaler: Scaler) -> "Mlp":
         """The same network on unscaled inputs: the scaler folded into the first layer's weights and bias."""

@@ -50,6 +50,24 @@ def main() -> None:
     (ROOT / "benchmarks" / "results_optimize.json").write_text(json.dumps(out, indent=2) + "\n")
 
 
+def render(result: dict) -> str:
+    """The README's table of the optimisation runs from ``results_optimize.json``."""
+    labels = {"exact": "OpenMDAO totals (declared partials)", "fd": "finite-difference totals"}
+    rows = [
+        "| run | totals | wall time (one core) | IPOPT iterations | model evaluations | failed "
+        "| cost initial → final | IPOPT status |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for label, r in result["runs"].items():
+        cost = r["cost_usd"]
+        rows.append(
+            f"| {label} | {labels[r['totals']]} | {r['wall_time_s']:.0f} s | {r['iterations']} | "
+            f"{r['model_evaluations']} | {r['failed_evaluations']} | ${cost['initial']:,.0f} → ${cost['final']:,.0f} | "
+            f"{'solved' if r['success'] else 'stopped'}: {r['message'].split('(')[0].strip().rstrip('.,')} |"
+        )
+    return "\n".join(rows)
+
+
 def r_design():
     """The optimisation's design (for the totals label)."""
     from fowt_mdao.config.optimization import load_optimization
@@ -58,4 +76,9 @@ def r_design():
 
 
 if __name__ == "__main__":
-    main()
+    import sys
+
+    if "--render" in sys.argv:
+        print(render(json.loads((ROOT / "benchmarks" / "results_optimize.json").read_text())))
+    else:
+        main()

@@ -22,3 +22,8 @@ def test_speed_table_is_rendered_from_results_speed_json():
 def test_mpi_table_is_rendered_from_the_mpi_results():
     results = {k: json.loads((ROOT / "benchmarks" / f"results_mpi_{k}.json").read_text()) for k in ("run", "evaluate")}
     assert _module("bench_mpi").render(results) in (ROOT / "README.md").read_text()
+
+
+def test_optimisation_runs_table_is_rendered_from_results_optimize_json():
+    result = json.loads((ROOT / "benchmarks" / "results_optimize.json").read_text())
+    assert _module("bench_optimize").render(result) in (ROOT / "README.md").read_text()

@@ -118,3 +118,52 @@ def rainflow_cycles(
     ranges = np.concatenate((full, extra))
     counts = np.concatenate((np.ones(full.size), np.full(extra.size, weight)))
     return ranges, counts
+
+
+def turning_point_indices(series: np.ndarray) -> np.ndarray:
+    """Sample indices of :func:`turning_points` (a plateau at its first sample)."""
+    y = np.asarray(series, dtype=float)
+    if y.size < 2:
+        return np.arange(y.size)
+    keep = np.flatnonzero(np.concatenate(([True], np.diff(y) != 0.0)))
+    z = y[keep]
+    if z.size < 3:
+        return keep
+    dz = np.diff(z)
+    extremum = np.flatnonzero(np.sign(dz[:-1]) != np.sign(dz[1:])) + 1
+    return np.concatenate((keep[:1], keep[extremum], keep[-1:]))
+
+
+def rainflow_cycle_points(series: np.ndarray, half_cycles: str = "half") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The samples where each cycle of :func:`rainflow_cycles` starts and ends, and its count.
+
+    Same cycles in the same order (exact turning points); ranges are
+    ``|series[ends] - series[starts]|``. A cycle's end points are found by value among the
+    turning points (equal values at two turning points map to the later one, where the damage is
+    not differentiable anyway).
+    """
+    if half_cycles not in HALF_CYCLE_OPTIONS:
+        raise ValueError(f"half_cycles must be one of {HALF_CYCLE_OPTIONS}, got {half_cycles!r}")
+    y = np.asarray(series, dtype=float)
+    idx = turning_point_indices(y)
+    empty = np.zeros(0, int)
+    if idx.size < 2:
+        return empty, empty, np.zeros(0)
+    fatpack = require("fatpack", "core")
+    where = {value: i for value, i in zip(y[idx], idx, strict=True)}
+    cycles, residue = fatpack.find_rainflow_cycles(y[idx])
+    cycles = np.asarray(cycles).reshape(-1, 2)
+    starts = [where[v] for v in cycles[:, 0]]
+    ends = [where[v] for v in cycles[:, 1]]
+    counts = [1.0] * len(starts)
+    if half_cycles == "repeat":
+        closed, _ = fatpack.find_rainflow_cycles(fatpack.concatenate_reversals(residue, residue))
+        closed = np.asarray(closed).reshape(-1, 2)
+        starts += [where[v] for v in closed[:, 0]]
+        ends += [where[v] for v in closed[:, 1]]
+        counts += [1.0] * closed.shape[0]
+    elif half_cycles != "discard":
+        starts += [where[v] for v in residue[:-1]]
+        ends += [where[v] for v in residue[1:]]
+        counts += [0.5 if half_cycles == "half" else 1.0] * (len(residue) - 1)
+    return np.array(starts, int), np.array(ends, int), np.array(counts)

@@ -3,9 +3,9 @@
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.adapters.rainflow import rainflow_cycles
+from fowt_mdao.adapters.rainflow import rainflow_cycle_points, rainflow_cycles
 from fowt_mdao.adapters.spectral_fatigue import spectral_damage
-from fowt_mdao.physics.fatigue import SNCurve, damage_equivalent_load, miner_damage
+from fowt_mdao.physics.fatigue import SNCurve, cycle_sum_gradient, damage_equivalent_load, miner_damage
 from fowt_mdao.physics.stresses import TubeSection, chain_stress, corroded_chain_diameter, tower_base_stress
 
 LOCATIONS = ("tower_base", "fairlead")
@@ -53,6 +53,71 @@ class FatigueDamage(om.ExplicitComponent):
                 self.add_output(f"damage_1h_{loc}_{method}", 0.0, desc=f"{loc} {method} spectral damage x R_mu")
         self.add_output("del_tower_base_my", 0.0, units="N*m", desc="damage-equivalent tower-base moment range")
         self.add_output("del_fairlead_tension", 0.0, units="N", desc="damage-equivalent fairlead tension range")
+        # Analytic: the stresses are linear in the series; a rainflow count's damage moves with each
+        # cycle's two end samples (physics/fatigue.cycle_sum_gradient). Spectral damages: none yet.
+        diagonal, first = np.arange(nt), np.zeros(nt, int)
+        self.declare_partials("tower_base_stress_ts", "tower_base_my_ts", rows=diagonal, cols=diagonal)
+        self.declare_partials("tower_base_stress_ts", ["mean_pitch", "tower_mass", "rna_mass"])
+        for name in ("tower_outer_diameter", "tower_wall_thickness"):  # the base station alone
+            self.declare_partials("tower_base_stress_ts", name, rows=diagonal, cols=first)
+            self.declare_partials("damage_1h_tower_base", name, rows=[0], cols=[0])
+        self.declare_partials("fairlead_stress_ts", "fairlead_tension_ts", rows=diagonal, cols=diagonal)
+        self.declare_partials(["fairlead_stress_ts", "damage_1h_fairlead"], "chain_diameter")
+        self.declare_partials(["damage_1h_tower_base", "del_tower_base_my"], "tower_base_my_ts")
+        self.declare_partials(["damage_1h_fairlead", "del_fairlead_tension"], "fairlead_tension_ts")
+
+    def _section(self, inputs) -> TubeSection:
+        return TubeSection(inputs["tower_outer_diameter"][0], inputs["tower_wall_thickness"][0])
+
+    def compute_partials(self, inputs, partials):
+        o = self.options
+        my, tension = inputs["tower_base_my_ts"], inputs["fairlead_tension_ts"]
+        pitch, mass = inputs["mean_pitch"].item(), inputs["tower_mass"].item() + inputs["rna_mass"].item()
+        section = self._section(inputs)
+        # tower base: sigma = SCF (r My / I - M g cos(p) / A) [MPa]
+        bend = o["scf"] * 0.5 * section.diameter / section.second_moment / 1e6
+        partials["tower_base_stress_ts", "tower_base_my_ts"] = np.full(my.size, bend)
+        partials["tower_base_stress_ts", "mean_pitch"] = o["scf"] * mass * o["g"] * np.sin(pitch) / section.area / 1e6
+        partials["tower_base_stress_ts", "tower_mass"] = -o["scf"] * o["g"] * np.cos(pitch) / section.area / 1e6
+        partials["tower_base_stress_ts", "rna_mass"] = partials["tower_base_stress_ts", "tower_mass"]
+        h = 1e-30
+        damage, grad = self._rainflow(my * bend, o["curves"]["tower_base"])
+        for k, name in enumerate(("tower_outer_diameter", "tower_wall_thickness")):
+            d, t = complex(section.diameter), complex(section.thickness)
+            step = TubeSection(d + 1j * h, t) if k == 0 else TubeSection(d, t + 1j * h)
+            sigma = tower_base_stress(my, step, mass, pitch, o["g"], o["scf"]) / 1e6
+            partials["tower_base_stress_ts", name] = sigma.imag / h
+            bend_step = (o["scf"] * 0.5 * step.diameter / step.second_moment / 1e6).imag / h
+            # ranges scale with the bending factor: D ~ bend^m
+            partials["damage_1h_tower_base", name] = o["curves"]["tower_base"].m * damage / bend * bend_step
+        # tower-base damage and DEL against the moment series
+        partials["damage_1h_tower_base", "tower_base_my_ts"] = grad * bend
+        partials["del_tower_base_my", "tower_base_my_ts"] = self._del_gradient(my, o["curves"]["tower_base"].m)
+        # fairlead: sigma = T / area(d - corrosion) [MPa]
+        d_c = corroded_chain_diameter(inputs["chain_diameter"].item(), o["corrosion_allowance"], 1.0)
+        area_inv = 1.0 / (2.0 * np.pi * d_c**2 / 4.0) / 1e6
+        partials["fairlead_stress_ts", "fairlead_tension_ts"] = np.full(tension.size, area_inv)
+        partials["fairlead_stress_ts", "chain_diameter"] = -2.0 * tension * area_inv / d_c
+        damage, grad = self._rainflow(tension * area_inv, o["curves"]["fairlead"])
+        partials["damage_1h_fairlead", "fairlead_tension_ts"] = grad * area_inv
+        partials["damage_1h_fairlead", "chain_diameter"] = -o["curves"]["fairlead"].m * damage * 2.0 / d_c
+        partials["del_fairlead_tension", "fairlead_tension_ts"] = self._del_gradient(tension, o["curves"]["fairlead"].m)
+
+    def _rainflow(self, stress: np.ndarray, curve: SNCurve) -> tuple[float, np.ndarray]:
+        """Rainflow damage x R_mu of a stress series [MPa] and its gradient in the samples."""
+        starts, ends, counts = rainflow_cycle_points(stress, self.options["half_cycles"])
+        total, grad = cycle_sum_gradient(stress, starts, ends, counts, curve.m)
+        scale = self.options["r_mu"] / curve.a
+        return total * scale, grad * scale
+
+    def _del_gradient(self, series: np.ndarray, m: float) -> np.ndarray:
+        """D DEL / d samples: DEL = (sum n S^m / n_ref)^(1/m)."""
+        starts, ends, counts = rainflow_cycle_points(series, self.options["half_cycles"])
+        total, grad = cycle_sum_gradient(series, starts, ends, counts, m)
+        if total == 0.0:
+            return np.zeros(series.size)
+        n_ref = self.options["del_reference_cycles"]
+        return (total / n_ref) ** (1.0 / m - 1.0) * grad / (m * n_ref)
 
     def compute(self, inputs, outputs):
         o = self.options

@@ -277,3 +277,22 @@ def range_histogram(ranges: np.ndarray, counts: np.ndarray, n_bins: int = 50) ->
     edges = np.linspace(0.0, top, n_bins + 1)
     binned, _ = np.histogram(r, bins=edges, weights=n)
     return edges, binned
+
+
+def cycle_sum_gradient(
+    series: np.ndarray, starts: np.ndarray, ends: np.ndarray, counts: np.ndarray, m: float
+) -> tuple[float, np.ndarray]:
+    """``sum n_i S_i^m`` over cycles S_i = |x[ends] - x[starts]| and its gradient in the samples x.
+
+    The cycles are those of one rainflow count; a small change of the samples keeps them (away
+    from equal turning points), so each range moves with its two end samples alone.
+    """
+    x = np.asarray(series, float)
+    diff = x[ends] - x[starts]
+    size = np.abs(diff)
+    total = float(np.sum(counts * size**m))
+    slope = counts * m * size ** (m - 1.0) * np.sign(diff)
+    grad = np.zeros(x.size)
+    np.add.at(grad, ends, slope)
+    np.add.at(grad, starts, -slope)
+    return total, grad

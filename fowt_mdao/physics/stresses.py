@@ -1,4 +1,7 @@
-"""Nominal and hotspot stresses for fatigue: tower base (Eqs 21-24) and fairlead chain (Eqs 19-20)."""
+"""Nominal and hotspot stresses for fatigue: tower base (Eqs 21-24) and fairlead chain (Eqs 19-20).
+
+Complex-step safe (no casts to float).
+"""
 
 from dataclasses import dataclass
 
@@ -16,13 +19,13 @@ class TubeSection:
     def area(self) -> float:
         """Cross-section area [m^2]."""
         inner = self.diameter - 2.0 * self.thickness
-        return float(np.pi / 4.0 * (self.diameter**2 - inner**2))
+        return np.pi / 4.0 * (self.diameter**2 - inner**2)
 
     @property
     def second_moment(self) -> float:
         """Second moment of area about a diameter [m^4]."""
         inner = self.diameter - 2.0 * self.thickness
-        return float(np.pi / 64.0 * (self.diameter**4 - inner**4))
+        return np.pi / 64.0 * (self.diameter**4 - inner**4)
 
 
 def tower_base_stress(

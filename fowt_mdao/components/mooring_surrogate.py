@@ -3,11 +3,31 @@
 import numpy as np
 import openmdao.api as om
 
+from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.registry import MOORING_FALLBACKS
 from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, surrogate_fairlead_loads
+from fowt_mdao.surrogates.mooring_windows import layout_scalars
+
+_MOTIONS = ("surge_ts", "heave_ts", "pitch_ts")
+_LOADS = ("tension", "fx", "fz")
+_PATH_STEPS = (1e-4, 1e-4, 1e-6)
+
+
+def _path_slopes(layout, motions: list[np.ndarray], line: int) -> tuple[dict, dict]:
+    """D x_F / d motion and d z_F / d motion at every sample (central differences of the rigid-body path)."""
+    slopes = ({}, {})
+    for k, (name, step) in enumerate(zip(_MOTIONS, _PATH_STEPS, strict=True)):
+        ends = []
+        for sign in (1.0, -1.0):
+            moved = list(motions)
+            moved[k] = motions[k] + sign * step
+            ends.append(line_fairlead_motion(layout, *moved, line))
+        for j in range(2):
+            slopes[j][name] = (ends[0][j] - ends[1][j]) / (2.0 * step)
+    return slopes
 
 
 class MooringTensionSurrogate(MooringTensionQuasiStatic):
@@ -20,7 +40,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
     ``AnalysisError``, or with ``fallback='quasi-static'`` a warning and the quasi-static loads.
     """
 
-    DECLARES_PARTIALS = False  # exact totals through this component (optimize/problem.exact_totals)
+    DECLARES_PARTIALS = True  # exact totals through this component (optimize/problem.exact_totals)
 
     def initialize(self):
         super().initialize()
@@ -35,10 +55,109 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         self._surrogate = MooringPredictor.load(self.options["model_path"])
 
     def declare_load_partials(self) -> None:
-        """None yet: the windowed network's products with motion records are still to be written."""
+        """None: the component is matrix-free (:meth:`compute_jacvec_product`)."""
+        self._linear: dict | None = None
 
     def compute_partials(self, inputs, partials):
-        """No partials (see :meth:`declare_load_partials`)."""
+        """None: see :meth:`compute_jacvec_product`."""
+
+    def compute_jacvec_product(self, inputs, d_inputs, d_outputs, mode):
+        """Products with the motion records (exact through the network) and the geometry (central differences).
+
+        The motions reach the network through the fairlead's path x_F, z_F (sample by sample), the
+        resampling, the windows and the network (:meth:`MooringPredictor.network_product`); a
+        residual model adds the quasi-static table's slopes, and T = hypot(F_x, F_z). Outside the
+        domain with the quasi-static fallback the products are the table's. The five geometry
+        columns are central differences of the whole component, computed once per linearisation.
+        """
+        lin = self._linearise(inputs)
+        names = ("tension", "fx", "fz")
+        if mode == "fwd":
+            dm = [d_inputs[m] if m in d_inputs else 0.0 for m in _MOTIONS]
+            d = self._motion_tangent(lin, dm)
+            for g in MOORING_GEOMETRY:
+                if g in d_inputs:
+                    for k in range(3):
+                        d[k] = d[k] + lin["geometry"][g][k] * d_inputs[g].item()
+            for k, key in enumerate(names):
+                if f"fairlead_{key}_ts" in d_outputs:
+                    d_outputs[f"fairlead_{key}_ts"] += d[k]
+            return
+        n = self.options["n_time"]
+        bar = [d_outputs[f"fairlead_{k}_ts"] if f"fairlead_{k}_ts" in d_outputs else np.zeros(n) for k in names]
+        for m, value in zip(_MOTIONS, self._motion_adjoint(lin, bar), strict=True):
+            if m in d_inputs:
+                d_inputs[m] += value
+        for g in MOORING_GEOMETRY:
+            if g in d_inputs:
+                d_inputs[g] += sum(np.dot(lin["geometry"][g][k], bar[k]) for k in range(3))
+
+    def _motion_tangent(self, lin: dict, dm: list) -> list[np.ndarray]:
+        qs = lin["table"]
+        if lin["network"] is None:  # the quasi-static fallback
+            return [sum(qs[f"fairlead_{k}_ts", m] * v for m, v in zip(_MOTIONS, dm, strict=True)) for k in _LOADS]
+        dx = sum(lin["path"][0][m] * v for m, v in zip(_MOTIONS, dm, strict=True))
+        dz = sum(lin["path"][1][m] * v for m, v in zip(_MOTIONS, dm, strict=True))
+        n = self.options["n_time"]
+        dfx, dfz = self._surrogate.network_product(*lin["network"], tangent=(dx + np.zeros(n), dz + np.zeros(n)))
+        if qs is not None:  # residual model: the quasi-static baseline's slopes
+            dfx = dfx + sum(qs["fairlead_fx_ts", m] * v for m, v in zip(_MOTIONS, dm, strict=True))
+            dfz = dfz + sum(qs["fairlead_fz_ts", m] * v for m, v in zip(_MOTIONS, dm, strict=True))
+        fx, fz, t = lin["loads"]
+        return [(fx * dfx + fz * dfz) / t, dfx, dfz]
+
+    def _motion_adjoint(self, lin: dict, bar: list[np.ndarray]) -> list[np.ndarray]:
+        qs = lin["table"]
+        if lin["network"] is None:
+            return [sum(qs[f"fairlead_{k}_ts", m] * b for k, b in zip(_LOADS, bar, strict=True)) for m in _MOTIONS]
+        fx, fz, t = lin["loads"]
+        bfx, bfz = bar[1] + bar[0] * fx / t, bar[2] + bar[0] * fz / t
+        bx, bz = self._surrogate.network_product(*lin["network"], adjoint=(bfx, bfz))
+        out = [lin["path"][0][m] * bx + lin["path"][1][m] * bz for m in _MOTIONS]
+        if qs is not None:
+            out = [o + qs["fairlead_fx_ts", m] * bfx + qs["fairlead_fz_ts", m] * bfz for o, m in zip(out, _MOTIONS)]
+        return out
+
+    def _linearise(self, inputs) -> dict:
+        """What the products need at the current inputs, computed once per point."""
+        key = tuple(np.asarray(inputs[name]).tobytes() for name in (*_MOTIONS, *MOORING_GEOMETRY, "fairlead_tension"))
+        if self._linear is not None and self._linear["key"] == key:
+            return self._linear
+        layout = self.layout(inputs)
+        motions = [inputs[m].copy() for m in _MOTIONS]
+        line = most_loaded_line(inputs["fairlead_tension"], layout.headings_deg)
+        scalars = layout_scalars(layout)
+        try:
+            self._surrogate.check_domain(scalars)
+            inside = True
+        except SurrogateDomainError:
+            inside = False
+        values = {
+            name: np.array(inputs[name], copy=True) for name in (*_MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
+        }
+        out = {f"fairlead_{k}_ts": np.zeros(self.options["n_time"]) for k in _LOADS}
+        self.compute(values, out)  # the current table (the baseline or fallback) and loads
+        table = self.table_slopes(values) if (not inside or self._surrogate.target == "residual") else None
+        lin = {"key": key, "table": table, "network": None, "geometry": {}}
+        if inside:
+            x_f, z_f = line_fairlead_motion(layout, *motions, line)
+            lin["network"] = (scalars, x_f, z_f, self.options["dt"])
+            lin["path"] = _path_slopes(layout, motions, line)
+            lin["loads"] = (out["fairlead_fx_ts"], out["fairlead_fz_ts"], out["fairlead_tension_ts"])
+        saved = self._table
+        for g in MOORING_GEOMETRY:
+            step = 1e-4 if g == "chain_diameter" else 1e-2
+            ends = []
+            for sign in (1.0, -1.0):
+                moved = dict(values)
+                moved[g] = values[g] + sign * step
+                res = {k: np.zeros(self.options["n_time"]) for k in out}
+                self.compute(moved, res)
+                ends.append([res[f"fairlead_{k}_ts"] for k in _LOADS])
+            lin["geometry"][g] = [(a - b) / (2.0 * step) for a, b in zip(*ends, strict=True)]
+        self._table = saved
+        self._linear = lin
+        return lin
 
     def compute(self, inputs, outputs):
         layout = self.layout(inputs)

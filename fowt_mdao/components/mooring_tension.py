@@ -87,15 +87,22 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
     def compute_partials(self, inputs, partials):
         if self._table is None:
             return  # compute failed: nothing to differentiate
+        for key, slope in self.table_slopes(inputs).items():
+            partials[key] = slope
+
+    def table_slopes(self, inputs) -> dict[tuple[str, str], np.ndarray]:
+        """(output, motion) -> the table's slope at every sample, by central differences through it."""
         motions = {name: inputs[name] for name in _MOTIONS}
+        out = {}
         for name, step in zip(_MOTIONS, _MOTION_STEPS, strict=True):
             ends = []
             for sign in (1.0, -1.0):
                 moved = dict(motions)
                 moved[name] = motions[name] + sign * step
                 ends.append(self._table(*moved.values()))
-            for out, key in zip(_OUTPUTS, ("tension", "fx", "fz"), strict=True):
-                partials[out, name] = (getattr(ends[0], key) - getattr(ends[1], key)) / (2.0 * step)
+            for output, key in zip(_OUTPUTS, ("tension", "fx", "fz"), strict=True):
+                out[output, name] = (getattr(ends[0], key) - getattr(ends[1], key)) / (2.0 * step)
+        return out
 
     def layout(self, inputs) -> MooringLayout:
         """The mooring layout for the current geometry inputs."""

@@ -72,6 +72,29 @@ class Mlp:
                 tangent = slope[:, :, None] * tangent
         return tangent
 
+    def tangent(self, z: np.ndarray, dz: np.ndarray) -> np.ndarray:
+        """Forward product: the change of the outputs (n, n_out) for input changes dz (n, n_in) at z."""
+        for k, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
+            z, dz = z @ w.T + b, dz @ w.T
+            if k < len(self.weights) - 1:
+                dz = _SLOPES[self.activation](z) * dz
+                z = _ACTIVATIONS[self.activation](z)
+        return dz
+
+    def adjoint(self, z: np.ndarray, bar: np.ndarray) -> np.ndarray:
+        """Reverse product: d(bar . outputs)/d inputs (n, n_in) at inputs z for output weights bar (n, n_out)."""
+        slopes = []
+        for k, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
+            z = z @ w.T + b
+            if k < len(self.weights) - 1:
+                slopes.append(_SLOPES[self.activation](z))
+                z = _ACTIVATIONS[self.activation](z)
+        for k in range(len(self.weights) - 1, -1, -1):
+            if k < len(self.weights) - 1:
+                bar = bar * slopes[k]
+            bar = bar @ self.weights[k]
+        return bar
+
     def with_input_scaling(self, scaler: Scaler) -> "Mlp":
         """The same network on unscaled inputs: the scaler folded into the first layer's weights and bias."""
         w = self.weights[0] / scaler.std

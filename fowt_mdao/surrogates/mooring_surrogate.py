@@ -13,7 +13,7 @@ from fowt_mdao.physics.mooring_design import shape_parameter
 from fowt_mdao.surrogates.errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads
-from fowt_mdao.surrogates.mooring_windows import SCALAR_NAMES, layout_scalars, window_features
+from fowt_mdao.surrogates.mooring_windows import SCALAR_NAMES, layout_scalars, window_adjoint, window_features
 
 ROWS_PER_BLOCK = 8192  # time steps whose window features are built and evaluated at once (~21 MB)
 
@@ -164,6 +164,49 @@ class MooringPredictor:
             baseline = quasi_static_loads(layout, x_f, z_f, physics.rho, physics.g)
         return fx + baseline[0], fz + baseline[1]
 
+    def network_product(
+        self,
+        scalars: np.ndarray,
+        x_f: np.ndarray,
+        z_f: np.ndarray,
+        dt: float,
+        tangent: tuple[np.ndarray, np.ndarray] | None = None,
+        adjoint: tuple[np.ndarray, np.ndarray] | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Products of :meth:`network_loads` with its motion derivatives at fixed line scalars.
+
+        ``tangent`` (dx_F, dz_F) gives (dF_x, dF_z); ``adjoint`` weights on (F_x, F_z) give the
+        weights on (x_F, z_F). Resampling, windows and output scaling are linear; the network's own
+        products are exact (:meth:`Mlp.tangent`, :meth:`Mlp.adjoint`).
+        """
+        step = self.metadata["sample_dt_s"]
+        t = np.arange(x_f.size) * dt
+        grid = np.arange(0.0, t[-1] + 1e-9, step)
+        down, back = _interp_weights(grid, t), _interp_weights(t, grid)
+        xs, zs = _interp_apply(*down, x_f), _interp_apply(*down, z_f)
+        form = self.metadata.get("window_form", "absolute")
+        scalars, half = np.asarray(scalars, float), int(self.metadata["half_width"])
+        model = self.unscaled_model
+        scale = self.y_scaler.std * 1e3  # network output -> N
+        if tangent is not None:
+            dxs, dzs = _interp_apply(*down, tangent[0]), _interp_apply(*down, tangent[1])
+            dy = np.empty((grid.size, 2))
+            for start in range(0, grid.size, ROWS_PER_BLOCK):
+                rows = slice(start, min(start + ROWS_PER_BLOCK, grid.size))
+                feats = window_features(scalars, xs, zs, half, rows=rows, form=form)
+                dfeats = window_features(np.zeros_like(scalars), dxs, dzs, half, rows=rows, form=form)
+                dy[rows] = model.tangent(feats, dfeats) * scale
+            return _interp_apply(*back, dy[:, 0]), _interp_apply(*back, dy[:, 1])
+        bar_y = np.column_stack([_interp_transpose(*back, b, grid.size) for b in adjoint]) * scale
+        bar_xs, bar_zs = np.zeros(grid.size), np.zeros(grid.size)
+        for start in range(0, grid.size, ROWS_PER_BLOCK):
+            rows = slice(start, min(start + ROWS_PER_BLOCK, grid.size))
+            feats = window_features(scalars, xs, zs, half, rows=rows, form=form)
+            bx, bz = window_adjoint(model.adjoint(feats, bar_y[rows]), grid.size, scalars.size, half, rows, form)
+            bar_xs += bx
+            bar_zs += bz
+        return _interp_transpose(*down, bar_xs, t.size), _interp_transpose(*down, bar_zs, t.size)
+
     def network_loads(
         self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, dt: float
     ) -> tuple[np.ndarray, np.ndarray]:
@@ -183,6 +226,24 @@ class MooringPredictor:
             z[rows] = self.unscaled_model(window_features(scalars, xs, zs, half, rows=rows, form=form))
         y = self.y_scaler.inverse(z) * 1e3  # kN -> N
         return np.interp(t, grid, y[:, 0]), np.interp(t, grid, y[:, 1])
+
+
+def _interp_weights(x_new: np.ndarray, x_old: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Left indices and weights of ``np.interp(x_new, x_old, .)`` inside the grid (linear in the values)."""
+    i = np.clip(np.searchsorted(x_old, x_new, side="right") - 1, 0, x_old.size - 2)
+    w = np.clip((x_new - x_old[i]) / (x_old[i + 1] - x_old[i]), 0.0, 1.0)
+    return i, w
+
+
+def _interp_apply(i: np.ndarray, w: np.ndarray, values: np.ndarray) -> np.ndarray:
+    return (1.0 - w) * values[i] + w * values[i + 1]
+
+
+def _interp_transpose(i: np.ndarray, w: np.ndarray, bar: np.ndarray, n_old: int) -> np.ndarray:
+    out = np.zeros(n_old)
+    np.add.at(out, i, (1.0 - w) * bar)
+    np.add.at(out, i + 1, w * bar)
+    return out
 
 
 def surrogate_fairlead_loads(

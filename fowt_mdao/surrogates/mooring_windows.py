@@ -49,6 +49,35 @@ def window_features(
     return out
 
 
+def window_adjoint(
+    bar: np.ndarray, n_samples: int, n_scalars: int, half_width: int, rows: slice, form: str = "absolute"
+) -> tuple[np.ndarray, np.ndarray]:
+    """Transpose of :func:`window_features` in the motions: weights (rows, features) -> per sample of x_F, z_F.
+
+    The features are linear in the motions (the edge padding repeats the end samples), so this is
+    the adjoint of that map; the scalars' columns are left out.
+    """
+    rows = range(*rows.indices(n_samples))
+    width = 2 * half_width + 1
+    order = list(range(width))
+    if form == "relative":
+        order = [half_width, *(j for j in order if j != half_width)]
+    out = []
+    for k in range(2):
+        padded = np.zeros(n_samples + 2 * half_width)
+        first = n_scalars + k * width
+        for c, j in enumerate(order):
+            col = bar[:, first + c]
+            padded[rows.start + j : rows.stop + j] += col
+            if form == "relative" and c > 0:
+                padded[rows.start + half_width : rows.stop + half_width] -= col
+        series = padded[half_width : half_width + n_samples].copy()
+        series[0] += padded[:half_width].sum()
+        series[-1] += padded[half_width + n_samples :].sum()
+        out.append(series)
+    return out[0], out[1]
+
+
 def _shifted(padded: np.ndarray, j: int, n: int, rows: np.ndarray | range | None) -> np.ndarray:
     """Window column ``j`` (sample t - half_width + j) of every row (a view for all rows or a range)."""
     if rows is None:

@@ -107,3 +107,53 @@ def test_outside_training_domain(design):
         fb = run(design, MooringTensionSurrogate, rec, fallback="quasi-static", chain_diameter=0.1)
     qs = run(design, MooringTensionQuasiStatic, rec, chain_diameter=0.1)
     np.testing.assert_array_equal(fb.get_val("fairlead_tension_ts"), qs.get_val("fairlead_tension_ts"))
+
+
+@pytest.mark.parametrize("fallback", [False, True])
+def test_matrix_free_products(design, fallback):
+    """Forward and reverse products against central differences, inside the domain and on the fallback."""
+    from openmdao.utils.assert_utils import assert_check_partials
+
+    from tests.components.test_dynamics_component import scaled
+
+    n = 160  # 8 s: the products' structure, not the record's length (a window is 16 s)
+    t = np.arange(n) * DT
+    rng = np.random.default_rng(2)
+    rec = {
+        "surge_ts": 12.0 + 1.5 * np.sin(0.7 * t) + 0.02 * rng.normal(size=n),
+        "heave_ts": 0.2 * np.sin(0.5 * t + 1.0),
+        "pitch_ts": np.deg2rad(4.0 + 0.8 * np.sin(0.7 * t + 0.4)),
+    }
+    geo = dict(chain_diameter=0.03) if fallback else {}  # outside the DOE: the quasi-static loads
+    comp = MooringTensionSurrogate(
+        n_time=n,
+        **mooring_options(design),
+        model_path=design.mooring_loads.surrogate_model,
+        dt=DT,
+        fallback="quasi-static" if fallback else "none",
+    )
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("c", comp, promotes=["*"])
+    prob.setup()
+    for name, value in (geometry(design, **geo) | rec).items():
+        prob.set_val(name, value)
+    prob.set_val("fairlead_tension", [1.0, 0.5, 0.5])
+    with pytest.warns(UserWarning) if fallback else _no_warning():
+        prob.run_model()
+        fine = prob.check_partials(method="fd", form="central", step=1e-8, step_calc="abs", out_stream=None)
+        wide = prob.check_partials(method="fd", form="central", step=1e-3, step_calc="abs", out_stream=None)
+    # per block relative to its largest entry. The motions against 1e-8 steps (few ReLU kinks
+    # crossed): measured at most 4.6e-6 inside, 5.9e-6 on the fallback (round-off), held at 1.3e-5.
+    # The geometry against 1 mm steps: on the fallback 3.3e-8 (the table alone), held at 7e-8;
+    # inside 1.7e-2, held at 3.5e-2: the network's kinks in the line scalars and MoorPy's ~1e-4 m
+    # tolerance in the rebuilt baseline tables make these columns good to about 2 %
+    motions = {"c": {k: v for k, v in fine["c"].items() if k[1].endswith("_ts")}}
+    shape = {"c": {k: v for k, v in wide["c"].items() if k[1] in MOORING_GEOMETRY}}
+    assert_check_partials(scaled(motions), atol=1.3e-5, rtol=0.0)
+    assert_check_partials(scaled(shape), atol=7e-8 if fallback else 3.5e-2, rtol=0.0)
+
+
+def _no_warning():
+    import contextlib
+
+    return contextlib.nullcontext()

@@ -2,8 +2,8 @@
 
 Run ``.venv/bin/python benchmarks/bench_optimize.py``: it runs ``fowt-mdao optimize`` for both
 models (results in ``results/optimization/{C1,C2}``) and writes ``benchmarks/results_optimize.json``.
-C1 runs twice: with OpenMDAO's exact totals (every component declares its partials) and, for
-comparison, with the finite-difference totals that C2 still takes (``C1-fd``). The BEM cache is warm
+Each model runs twice: with OpenMDAO's exact totals (every component on the path declares its
+partials) and, for comparison, with forward finite-difference totals (``C1-fd``, ``C2-fd``). The BEM cache is warm
 after the first run (the hull does not change during the optimisation). Not a test.
 """
 
@@ -22,12 +22,12 @@ from fowt_mdao.optimize.run import optimize  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "cases" / "mooring_optimization.yaml"
-TARGET_S = {"C1": 600.0, "C1-fd": 600.0, "C2": 120.0}
+TARGET_S = {"C1": 600.0, "C1-fd": 600.0, "C2": 120.0, "C2-fd": 120.0}
 
 
 def main() -> None:
     rows = {}
-    for label in ("C2", "C1", "C1-fd"):
+    for label in ("C2", "C2-fd", "C1", "C1-fd"):
         model = label.split("-")[0]
         exact = (lambda *_: False) if label.endswith("-fd") else problem.exact_totals
         with mock.patch.object(problem, "exact_totals", exact):

@@ -37,16 +37,17 @@ driver:
   optimizer: IPOPT
   backend: auto                      # pyOptSparse when importable, else cyipopt
   tol: 1.0e-4
-  # Finite-difference gradients of the 1 h statistics carry ~1e-2 errors, so IPOPT's dual
-  # infeasibility stalls near 1e-2 once the cost has converged. It also stops ("solved to an
-  # acceptable level") after 5 iterations whose cost changes by less than 1e-5 relative, with the
-  # constraints met to acceptable_constr_viol_tol (IPOPT's default, 1e-2 of the scaled ratios).
+  # The gradients are OpenMDAO's totals from the declared partials (finite differences only for a
+  # mooring-loads method without them, with fd_step and fd_form below). IPOPT also stops ("solved
+  # to an acceptable level") after 5 iterations whose cost changes by less than 1e-5 relative,
+  # with the constraints met to acceptable_constr_viol_tol (IPOPT's default, 1e-2 of the scaled
+  # ratios).
   acceptable_tol: 1.0
   acceptable_iter: 5
   acceptable_obj_change_tol: 1.0e-5
   max_iter: 100
   print_level: 0
-  fd_step: 0.01                      # relative forward step (above the Broyden statics' noise)
+  fd_step: 0.01                      # relative forward step (above the Broyden statics' noise), if used
   fd_form: forward
 
 statics_surge_bound_m: 60.0

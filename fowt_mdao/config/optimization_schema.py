@@ -68,7 +68,9 @@ class DriverSettings(StrictModel):
     """IPOPT iteration limit."""
     print_level: int = Field(0, ge=0, le=12)
     """IPOPT output level."""
-    fd_step: float = Field(1e-2, gt=0, lt=1, description="relative finite-difference step")
+    fd_step: float = Field(
+        1e-2, gt=0, lt=1, description="relative finite-difference step (for mooring loads without partials)"
+    )
     fd_form: Literal["forward", "central", "backward"] = "forward"
     """Finite-difference form of the total derivatives."""
 

@@ -7,6 +7,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
+from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components._dof import ALL_PAIRS, add_stiffness_vars, entry_name
 from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, check_line_reach, line_spans, most_loaded_line
@@ -108,19 +109,17 @@ class MooringStatics(om.ExplicitComponent):
         layout, o = self.layout(inputs), self.options
         env = (o["water_depth"], o["rho"], o["g"])
         loaded = most_loaded_line(state.fairlead_tension, layout.headings_deg)
+
+        def at(name: str, offset: float) -> np.ndarray:
+            point, moved = eta.copy(), layout
+            if name in _OFFSETS:
+                point[_OFFSETS.index(name)] += offset
+            else:
+                moved = _moved(layout, name, offset)
+            return _flat(_derivative_model(moved, *env).state(point))
+
         for name, step in zip(MOORING_GEOMETRY + _OFFSETS, _STEPS, strict=True):
-            ends = []
-            for sign in (1.0, -1.0):
-                at, moved = eta.copy(), layout
-                if name in _OFFSETS:
-                    at[_OFFSETS.index(name)] += sign * step
-                else:
-                    moved = _moved(layout, name, sign * step)
-                try:
-                    ends.append(_flat(_derivative_model(moved, *env).state(at)))
-                except MooringError as exc:
-                    raise om.AnalysisError(f"{self.msginfo}: derivative step in {name}: {exc}") from exc
-            slope = (ends[0] - ends[1]) / (2.0 * step)
+            slope = difference(lambda h, n=name: at(n, h), step, lambda: _flat(state), MooringError, name)
             if name not in _OFFSETS:
                 for i, f in enumerate(_FORCES):
                     partials[f, name] = slope[i]

@@ -144,18 +144,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             lin["network"] = (scalars, x_f, z_f, self.options["dt"])
             lin["path"] = _path_slopes(layout, motions, line)
             lin["loads"] = (out["fairlead_fx_ts"], out["fairlead_fz_ts"], out["fairlead_tension_ts"])
-        saved = self._table
-        for g in MOORING_GEOMETRY:
-            step = 1e-4 if g == "chain_diameter" else 1e-2
-            ends = []
-            for sign in (1.0, -1.0):
-                moved = dict(values)
-                moved[g] = values[g] + sign * step
-                res = {k: np.zeros(self.options["n_time"]) for k in out}
-                self.compute(moved, res)
-                ends.append([res[f"fairlead_{k}_ts"] for k in _LOADS])
-            lin["geometry"][g] = [(a - b) / (2.0 * step) for a, b in zip(*ends, strict=True)]
-        self._table = saved
+        lin["geometry"] = {name: list(columns) for name, columns in self.geometry_slopes(values).items()}
         self._linear = lin
         return lin
 

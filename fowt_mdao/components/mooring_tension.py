@@ -4,6 +4,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.adapters.mooring_table import MooringTable
+from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY, layout_from_inputs
 from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, most_loaded_line
@@ -80,15 +81,48 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         diagonal = np.arange(self.options["n_time"])
         for out in _OUTPUTS:
             self.declare_partials(out, list(_MOTIONS), rows=diagonal, cols=diagonal)
-            for name in MOORING_GEOMETRY:
-                step = 1e-4 if name == "chain_diameter" else 1e-2  # above MoorPy's ~1e-4 m tolerance
-                self.declare_partials(out, name, method="fd", form="central", step=step, step_calc="abs")
+            self.declare_partials(out, MOORING_GEOMETRY)
 
     def compute_partials(self, inputs, partials):
         if self._table is None:
             return  # compute failed: nothing to differentiate
         for key, slope in self.table_slopes(inputs).items():
             partials[key] = slope
+        for name, columns in self.geometry_slopes(inputs).items():
+            for out, column in zip(_OUTPUTS, columns, strict=True):
+                partials[out, name] = column
+
+    def _loads(self, values: dict) -> np.ndarray:
+        """(tension, fx, fz) of this component's own compute at ``values`` (scratch outputs)."""
+        res = {out: np.zeros(self.options["n_time"]) for out in _OUTPUTS}
+        self.compute(values, res)
+        return np.stack([res[out] for out in _OUTPUTS])
+
+    def geometry_slopes(self, inputs) -> dict[str, np.ndarray]:
+        """Geometry input -> d(tension, fx, fz)/d input (3, n_time): central differences of the whole compute.
+
+        Steps above MoorPy's ~1e-4 m catenary tolerance (0.1 mm of diameter, 1 cm otherwise), one
+        side where the other leaves the domain; the component's own table is left as it was.
+        """
+        values = {
+            name: np.array(inputs[name], copy=True) for name in (*_MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
+        }
+        saved, out = self._table, {}
+
+        def at(name: str, offset: float) -> np.ndarray:
+            moved = dict(values)
+            moved[name] = values[name] + offset
+            return self._loads(moved)
+
+        try:
+            for name in MOORING_GEOMETRY:
+                step = 1e-4 if name == "chain_diameter" else 1e-2
+                out[name] = difference(
+                    lambda h, n=name: at(n, h), step, lambda: self._loads(values), om.AnalysisError, name
+                )
+        finally:
+            self._table = saved
+        return out
 
     def table_slopes(self, inputs) -> dict[tuple[str, str], np.ndarray]:
         """(output, motion) -> the table's slope at every sample, by central differences through it."""

@@ -2,7 +2,7 @@
 
 It mirrors what ``om.pyOptSparseDriver(optimizer="IPOPT")`` does for this project: bounds and
 (in)equality constraints in driver scaling, objective and constraint gradients from the model's
-total derivatives (finite differences as declared with ``approx_totals``), a recorded iteration per
+total derivatives (from the components' declared partials), a recorded iteration per
 model evaluation. An evaluation that raises ``om.AnalysisError`` is reported to IPOPT as an
 evaluation error (``CyIpoptEvaluationError``), whose line search then cuts the step back (as
 pyOptSparse's ``fail=1`` does); ``failed_iterations`` and ``failure_messages`` record them.
@@ -16,7 +16,6 @@ import openmdao.api as om
 from openmdao.core.driver import Driver, RecordingDebugging
 
 from fowt_mdao.adapters import require
-from fowt_mdao.optimize.fd import as_array, design_layout, one_sided_totals
 
 
 class IpoptDriver(Driver):
@@ -92,15 +91,14 @@ class IpoptDriver(Driver):
             try:
                 jac = self._compute_totals(of=self._of, wrt=self._dv_names, return_format="array")
             except om.AnalysisError as exc:
+                # both steps of a component's own difference failed: IPOPT backs off, as for a value
                 self.failed_gradients += 1
                 self.failure_messages.append("gradient: " + str(exc).splitlines()[-1][:300])
-                fallback = one_sided_totals(self, self._of, self._dv_names, x)
-                jac = None if fallback is None else as_array(fallback, self._of, self._dv_names)
-            finally:
-                # FD moved the model, but the values at x stay valid: no second recorded run at x
-                self._last_x, self._last_ok, self._obj_val, self._con_val = cached
-            if jac is None:
                 return None
+            finally:
+                # finite-difference totals (a component without partials) move the model, but the
+                # values at x stay valid: no second recorded run at x
+                self._last_x, self._last_ok, self._obj_val, self._con_val = cached
             self._jac, self._jac_x = np.atleast_2d(jac), x.copy()
         return self._jac
 
@@ -120,7 +118,7 @@ class IpoptDriver(Driver):
         self.iter_count, self.failed_iterations, self.failed_gradients = 0, [], 0
         self.failure_messages = []
         self._last_x, self._last_ok, self._jac_x = None, False, None
-        self._dv_names, self._dv_slices, n = design_layout(self)
+        self._dv_names, self._dv_slices, n = _design_layout(self)
         self._con_names = list(self._cons)
         self._n_con = int(sum(self._cons[c]["size"] for c in self._con_names))
         self._of = list(self._objs) + self._con_names
@@ -176,6 +174,16 @@ class IpoptDriver(Driver):
         }
         # 0 solved, 1 solved to acceptable level
         return info["status"] not in (0, 1)
+
+
+def _design_layout(driver) -> tuple[list[str], dict[str, slice], int]:
+    """Design-variable names, their slices in the driver's flat vector, and its length."""
+    names, slices, start = list(driver._designvars), {}, 0
+    for n in names:
+        size = int(driver._designvars[n]["size"])
+        slices[n] = slice(start, start + size)
+        start += size
+    return names, slices, start
 
 
 def _bound(value, sign: float) -> np.ndarray:

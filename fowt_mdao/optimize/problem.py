@@ -99,9 +99,7 @@ def make_driver(settings: DriverSettings, path: str = "<optimization>") -> tuple
         "print_level": settings.print_level,
     }
     if backend != "cyipopt" and has_pyoptsparse():
-        from fowt_mdao.optimize.pyoptsparse_driver import FallbackPyOptSparseDriver
-
-        driver = FallbackPyOptSparseDriver(optimizer="IPOPT", print_results=False)
+        driver = om.pyOptSparseDriver(optimizer="IPOPT", print_results=False)
         driver.opt_settings.update(opts | {"hessian_approximation": "limited-memory"})
         return driver, "pyOptSparseDriver(IPOPT)"
     from fowt_mdao.optimize.ipopt_driver import IpoptDriver

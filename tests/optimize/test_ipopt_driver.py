@@ -70,9 +70,7 @@ def test_matches_scipy_and_records(tmp_path):
 
 def _pyoptsparse_driver(tmp_path):
     pytest.importorskip("pyoptsparse")
-    from fowt_mdao.optimize.pyoptsparse_driver import FallbackPyOptSparseDriver
-
-    driver = FallbackPyOptSparseDriver(optimizer="IPOPT", print_results=False)
+    driver = om.pyOptSparseDriver(optimizer="IPOPT", print_results=False)
     driver.opt_settings.update({"tol": 1e-8, "print_level": 0, "hessian_approximation": "limited-memory"})
     driver.options["output_dir"] = str(tmp_path)
     return driver

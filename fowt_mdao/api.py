@@ -1,21 +1,21 @@
 """Curated public imports (like ``openmdao.api``)."""
 
 from fowt_mdao.components.bem import CapytaineBEM
-from fowt_mdao.components.bem_surrogate import BEMSurrogate
 from fowt_mdao.components.dynamics import FrequencyDomainDynamics
 from fowt_mdao.components.equilibrium import StaticEquilibrium
-from fowt_mdao.components.hydrostatics import SparHydrostatics
+from fowt_mdao.components.hydro_surrogate import BEMSurrogate
+from fowt_mdao.components.mooring_loads_surrogate import MooringTensionSurrogate
 from fowt_mdao.components.mooring_statics import MooringStatics
-from fowt_mdao.components.mooring_surrogate import MooringTensionSurrogate
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.components.natural_frequencies import NaturalFrequencies
-from fowt_mdao.components.time_series import TimeSeries
+from fowt_mdao.components.spar_hydrostatics import SparHydrostatics
+from fowt_mdao.components.time_synthesis import TimeSeries
 from fowt_mdao.config import InputError, load_cases, load_design
 from fowt_mdao.groups.c1 import C1Group, C2Group, DesignGroup, HydroGroup
 from fowt_mdao.groups.case import CaseGroup
 from fowt_mdao.groups.statics import StaticsGroup
 from fowt_mdao.model import BandWarning, build_hydro_problem, build_problem
-from fowt_mdao.physics.errors import (
+from fowt_mdao.physics.physics_errors import (
     BEMError,
     EquilibriumError,
     LinearisationError,
@@ -24,7 +24,7 @@ from fowt_mdao.physics.errors import (
     UnstableDesignError,
 )
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
-from fowt_mdao.surrogates.errors import SurrogateDomainError
+from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
 from fowt_mdao.workflows import case_series, case_statistics, run_model_named
 from fowt_mdao.workflows.case_runner import CaseRunner

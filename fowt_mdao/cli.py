@@ -16,7 +16,7 @@ from fowt_mdao.adapters import MissingDependencyError
 from fowt_mdao.cli_surrogates import PARALLEL_SURROGATE_COMMANDS, add_surrogate_parsers
 from fowt_mdao.config import InputError
 from fowt_mdao.parallel import serial_only, world
-from fowt_mdao.physics.errors import PhysicsError
+from fowt_mdao.physics.physics_errors import PhysicsError
 from fowt_mdao.registry import HYDRO_SOLVER_NAMES, MODEL_NAMES, MOORING_LOADS_NAMES
 
 log = logging.getLogger("fowt_mdao")

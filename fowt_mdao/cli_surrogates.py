@@ -62,7 +62,7 @@ def _cmd_mooring_dataset(args) -> int:
     from tqdm import tqdm
 
     from fowt_mdao.config import load_mooring_dataset_config
-    from fowt_mdao.workflows.mooring_dataset import generate
+    from fowt_mdao.workflows.mooring_samples import generate
 
     cfg = load_mooring_dataset_config(args.config)
     w = world()

@@ -13,13 +13,13 @@ MODELS = {"C1": "fowt_mdao.groups.c1:C1Group", "C2": "fowt_mdao.groups.c1:C2Grou
 #: ``hydro.solver`` -> potential-flow component
 HYDRO_SOLVERS = {
     "capytaine": "fowt_mdao.components.bem:CapytaineBEM",
-    "surrogate": "fowt_mdao.components.bem_surrogate:BEMSurrogate",
+    "surrogate": "fowt_mdao.components.hydro_surrogate:BEMSurrogate",
 }
 #: ``mooring_loads.method`` -> time-domain fairlead-loads component
 MOORING_LOADS = {
     "quasi-static": "fowt_mdao.components.mooring_tension:MooringTensionQuasiStatic",
     "moordyn": "fowt_mdao.components.mooring_moordyn:MooringTensionMoorDyn",
-    "surrogate": "fowt_mdao.components.mooring_surrogate:MooringTensionSurrogate",
+    "surrogate": "fowt_mdao.components.mooring_loads_surrogate:MooringTensionSurrogate",
 }
 #: what a surrogate does outside its training domain: fail, or run the physics it replaces
 HYDRO_FALLBACKS = ("none", "capytaine")

@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from fowt_mdao.adapters import require
-from fowt_mdao.physics.errors import BEMError
 from fowt_mdao.physics.hydro_coefficients import HydroCoefficients
+from fowt_mdao.physics.physics_errors import BEMError
 from fowt_mdao.physics.spar_geometry import SparProfile
 from fowt_mdao.physics.waves import wavelength
 

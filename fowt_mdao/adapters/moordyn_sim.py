@@ -51,8 +51,8 @@ import numpy as np
 
 from fowt_mdao.adapters import require
 from fowt_mdao.adapters.mooring_table import FairleadLoads
-from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import MooringLayout, fairlead_positions
+from fowt_mdao.physics.physics_errors import MooringError
 
 CHAIN_HYDRO_KEYS = (
     "normal_drag_coefficient",

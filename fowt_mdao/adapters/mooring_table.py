@@ -25,8 +25,8 @@ import numpy as np
 from scipy.interpolate import RectBivariateSpline
 
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
-from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import MooringLayout, fairlead_span_height
+from fowt_mdao.physics.physics_errors import MooringError
 
 _MIN_POINTS = 5  # per axis; a bicubic spline needs 4, one more keeps the end intervals honest
 

@@ -9,8 +9,8 @@ from pathlib import Path
 import numpy as np
 
 from fowt_mdao.adapters import require
-from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import MooringLayout
+from fowt_mdao.physics.physics_errors import MooringError
 
 _DOFS = [0, 2, 4]  # surge, heave, pitch within MoorPy's 6-DOF body vector
 

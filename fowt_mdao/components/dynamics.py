@@ -15,7 +15,6 @@ from fowt_mdao.components._dof import add_mass_stiffness_inputs, mass_and_stiffn
 from fowt_mdao.components._dynamics_families import Family, families
 from fowt_mdao.components.bem import add_bem_inputs, read_bem_inputs
 from fowt_mdao.physics.aero import aero_damping_matrix, rotor_force_on_platform
-from fowt_mdao.physics.errors import PhysicsError
 from fowt_mdao.physics.frequency_domain import (
     DragStrips,
     Excitation,
@@ -26,6 +25,7 @@ from fowt_mdao.physics.frequency_domain import (
 )
 from fowt_mdao.physics.hydro_coefficients import interpolation_weights
 from fowt_mdao.physics.hydrostatics import check_stable
+from fowt_mdao.physics.physics_errors import PhysicsError
 from fowt_mdao.physics.response_tangents import (
     VISCOUS_BASIS,
     borgman_entries,

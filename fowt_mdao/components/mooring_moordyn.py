@@ -4,8 +4,8 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
-from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import most_loaded_line
+from fowt_mdao.physics.physics_errors import MooringError
 
 
 class MooringTensionMoorDyn(MooringTensionQuasiStatic):

@@ -9,8 +9,8 @@ import openmdao.api as om
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components._dof import ALL_PAIRS, add_stiffness_vars, entry_name
-from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, check_line_reach, line_spans, most_loaded_line
+from fowt_mdao.physics.physics_errors import MooringError
 
 MOORING_GEOMETRY = ["chain_diameter", "fairlead_radius", "fairlead_z", "anchor_radius", "line_length"]
 _OFFSETS = ["mean_surge", "mean_heave", "mean_pitch"]

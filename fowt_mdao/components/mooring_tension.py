@@ -6,8 +6,8 @@ import openmdao.api as om
 from fowt_mdao.adapters.mooring_table import MooringTable
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY, layout_from_inputs
-from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, most_loaded_line
+from fowt_mdao.physics.physics_errors import MooringError
 
 _MOTIONS = {"surge_ts": "m", "heave_ts": "m", "pitch_ts": "rad"}
 _MOTION_STEPS = (1e-4, 1e-4, 1e-6)  # inside the table's spline, far below its node spacing

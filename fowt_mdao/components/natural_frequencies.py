@@ -5,8 +5,8 @@ import openmdao.api as om
 
 from fowt_mdao.components._dof import add_mass_stiffness_inputs, mass_and_stiffness
 from fowt_mdao.components.bem import add_bem_inputs, read_bem_inputs
-from fowt_mdao.physics.errors import PhysicsError
 from fowt_mdao.physics.frequency_domain import natural_frequencies
+from fowt_mdao.physics.physics_errors import PhysicsError
 
 
 class NaturalFrequencies(om.ExplicitComponent):

@@ -14,8 +14,8 @@ from fowt_mdao.config.mooring_dataset_schema import MooringDatasetConfig
 from fowt_mdao.config.rotor_schema import Rotor
 from fowt_mdao.config.schema import CasesFile, Design
 from fowt_mdao.config.yaml_reader import read_yaml
-from fowt_mdao.physics.errors import MooringGeometryError
 from fowt_mdao.physics.mooring import check_line_reach
+from fowt_mdao.physics.physics_errors import MooringGeometryError
 
 
 def _key_path(loc: tuple) -> str:

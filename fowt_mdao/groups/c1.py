@@ -3,10 +3,10 @@
 import openmdao.api as om
 
 from fowt_mdao.components.bem import bem_variables
-from fowt_mdao.components.fatigue import LOCATIONS, SPECTRAL, LifetimeFatigue
-from fowt_mdao.components.hydrostatics import SparHydrostatics
+from fowt_mdao.components.fatigue_damage import LOCATIONS, SPECTRAL, LifetimeFatigue
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.natural_frequencies import NaturalFrequencies
+from fowt_mdao.components.spar_hydrostatics import SparHydrostatics
 from fowt_mdao.groups.case import CaseGroup
 from fowt_mdao.groups.statics import StaticsGroup
 from fowt_mdao.options import (

@@ -3,9 +3,9 @@
 import openmdao.api as om
 
 from fowt_mdao.components.dynamics import FrequencyDomainDynamics, ViscousDamping
-from fowt_mdao.components.fatigue import FatigueDamage
-from fowt_mdao.components.time_series import TimeSeries
-from fowt_mdao.components.tower_loads import TowerBaseLoads
+from fowt_mdao.components.fatigue_damage import FatigueDamage
+from fowt_mdao.components.time_synthesis import TimeSeries
+from fowt_mdao.components.tower_base_loads import TowerBaseLoads
 from fowt_mdao.groups.statics import StaticsGroup
 from fowt_mdao.registry import mooring_loads_component
 

@@ -10,7 +10,7 @@ from openmdao.core.driver import Driver
 from fowt_mdao.config import InputError
 from fowt_mdao.config.optimization_schema import DriverSettings, OptimizationFile
 from fowt_mdao.config.schema import CasesFile, Design
-from fowt_mdao.groups.optimization import MooringOptimizationGroup
+from fowt_mdao.groups.mooring_optimization import MooringOptimizationGroup
 from fowt_mdao.model import load_aero, set_case_environment, set_design_values
 from fowt_mdao.options import case_group_name, statics_bounds
 from fowt_mdao.physics.mooring_design import cost_rate, shape_parameter

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-from fowt_mdao.physics.errors import LinearisationError, UnstableDesignError
+from fowt_mdao.physics.physics_errors import LinearisationError, UnstableDesignError
 
 
 @dataclass(frozen=True)

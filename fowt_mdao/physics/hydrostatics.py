@@ -8,7 +8,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fowt_mdao.physics.errors import UnstableDesignError
+from fowt_mdao.physics.physics_errors import UnstableDesignError
 from fowt_mdao.physics.spar_geometry import (
     SparProfile,
     centre_of_buoyancy_z,

@@ -5,7 +5,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fowt_mdao.physics.errors import MooringGeometryError
+from fowt_mdao.physics.physics_errors import MooringGeometryError
 
 
 @dataclass(frozen=True)

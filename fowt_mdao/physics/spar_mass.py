@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from fowt_mdao.physics.errors import BallastError
+from fowt_mdao.physics.physics_errors import BallastError
 
 _SLICES_PER_M = 50  # midpoint-rule slices per metre of member
 

@@ -12,7 +12,7 @@ import numpy as np
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficients
 from fowt_mdao.physics.hydrostatics import hydrostatics
 from fowt_mdao.physics.spar_geometry import SparProfile, make_profile
-from fowt_mdao.surrogates.errors import SurrogateDomainError
+from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 
 __all__ = ["BemPredictor", "SurrogateDomainError"]
@@ -23,7 +23,7 @@ class BemPredictor:
     """The BEM surrogate's predictor: a trained network, its scalers and metadata (domain, mass rule, dataset, metrics).
 
     Loaded from a model file and queried with :meth:`predict`; the OpenMDAO component around it is
-    :class:`fowt_mdao.components.bem_surrogate.BEMSurrogate`.
+    :class:`fowt_mdao.components.hydro_surrogate.BEMSurrogate`.
     """
 
     model: Mlp

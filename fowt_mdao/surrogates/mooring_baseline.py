@@ -54,7 +54,7 @@ def quasi_static_loads(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Quasi-static upwind-line F_x(t), F_z(t) [N] for fairlead motion x_F, z_F [m] (Table 13 inputs).
 
-    The water depth is the anchor's depth. Raises :class:`~fowt_mdao.physics.errors.MooringError`
+    The water depth is the anchor's depth. Raises :class:`~fowt_mdao.physics.physics_errors.MooringError`
     when MoorPy fails on the path.
     """
     from fowt_mdao.adapters.mooring_table import LineBox, MooringTable

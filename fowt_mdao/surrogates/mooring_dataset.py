@@ -2,15 +2,15 @@
 
 A random subset of the full factorial DOE over Table 12 is drawn without replacement. Samples
 whose line cannot hang (too short or too long) are dropped before any simulation. The samples are
-simulated by :mod:`fowt_mdao.workflows.mooring_dataset` (C1 fairlead motion, MoorDyn loads).
+simulated by :mod:`fowt_mdao.workflows.mooring_samples` (C1 fairlead motion, MoorDyn loads).
 """
 
 import numpy as np
 
 from fowt_mdao.config.mooring_dataset_schema import Levels, MooringDatasetConfig
-from fowt_mdao.physics.errors import MooringGeometryError
 from fowt_mdao.physics.mooring import check_line_reach
 from fowt_mdao.physics.mooring_design import shape_parameter
+from fowt_mdao.physics.physics_errors import MooringGeometryError
 from fowt_mdao.surrogates.mooring_surrogate import scalar_domain
 
 VARIABLES = (

@@ -10,7 +10,7 @@ import numpy as np
 
 from fowt_mdao.physics.mooring import MooringLayout
 from fowt_mdao.physics.mooring_design import shape_parameter
-from fowt_mdao.surrogates.errors import SurrogateDomainError
+from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads
 from fowt_mdao.surrogates.mooring_windows import SCALAR_NAMES, layout_scalars, window_adjoint, window_features
@@ -89,7 +89,7 @@ def support_distance(scalars: np.ndarray, box: dict[str, list[float]], support: 
 class MooringPredictor:
     """The mooring surrogate's predictor: network, scalers and metadata (window, step, target, domain, metrics).
 
-    The OpenMDAO component around it is :class:`fowt_mdao.components.mooring_surrogate.MooringTensionSurrogate`.
+    The OpenMDAO component around it is :class:`fowt_mdao.components.mooring_loads_surrogate.MooringTensionSurrogate`.
     """
 
     model: Mlp

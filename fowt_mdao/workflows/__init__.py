@@ -20,8 +20,8 @@ from fowt_mdao.model import (
     supported_cases,
 )
 from fowt_mdao.options import case_group_name
-from fowt_mdao.physics.errors import PhysicsError
 from fowt_mdao.physics.mooring import most_loaded_line
+from fowt_mdao.physics.physics_errors import PhysicsError
 from fowt_mdao.registry import disciplines
 from fowt_mdao.workflows.case_runner import CaseRunner, run_model_named
 

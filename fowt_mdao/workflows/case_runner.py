@@ -7,7 +7,7 @@ import openmdao.api as om
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.schema import CasesFile, Design
 from fowt_mdao.model import build_problem, set_case_environment
-from fowt_mdao.physics.errors import EquilibriumError, PhysicsError
+from fowt_mdao.physics.physics_errors import EquilibriumError, PhysicsError
 
 
 def _physics_cause(exc: BaseException | None) -> PhysicsError | None:

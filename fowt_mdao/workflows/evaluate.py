@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from fowt_mdao import parallel
-from fowt_mdao.components.fatigue import LOCATIONS, SPECTRAL
+from fowt_mdao.components.fatigue_damage import LOCATIONS, SPECTRAL
 from fowt_mdao.config import load_design, load_dlc
 from fowt_mdao.io.files import write_csv, write_json
 from fowt_mdao.model import check_sea_states

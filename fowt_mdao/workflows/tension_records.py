@@ -91,7 +91,7 @@ def _surrogate_loads(args: tuple, motion: dict, pitch: np.ndarray, line: int, se
     """The design's mooring surrogate on line ``line``'s fairlead motion, exactly as the C2 component runs it.
 
     ``settings`` is the design's ``mooring_loads``: its model file and fallback. A line outside the
-    training domain raises :class:`~fowt_mdao.surrogates.errors.SurrogateDomainError` (exit 3), or
+    training domain raises :class:`~fowt_mdao.surrogates.domain_errors.SurrogateDomainError` (exit 3), or
     with ``fallback: quasi-static`` warns and returns the quasi-static loads.
     """
     from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, surrogate_fairlead_loads

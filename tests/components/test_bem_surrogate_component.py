@@ -3,7 +3,7 @@
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.components.bem_surrogate import BEMSurrogate
+from fowt_mdao.components.hydro_surrogate import BEMSurrogate
 from fowt_mdao.config import load_design
 from fowt_mdao.options import bem_options, design_values
 from tests.conftest import ROOT

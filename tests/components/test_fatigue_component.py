@@ -4,7 +4,7 @@ import numpy as np
 import openmdao.api as om
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
-from fowt_mdao.components.fatigue import FatigueDamage
+from fowt_mdao.components.fatigue_damage import FatigueDamage
 from fowt_mdao.physics.fatigue import SNCurve
 from tests.components.test_dynamics_component import scaled
 

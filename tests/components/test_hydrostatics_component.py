@@ -5,7 +5,7 @@ import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
-from fowt_mdao.components.hydrostatics import SparHydrostatics
+from fowt_mdao.components.spar_hydrostatics import SparHydrostatics
 from fowt_mdao.options import design_values, hydrostatics_options
 
 RHO, G = 1025.0, 9.80665

@@ -4,7 +4,7 @@ import numpy as np
 import openmdao.api as om
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
-from fowt_mdao.components.mooring_design import MooringLineCost, MooringShape, RatedResponse
+from fowt_mdao.components.line_design import MooringLineCost, MooringShape, RatedResponse
 
 
 def _run(comp, **values):

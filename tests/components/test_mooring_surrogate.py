@@ -5,8 +5,8 @@ import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
+from fowt_mdao.components.mooring_loads_surrogate import MooringTensionSurrogate
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
-from fowt_mdao.components.mooring_surrogate import MooringTensionSurrogate
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.options import mooring_layout, mooring_options
 

@@ -8,7 +8,7 @@ from openmdao.utils.assert_utils import assert_check_partials
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
-from fowt_mdao.components.time_series import TimeSeries
+from fowt_mdao.components.time_synthesis import TimeSeries
 from fowt_mdao.options import mooring_options
 from fowt_mdao.physics.time_series import fft_grid
 from tests.components.test_dynamics_component import scaled

@@ -5,7 +5,7 @@ import openmdao.api as om
 import pytest
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
-from fowt_mdao.components.time_series import TimeSeries
+from fowt_mdao.components.time_synthesis import TimeSeries
 from fowt_mdao.physics.time_series import fft_grid
 from tests.components.test_dynamics_component import scaled
 

@@ -4,7 +4,7 @@ import numpy as np
 import openmdao.api as om
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
-from fowt_mdao.components.tower_loads import TowerBaseLoads
+from fowt_mdao.components.tower_base_loads import TowerBaseLoads
 
 G, HUB, TILT, OVERHANG = 9.80665, 90.0, 5.0, 5.0
 N_TIME = 40

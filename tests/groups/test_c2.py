@@ -7,9 +7,9 @@ import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
 from fowt_mdao.components.bem import CapytaineBEM
-from fowt_mdao.components.bem_surrogate import BEMSurrogate
+from fowt_mdao.components.hydro_surrogate import BEMSurrogate
+from fowt_mdao.components.mooring_loads_surrogate import MooringTensionSurrogate
 from fowt_mdao.components.mooring_statics import MooringStatics
-from fowt_mdao.components.mooring_surrogate import MooringTensionSurrogate
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.config import load_design
 from fowt_mdao.model import build_problem

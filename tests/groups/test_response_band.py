@@ -8,7 +8,7 @@ import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
 from fowt_mdao.components.aero_lookup import AeroLookup
-from fowt_mdao.components.time_series import TimeSeries
+from fowt_mdao.components.time_synthesis import TimeSeries
 from fowt_mdao.config import load_cases
 from fowt_mdao.io.aero_table_file import read_aero_table
 from fowt_mdao.model import BandWarning, build_problem

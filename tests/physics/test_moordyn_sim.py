@@ -12,8 +12,8 @@ from fowt_mdao.adapters.moordyn_sim import MoorDynError, simulate_fairlead_loads
 from fowt_mdao.adapters.mooring_table import MooringTable  # noqa: E402
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring  # noqa: E402
 from fowt_mdao.options import mooring_layout  # noqa: E402
-from fowt_mdao.physics.errors import MooringError  # noqa: E402
 from fowt_mdao.physics.mooring import fairlead_positions, fairlead_span_height  # noqa: E402
+from fowt_mdao.physics.physics_errors import MooringError  # noqa: E402
 
 ENV = (320.0, 1025.0, 9.80665)
 

@@ -10,8 +10,8 @@ from fowt_mdao.adapters.mooring_table import (
 )
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.options import mooring_layout
-from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import fairlead_span_height
+from fowt_mdao.physics.physics_errors import MooringError
 
 ENV = (320.0, 1025.0, 9.80665)
 

@@ -8,8 +8,8 @@ from openmdao.utils.assert_utils import assert_near_equal
 
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.options import mooring_layout
-from fowt_mdao.physics.errors import MooringError
 from fowt_mdao.physics.mooring import MooringLayout, most_loaded_line
+from fowt_mdao.physics.physics_errors import MooringError
 
 
 def layout(design, **changes):

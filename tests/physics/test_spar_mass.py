@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from fowt_mdao.physics.errors import BallastError
+from fowt_mdao.physics.physics_errors import BallastError
 from fowt_mdao.physics.spar_mass import VerticalMember, float_with_ballast, member_mass, total
 
 

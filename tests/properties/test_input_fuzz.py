@@ -12,7 +12,7 @@ from hypothesis import strategies as st  # noqa: E402
 
 from fowt_mdao.cli import main  # noqa: E402
 from fowt_mdao.config import InputError, load_cases, load_design  # noqa: E402
-from fowt_mdao.physics.errors import MooringGeometryError  # noqa: E402
+from fowt_mdao.physics.physics_errors import MooringGeometryError  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 DESIGN = yaml.safe_load((ROOT / "inputs" / "oc3_reference.yaml").read_text())

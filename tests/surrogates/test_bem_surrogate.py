@@ -12,7 +12,7 @@ from fowt_mdao.components.bem import CapytaineBEM
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 
 pytest.importorskip("torch")
-from fowt_mdao.components.bem_surrogate import BEMSurrogate  # noqa: E402
+from fowt_mdao.components.hydro_surrogate import BEMSurrogate  # noqa: E402
 from fowt_mdao.surrogates.bem_dataset import frequency_grid, generate  # noqa: E402
 from fowt_mdao.surrogates.bem_train import train_bem_surrogate  # noqa: E402
 

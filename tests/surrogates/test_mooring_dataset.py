@@ -8,7 +8,7 @@ import yaml
 
 from fowt_mdao.config import load_mooring_dataset_config
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES, feasible, sample_doe
-from fowt_mdao.workflows.mooring_dataset import generate
+from fowt_mdao.workflows.mooring_samples import generate
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -51,7 +51,7 @@ def test_fairlead_motion_sign_follows_the_mean_offset(tmp_path, cache_dir):
     """Rated wind pushes the platform downwind: the most loaded fairlead moves away from its anchor (x_F > 0)."""
     pytest.importorskip("moordyn")
     from fowt_mdao.config import load_design
-    from fowt_mdao.workflows.mooring_dataset import simulate_sample
+    from fowt_mdao.workflows.mooring_samples import simulate_sample
 
     cfg = load_mooring_dataset_config(_cfg(tmp_path, record_s=120.0, discard_s=30.0, ramp_s=10.0))
     base = load_design(ROOT / "inputs" / "oc3_reference.yaml")

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
-from fowt_mdao.surrogates.errors import SurrogateDomainError
+from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, sample_support, support_distance
 
 BOX = {"chain_diameter_m": [0.05, 0.09], "line_length_m": [700.0, 1100.0], "height_m": [170.0, 280.0]}

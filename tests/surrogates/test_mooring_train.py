@@ -7,7 +7,7 @@ import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
 from fowt_mdao.physics.mooring import ChainProperties
-from fowt_mdao.surrogates.errors import SurrogateDomainError
+from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads, sample_layout
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES
 

@@ -1,6 +1,6 @@
 """Errors shared by the surrogate predictors."""
 
-from fowt_mdao.physics.errors import PhysicsError
+from fowt_mdao.physics.physics_errors import PhysicsError
 
 
 class SurrogateDomainError(PhysicsError, ValueError):

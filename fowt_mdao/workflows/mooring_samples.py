@@ -17,8 +17,8 @@ from fowt_mdao.config.mooring_dataset_schema import MooringDatasetConfig
 from fowt_mdao.config.schema import CasesFile
 from fowt_mdao.io.files import remove_stale_temporaries, write_npz
 from fowt_mdao.parallel import World
-from fowt_mdao.physics.errors import PhysicsError
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
+from fowt_mdao.physics.physics_errors import PhysicsError
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES, design_variant, feasible, sample_doe
 
 

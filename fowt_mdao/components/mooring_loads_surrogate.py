@@ -7,7 +7,7 @@ from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.registry import MOORING_FALLBACKS
-from fowt_mdao.surrogates.errors import SurrogateDomainError
+from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, surrogate_fairlead_loads
 from fowt_mdao.surrogates.mooring_windows import layout_scalars
 

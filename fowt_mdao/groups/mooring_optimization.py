@@ -2,7 +2,7 @@
 
 import openmdao.api as om
 
-from fowt_mdao.components.mooring_design import MooringLineCost, MooringShape, RatedResponse
+from fowt_mdao.components.line_design import MooringLineCost, MooringShape, RatedResponse
 
 
 class MooringOptimizationGroup(om.Group):

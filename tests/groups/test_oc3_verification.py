@@ -94,9 +94,9 @@ def test_time_series_variance_equals_spectral_variance(wave_case):
     base = "cases.case_1_1."
     for dof in ("surge", "heave", "pitch"):
         ts = wave_case.get_val(base + f"{dof}_ts")
-        assert_near_equal(ts.std(), wave_case.get_val(base + f"std_{dof}")[0], 1e-6)  # Parseval, measured 3.5e-7
+        assert_near_equal(ts.std(), wave_case.get_val(base + f"std_{dof}")[0], 9e-9)  # Parseval, measured 4.3e-9
     acc = wave_case.get_val(base + "nacelle_acc_ts")
-    assert_near_equal(acc.std(), wave_case.get_val(base + "std_nacelle_acc")[0], 1e-6)
+    assert_near_equal(acc.std(), wave_case.get_val(base + "std_nacelle_acc")[0], 7e-7)  # measured 3.5e-7
 
 
 def test_wave_response_scales_with_wave_height_within_drag_nonlinearity(design, cases, cache_dir, wave_case):

@@ -61,8 +61,9 @@ def test_matches_scipy_and_records(tmp_path):
     driver.add_recorder(om.SqliteRecorder(str(tmp_path / "h.sql")))
     prob.run_driver()
     assert driver.result.success and driver.status["status"] == 0
-    assert_near_equal(prob.get_val("x").item(), x_ref, 1e-5)
-    assert_near_equal(prob.get_val("y").item(), y_ref, 1e-5)
+    # IPOPT's tol is 1e-8: measured 3.0e-9 and 4.8e-9
+    assert_near_equal(prob.get_val("x").item(), x_ref, 1e-8)
+    assert_near_equal(prob.get_val("y").item(), y_ref, 1e-8)
     prob.cleanup()
     cases = om.CaseReader(str(tmp_path / "h.sql")).get_cases("driver")
     assert len(cases) >= driver.status["iterations"] and "f" in cases[-1].outputs

@@ -20,11 +20,12 @@ def test_table4_curves():
     c1 = SN_CURVES["dnv_c1_air"]
     chain = SN_CURVES["dnv_studless_chain"]
     assert (c1.m, c1.a, chain.m, chain.a) == (3.0, 2.8119e12, 3.0, 6.0e10)
-    assert_near_equal(c1.log10_a, 12.449, 1e-4)  # DNVGL-RP-C203 Table 2-1
+    assert_near_equal(c1.log10_a, 12.449, 2.1e-8)  # DNVGL-RP-C203 Table 2-1 (a to 5 digits): measured 1.0e-8
     # Eq. (16): log N = log a - m log(delta sigma)
     assert_near_equal(c1.cycles_to_failure(100.0), 2.8119e12 / 100.0**3, 1e-14)
+    # log10(6.0e10) = 10.778151: the reference's 5 decimals, measured 1.8e-7
     assert_near_equal(
-        np.log10(chain.cycles_to_failure(np.array([10.0, 50.0]))), 10.77815 - 3 * np.log10([10, 50]), 1e-6
+        np.log10(chain.cycles_to_failure(np.array([10.0, 50.0]))), 10.77815 - 3 * np.log10([10, 50]), 4e-7
     )
     assert c1.cycles_to_failure(0.0) == np.inf
     with pytest.raises(ValueError):

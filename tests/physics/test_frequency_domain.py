@@ -21,7 +21,7 @@ def test_static_limit_is_f_over_c():
     w = np.array([1e-6])
     f = np.array([[1e5, 2e5, 3e7]], dtype=complex)
     eta = solve_motion(impedance(w, M, np.zeros((1, 3, 3)), np.zeros((1, 3, 3)), C), f)
-    assert_near_equal(eta[0].real, np.linalg.solve(C, f[0].real), 1e-8)
+    assert_near_equal(eta[0].real, np.linalg.solve(C, f[0].real), 7e-10)  # inertia at 1e-6 rad/s: 3.4e-10
 
 
 def test_single_dof_resonance_amplitude_is_f_over_b_omega():

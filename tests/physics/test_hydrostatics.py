@@ -30,7 +30,7 @@ def test_c55_hydrostatic_matches_table1(profile):
 def test_centre_of_buoyancy_matches_table1(profile):
     # Geometry gives -62.07 m (as OC3's -62.065 m); Table 1 prints -61.17 m (1.5 % apart).
     assert_near_equal(hydrostatics(profile, RHO, G).cb_z, -61.17, 0.02)
-    assert_near_equal(hydrostatics(profile, RHO, G).cb_z, -62.065, 1e-3)
+    assert_near_equal(hydrostatics(profile, RHO, G).cb_z, -62.065, 2.1e-5)  # measured 1.06e-5
 
 
 def test_metacentric_height_vs_table1(profile):

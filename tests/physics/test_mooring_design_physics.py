@@ -36,7 +36,7 @@ def test_gradient_matches_central_differences():
         h = np.zeros(3)
         h[k] = 1e-6 * max(1.0, abs(x[k]))
         fd = (line_length(*(x + h)) - line_length(*(x - h))) / (2 * h[k])
-        assert_near_equal(grad[k], fd, 1e-7)
+        assert_near_equal(grad[k], fd, 8e-10)  # central differences' round-off: measured 3.7e-10
 
 
 def test_cost_calibration_reproduces_the_reference_line():

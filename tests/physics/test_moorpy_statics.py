@@ -50,7 +50,7 @@ def test_pretension_scales_with_the_chain_wet_weight(design):
     d, rho, g = 0.07, 1025.0, 9.80665
     wet = {r: 2.0e4 * d**2 * g - rho * g * np.pi / 4.0 * (r * d) ** 2 for r in (1.0, 1.8)}
     t = {r: MoorPyMooring(_with_chain(design, r, 1e3), 320.0, rho, g).state(np.zeros(3)).fairlead_tension for r in wet}
-    assert_near_equal(t[1.0] / t[1.8], np.full(3, wet[1.0] / wet[1.8]), 1e-4)
+    assert_near_equal(t[1.0] / t[1.8], np.full(3, wet[1.0] / wet[1.8]), 1e-5)  # measured 4.6e-6
 
 
 def test_surge_offset_is_restored_and_loads_the_upwind_lines(mooring, design):

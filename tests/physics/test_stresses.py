@@ -10,8 +10,9 @@ from fowt_mdao.physics.stresses import TubeSection, chain_stress, corroded_chain
 def test_tube_section_against_thin_wall_limits():
     s = TubeSection(6.5, 0.027)
     r, t = 6.5 / 2 - 0.027 / 2, 0.027  # mean radius
-    assert_near_equal(s.area, 2 * np.pi * r * t, 1e-3)
-    assert_near_equal(s.second_moment, np.pi * r**3 * t, 1e-3)
+    assert_near_equal(s.area, 2 * np.pi * r * t, 1e-12)  # exact for the mean radius: round-off (9e-15)
+    # thin-wall formula's own error, (t / 2r)^2 / 4 = 1.7e-5 here (measured 1.74e-5); held at 3.5e-5
+    assert_near_equal(s.second_moment, np.pi * r**3 * t, 3.5e-5)
 
 
 def test_tower_base_stress_is_scf_times_bending_minus_compression():

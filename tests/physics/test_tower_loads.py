@@ -70,10 +70,10 @@ def test_inertia_opposes_acceleration():
     mp = _moment(s, pitch_acc=np.full(3, alpha))
     z = s.z
     expected = -alpha * (np.sum(s.mass * (z - 10.0) * z) + 3e5 * 85.0 * 95.0 + 2e7)
-    assert_near_equal(mp, np.full(3, expected), 1e-9)
+    assert_near_equal(mp, np.full(3, expected), 1e-12)  # the same sums: round-off (measured 1.3e-16)
 
 
 def test_tower_drag_without_shear():
     s = _uniform()
     drag = tower_drag_moment(s, 10.0, 10.0, 95.0, 0.0, 1.225, cd=1.0)
-    assert_near_equal(drag, 0.5 * 1.225 * 100.0 * 5.0 * 80.0**2 / 2, 1e-6)
+    assert_near_equal(drag, 0.5 * 1.225 * 100.0 * 5.0 * 80.0**2 / 2, 1e-12)  # midpoint strips exact: 1.2e-16

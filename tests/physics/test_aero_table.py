@@ -54,8 +54,10 @@ def test_fourier_amplitudes_round_trip_through_the_synthesis():
     grid = fft_grid(200.0, 0.5, 0.0, np.pi / 0.5 * 0.999)
     x = 3.0 + np.cos(2 * np.pi * 5 / 200 * grid.time + 0.4) + 0.5 * np.sin(2 * np.pi * 17 / 200 * grid.time)
     amps = fourier_amplitudes(x, grid.k_hi - 1)
-    assert_near_equal(amps[4], np.exp(0.4j), 1e-9)
-    assert_near_equal(synthesize(grid, amps[grid.k_lo - 1 :]) + 3.0, x, 1e-9)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(amps[4], np.exp(0.4j), 1e-12)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(synthesize(grid, amps[grid.k_lo - 1 :]) + 3.0, x, 1e-12)
 
 
 def test_rotor_force_geometry():

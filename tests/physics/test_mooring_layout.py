@@ -53,7 +53,8 @@ def test_most_loaded_line_rejects_bad_tensions():
 def test_moorpy_and_the_rule_agree_under_a_downwind_offset(lay):
     """Offset +x: both upwind lines of OC3 carry the largest tension, equal to 1e-9; line 2 is picked."""
     t = MoorPyMooring(lay, 320.0, 1025.0, 9.80665).state(np.array([20.0, -1.0, 0.08])).fairlead_tension
-    assert_near_equal(t[1], t[2], 1e-9)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(t[1], t[2], 1e-12)
     assert t[1] > 1.2 * t[0]
     assert most_loaded_line(t, lay.headings_deg) == 1
 

@@ -58,7 +58,8 @@ def test_surge_offset_is_restored_and_loads_the_upwind_lines(mooring, design):
     state = mooring.state(np.array([10.0, 0.0, 0.0]))
     assert state.force[0] < 0
     t = state.fairlead_tension
-    assert_near_equal(t[1], t[2], 1e-9)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(t[1], t[2], 1e-12)
     assert t[1] > t[0]
     assert most_loaded_line(t, tuple(design.mooring.line_headings_deg)) == 1
 

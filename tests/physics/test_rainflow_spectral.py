@@ -60,7 +60,8 @@ def test_constant_amplitude_sine_matches_closed_form(half_cycles):
     # is (1 - 2^m / 2) / (k 2^m) = -3 / (8 k) for m = 3; "repeat" closes them into the k-th cycle
     d = miner_damage(*rainflow_cycles(_sine(k, amp, 0.0), half_cycles), C1)
     end_effect = (1.0 - 2.0**C1.m / 2.0) / (k * 2.0**C1.m) if half_cycles == "half" else 0.0
-    assert_near_equal(d, closed_form * (1.0 + end_effect), 1e-9)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(d, closed_form * (1.0 + end_effect), 1e-12)
 
 
 def test_del_of_sine_is_its_range():

@@ -43,7 +43,8 @@ def test_box_layout(box):
 def test_hub_intensity_is_exact_and_grid_intensity_is_statistical(box):
     # The hub is simulated first (unit row of the Cholesky factor): its Fourier magnitudes are
     # deterministic and PyConTurb scales them to the requested std, so TI holds to round-off.
-    assert_near_equal(box.u_hub.std(ddof=1) / box.u_hub.mean(), TI, 1e-9)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(box.u_hub.std(ddof=1) / box.u_hub.mean(), TI, 1e-12)
     # Other points mix several random phasors per frequency; over 40 seeds the grid RMS std
     # stayed within 0.956-1.045 sigma and single points within 0.86-1.14 sigma.
     point_std = box.u.std(axis=0, ddof=1)
@@ -56,7 +57,8 @@ def test_mean_profile_is_the_power_law(box):
     profile = U * (box.z / HUB) ** 0.2
     np.testing.assert_allclose(box.u.mean(axis=0), profile, rtol=1e-9)
     top, bottom = np.argmax(box.z), np.argmin(box.z)
-    assert_near_equal(box.u[:, top].mean(), U * ((HUB + R) / HUB) ** 0.2, 1e-9)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(box.u[:, top].mean(), U * ((HUB + R) / HUB) ** 0.2, 1e-12)
     assert_near_equal(box.u[:, bottom].mean(), U * ((HUB - R) / HUB) ** 0.2, 1e-9)
     assert_near_equal(box.u_hub.mean(), U, 1e-12)
 
@@ -80,7 +82,8 @@ def test_rotor_effective_wind_averages_out_turbulence(box):
     # Partial coherence: over 40 seeds std(u_eff) was 0.64-0.75 sigma.
     assert u_eff.std(ddof=1) < 0.85 * box.u_hub.std(ddof=1)
     # Mean: the disk average of the power law, a little below U because the profile is concave.
-    assert_near_equal(u_eff.mean(), np.mean(U * (box.z[inside] / HUB) ** 0.2), 1e-9)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(u_eff.mean(), np.mean(U * (box.z[inside] / HUB) ** 0.2), 1e-12)
     assert_near_equal(u_eff.mean(), U, 0.02)
     # A hub radius removes the hub point; an annulus with no grid point is refused.
     assert_near_equal(rotor_effective_wind(box, R, 1.5), box.u[:, rotor_disk_mask(box, R, 1.5)].mean(axis=1), 1e-12)
@@ -98,7 +101,8 @@ def test_hub_spectrum_is_kaimal(box):
     u = box.u_hub
     # Full-record periodogram: integrates to the variance (Parseval, incl. the Nyquist bin).
     f, p = signal.welch(u, fs=1.0 / box.dt, nperseg=u.size, window="boxcar")
-    assert_near_equal(np.sum(p) * f[1], u.var(), 1e-9)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(np.sum(p) * f[1], u.var(), 1e-12)
     # Segment-averaged Hann estimate against IEC Kaimal in the inertial range (6 L f / U >> 1);
     # over 40 seeds the ratio stayed within 0.88-1.21 at the hub and at a corner point.
     for k in (box.hub_index, 0):

@@ -25,7 +25,8 @@ def test_support_of_a_lattice():
     # interior lattice points have 8 neighbours at the spacing 0.125; 99 % of points have their 5th within 0.177
     assert support["k"] == 5 and 0.125 - 1e-9 <= support["radius"] <= np.hypot(0.125, 0.125) + 1e-9
     centre = np.full(4, 0.0625)  # 16 lattice points at 0.125
-    assert_near_equal(support_distance(_scalars(centre)[0], BOX, support), 0.125, 1e-9)
+    # an identity: round-off alone (measured below 1e-14)
+    assert_near_equal(support_distance(_scalars(centre)[0], BOX, support), 0.125, 1e-12)
     sur = MooringPredictor(None, None, None, {"domain": BOX, "support": support})
     sur.check_domain(_scalars(centre)[0])
     with pytest.raises(SurrogateDomainError, match="support radius"):

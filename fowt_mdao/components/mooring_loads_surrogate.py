@@ -4,7 +4,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
-from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
+from fowt_mdao.components.mooring_tension import LOAD_INPUTS, MooringTensionQuasiStatic, motion_slopes
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.registry import MOORING_FALLBACKS
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
@@ -13,21 +13,6 @@ from fowt_mdao.surrogates.mooring_windows import layout_scalars
 
 _MOTIONS = ("surge_ts", "heave_ts", "pitch_ts")
 _LOADS = ("tension", "fx", "fz")
-_PATH_STEPS = (1e-4, 1e-4, 1e-6)
-
-
-def _path_slopes(layout, motions: list[np.ndarray], line: int) -> tuple[dict, dict]:
-    """D x_F / d motion and d z_F / d motion at every sample (central differences of the rigid-body path)."""
-    slopes = ({}, {})
-    for k, (name, step) in enumerate(zip(_MOTIONS, _PATH_STEPS, strict=True)):
-        ends = []
-        for sign in (1.0, -1.0):
-            moved = list(motions)
-            moved[k] = motions[k] + sign * step
-            ends.append(line_fairlead_motion(layout, *moved, line))
-        for j in range(2):
-            slopes[j][name] = (ends[0][j] - ends[1][j]) / (2.0 * step)
-    return slopes
 
 
 class MooringTensionSurrogate(MooringTensionQuasiStatic):
@@ -71,7 +56,6 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         columns are central differences of the whole component, computed once per linearisation.
         """
         lin = self._linearise(inputs)
-        names = ("tension", "fx", "fz")
         if mode == "fwd":
             dm = [d_inputs[m] if m in d_inputs else 0.0 for m in _MOTIONS]
             d = self._motion_tangent(lin, dm)
@@ -79,12 +63,12 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
                 if g in d_inputs:
                     for k in range(3):
                         d[k] = d[k] + lin["geometry"][g][k] * d_inputs[g].item()
-            for k, key in enumerate(names):
+            for k, key in enumerate(_LOADS):
                 if f"fairlead_{key}_ts" in d_outputs:
                     d_outputs[f"fairlead_{key}_ts"] += d[k]
             return
         n = self.options["n_time"]
-        bar = [d_outputs[f"fairlead_{k}_ts"] if f"fairlead_{k}_ts" in d_outputs else np.zeros(n) for k in names]
+        bar = [d_outputs[f"fairlead_{k}_ts"] if f"fairlead_{k}_ts" in d_outputs else np.zeros(n) for k in _LOADS]
         for m, value in zip(_MOTIONS, self._motion_adjoint(lin, bar), strict=True):
             if m in d_inputs:
                 d_inputs[m] += value
@@ -120,7 +104,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
 
     def _linearise(self, inputs) -> dict:
         """What the products need at the current inputs, computed once per point."""
-        key = tuple(np.asarray(inputs[name]).tobytes() for name in (*_MOTIONS, *MOORING_GEOMETRY, "fairlead_tension"))
+        key = tuple(np.asarray(inputs[name]).tobytes() for name in LOAD_INPUTS)
         if self._linear is not None and self._linear["key"] == key:
             return self._linear
         layout = self.layout(inputs)
@@ -132,9 +116,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             inside = True
         except SurrogateDomainError:
             inside = False
-        values = {
-            name: np.array(inputs[name], copy=True) for name in (*_MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
-        }
+        values = {name: np.array(inputs[name], copy=True) for name in LOAD_INPUTS}
         out = {f"fairlead_{k}_ts": np.zeros(self.options["n_time"]) for k in _LOADS}
         self.compute(values, out)  # the current table (the baseline or fallback) and loads
         table = self.table_slopes(values) if (not inside or self._surrogate.target == "residual") else None
@@ -142,7 +124,8 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         if inside:
             x_f, z_f = line_fairlead_motion(layout, *motions, line)
             lin["network"] = (scalars, x_f, z_f, self.options["dt"])
-            lin["path"] = _path_slopes(layout, motions, line)
+            slopes = motion_slopes(lambda *m: line_fairlead_motion(layout, *m, line), motions)
+            lin["path"] = tuple({m: per[j] for m, per in slopes.items()} for j in range(2))
             lin["loads"] = (out["fairlead_fx_ts"], out["fairlead_fz_ts"], out["fairlead_tension_ts"])
         lin["geometry"] = {name: list(columns) for name, columns in self.geometry_slopes(values).items()}
         self._linear = lin
@@ -150,13 +133,13 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
 
     def compute(self, inputs, outputs):
         layout = self.layout(inputs)
-        motions = [inputs[name] for name in ("surge_ts", "heave_ts", "pitch_ts")]
+        motions = [inputs[name] for name in _MOTIONS]
         if not all(np.all(np.isfinite(m)) for m in motions):
             raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
 
         def quasi_static():
             super(MooringTensionSurrogate, self).compute(inputs, outputs)
-            return tuple(outputs[f"fairlead_{k}_ts"].copy() for k in ("tension", "fx", "fz"))
+            return tuple(outputs[f"fairlead_{k}_ts"].copy() for k in _LOADS)
 
         line = most_loaded_line(inputs["fairlead_tension"], layout.headings_deg)
         x_f, z_f = line_fairlead_motion(layout, *motions, line)
@@ -166,5 +149,5 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             )
         except SurrogateDomainError as exc:
             raise om.AnalysisError(f"{self.msginfo}: {exc}") from exc
-        for key, value in zip(("tension", "fx", "fz"), loads, strict=True):
+        for key, value in zip(_LOADS, loads, strict=True):
             outputs[f"fairlead_{key}_ts"] = value

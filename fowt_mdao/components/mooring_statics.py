@@ -18,7 +18,8 @@ _FORCES = ["mooring_force_surge", "mooring_force_heave", "mooring_moment_pitch"]
 _STIFFNESS = [entry_name("k_moor", i, j) for i, j in ALL_PAIRS]
 _TENSIONS = ["fairlead_tension", "loaded_fairlead_tension"]
 # central-difference steps: well above MoorPy's catenary tolerance (~1e-4 m), well inside a line's range
-_STEPS = (1e-4, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-4)
+GEOMETRY_STEPS = (1e-4, 1e-2, 1e-2, 1e-2, 1e-2)  # chain diameter, fairlead r and z, anchor r, length
+_STEPS = (*GEOMETRY_STEPS, 1e-2, 1e-2, 1e-4)  # then the offsets: surge, heave, pitch
 
 
 @lru_cache(maxsize=64)

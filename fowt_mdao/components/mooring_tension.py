@@ -5,13 +5,31 @@ import openmdao.api as om
 
 from fowt_mdao.adapters.mooring_table import MooringTable
 from fowt_mdao.components._differences import slope as difference
-from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY, layout_from_inputs
+from fowt_mdao.components.mooring_statics import GEOMETRY_STEPS, MOORING_GEOMETRY, layout_from_inputs
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, most_loaded_line
 from fowt_mdao.physics.physics_errors import MooringError
 
 _MOTIONS = {"surge_ts": "m", "heave_ts": "m", "pitch_ts": "rad"}
 _MOTION_STEPS = (1e-4, 1e-4, 1e-6)  # inside the table's spline, far below its node spacing
 _OUTPUTS = ("fairlead_tension_ts", "fairlead_fx_ts", "fairlead_fz_ts")
+#: every input the loads depend on, as the differences copy them
+LOAD_INPUTS = (*_MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
+
+
+def motion_slopes(fn, motions: list[np.ndarray]) -> dict[str, tuple[np.ndarray, ...]]:
+    """Motion name -> d fn / d motion, sample by sample, by central differences.
+
+    ``fn(surge, heave, pitch)`` returns a tuple of arrays and is pointwise in time.
+    """
+    out = {}
+    for k, (name, step) in enumerate(zip(_MOTIONS, _MOTION_STEPS, strict=True)):
+        ends = []
+        for sign in (1.0, -1.0):
+            moved = list(motions)
+            moved[k] = motions[k] + sign * step
+            ends.append(fn(*moved))
+        out[name] = tuple((a - b) / (2.0 * step) for a, b in zip(*ends, strict=True))
+    return out
 
 
 class MooringTensionQuasiStatic(om.ExplicitComponent):
@@ -104,9 +122,7 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         Steps above MoorPy's ~1e-4 m catenary tolerance (0.1 mm of diameter, 1 cm otherwise), one
         side where the other leaves the domain; the component's own table is left as it was.
         """
-        values = {
-            name: np.array(inputs[name], copy=True) for name in (*_MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
-        }
+        values = {name: np.array(inputs[name], copy=True) for name in LOAD_INPUTS}
         saved, out = self._table, {}
 
         def at(name: str, offset: float) -> np.ndarray:
@@ -115,8 +131,7 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
             return self._loads(moved)
 
         try:
-            for name in MOORING_GEOMETRY:
-                step = 1e-4 if name == "chain_diameter" else 1e-2
+            for name, step in zip(MOORING_GEOMETRY, GEOMETRY_STEPS, strict=True):
                 out[name] = difference(
                     lambda h, n=name: at(n, h), step, lambda: self._loads(values), om.AnalysisError, name
                 )
@@ -126,17 +141,13 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
 
     def table_slopes(self, inputs) -> dict[tuple[str, str], np.ndarray]:
         """(output, motion) -> the table's slope at every sample, by central differences through it."""
-        motions = {name: inputs[name] for name in _MOTIONS}
-        out = {}
-        for name, step in zip(_MOTIONS, _MOTION_STEPS, strict=True):
-            ends = []
-            for sign in (1.0, -1.0):
-                moved = dict(motions)
-                moved[name] = motions[name] + sign * step
-                ends.append(self._table(*moved.values()))
-            for output, key in zip(_OUTPUTS, ("tension", "fx", "fz"), strict=True):
-                out[output, name] = (getattr(ends[0], key) - getattr(ends[1], key)) / (2.0 * step)
-        return out
+
+        def loads(*motions):
+            at = self._table(*motions)
+            return at.tension, at.fx, at.fz
+
+        slopes = motion_slopes(loads, [inputs[name] for name in _MOTIONS])
+        return {(out, m): s for m, per in slopes.items() for out, s in zip(_OUTPUTS, per, strict=True)}
 
     def layout(self, inputs) -> MooringLayout:
         """The mooring layout for the current geometry inputs."""

@@ -321,12 +321,9 @@ class FrequencyDomainDynamics(_Dynamics):
         zmat, raos = self._solve(inputs, st)
         z_inv = np.linalg.inv(zmat)
         psds = [ch.psd for ch in st.channels]
-        psd = sum(np.abs(r) ** 2 * s[:, None] for r, s in zip(raos, psds, strict=True))
         acc = [omega**2 * (r[:, 0] + hub * r[:, 2]) for r in raos]
-        acc_psd = sum(np.abs(y) ** 2 * s for y, s in zip(acc, psds, strict=True))
         weights = _trapezoid_weights(omega)
-        std = {f"std_{d}": spectral_std(omega, psd[:, k]) for k, d in enumerate(DOFS)}
-        std["std_nacelle_acc"] = spectral_std(omega, acc_psd)
+        std = {name: self.get_val(name).item() for name in [f"std_{d}" for d in DOFS] + ["std_nacelle_acc"]}
         n_ch = len(raos)
         for fam in self._families(inputs, st) + self._viscous_families(omega.size):
             dx = response_tangent(z_inv, raos, fam.dz, fam.forces)

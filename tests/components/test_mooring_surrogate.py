@@ -1,5 +1,7 @@
 """MooringTensionSurrogate: the quasi-static component's contract, physics limits, domain and fallback."""
 
+import contextlib
+
 import numpy as np
 import openmdao.api as om
 import pytest
@@ -138,7 +140,7 @@ def test_matrix_free_products(design, fallback):
     for name, value in (geometry(design, **geo) | rec).items():
         prob.set_val(name, value)
     prob.set_val("fairlead_tension", [1.0, 0.5, 0.5])
-    with pytest.warns(UserWarning) if fallback else _no_warning():
+    with pytest.warns(UserWarning) if fallback else contextlib.nullcontext():
         prob.run_model()
         fine = prob.check_partials(method="fd", form="central", step=1e-8, step_calc="abs", out_stream=None)
         wide = prob.check_partials(method="fd", form="central", step=1e-3, step_calc="abs", out_stream=None)
@@ -151,9 +153,3 @@ def test_matrix_free_products(design, fallback):
     shape = {"c": {k: v for k, v in wide["c"].items() if k[1] in MOORING_GEOMETRY}}
     assert_check_partials(scaled(motions), atol=1.3e-5, rtol=0.0)
     assert_check_partials(scaled(shape), atol=7e-8 if fallback else 3.5e-2, rtol=0.0)
-
-
-def _no_warning():
-    import contextlib
-
-    return contextlib.nullcontext()

@@ -19,9 +19,11 @@ from fowt_mdao.physics.frequency_domain import (
     DragStrips,
     Excitation,
     impedance,
+    moment_density,
     solve_linearised,
     solve_motion,
     spectral_std,
+    velocity_moments,
 )
 from fowt_mdao.physics.hydro_coefficients import interpolation_weights
 from fowt_mdao.physics.hydrostatics import check_stable
@@ -30,9 +32,7 @@ from fowt_mdao.physics.response_tangents import (
     VISCOUS_BASIS,
     borgman_entries,
     borgman_moment_jacobian,
-    moment_density,
     response_tangent,
-    velocity_moments,
     viscous_matrix,
 )
 from fowt_mdao.physics.spar_geometry import SparProfile, drag_strips

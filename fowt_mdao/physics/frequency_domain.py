@@ -67,18 +67,43 @@ def borgman_damping(strips: DragStrips, velocity_std: np.ndarray) -> np.ndarray:
 def strip_velocity_std(strips: DragStrips, omega: np.ndarray, raos: list[np.ndarray], psds: list) -> np.ndarray:
     """Std of the horizontal structural velocity at each strip (Eqs 5-8), wave kinematics ignored.
 
-    The velocity at height z is i omega (x_1 + z x_5), so its variance is the quadratic
-    sum_w w (|x_1|^2 + 2 z Re(x_1 conj(x_5)) + z^2 |x_5|^2), w = omega^2 S d_omega: three sums over
-    frequency per excitation rather than one per strip.
+    The velocity at height z is i omega (x_1 + z x_5), so its variance is V_0 + 2 z V_1 + z^2 V_2
+    with the three velocity moments of :func:`velocity_moments`, rather than one sum per strip.
     """
-    d_omega = np.gradient(omega)
-    var = np.zeros(strips.z.size)
-    for rao, psd in zip(raos, psds):
-        w = omega**2 * psd * d_omega
-        surge, pitch = rao[:, 0], rao[:, 2]
-        cross = np.sum(w * (surge * pitch.conj()).real)
-        var += np.sum(w * np.abs(surge) ** 2) + 2.0 * strips.z * cross + strips.z**2 * np.sum(w * np.abs(pitch) ** 2)
+    v = velocity_moments(omega, raos, psds)
+    var = v[0] + 2.0 * strips.z * v[1] + strips.z**2 * v[2]
     return np.sqrt(np.maximum(var, 0.0))  # round-off may leave -0 at a velocity node
+
+
+def velocity_moments(omega: np.ndarray, raos: list[np.ndarray], psds: list[np.ndarray]) -> np.ndarray:
+    """(T2) summed over the channels: (V_0, V_1, V_2)."""
+    return moment_density(omega, raos, psds, None, None).sum(axis=0)
+
+
+def moment_density(omega, raos, psds, draos, dpsds) -> np.ndarray:
+    """Per-frequency terms (n, 3) of (T2), or of its change for dx (``draos``) and dS (``dpsds``).
+
+    With ``draos`` and ``dpsds`` None the terms of V itself; otherwise those of dV, either part
+    None (or a channel's entry None) meaning no change.
+    """
+    scale = omega**2 * np.gradient(omega)
+    out = np.zeros((omega.size, 3))
+    changes = draos is not None or dpsds is not None
+    for k, (x, s) in enumerate(zip(raos, psds, strict=True)):
+        x1, x5 = x[:, 0], x[:, 2]
+        base = np.column_stack([np.abs(x1) ** 2, (x1 * x5.conj()).real, np.abs(x5) ** 2])
+        if not changes:
+            out += (scale * s)[:, None] * base
+            continue
+        if draos is not None and draos[k] is not None:
+            d1, d5 = draos[k][:, 0], draos[k][:, 2]
+            dbase = np.column_stack(
+                [2.0 * (x1.conj() * d1).real, (d1 * x5.conj() + x1 * d5.conj()).real, 2.0 * (x5.conj() * d5).real]
+            )
+            out += (scale * s)[:, None] * dbase
+        if dpsds is not None and dpsds[k] is not None:
+            out += (scale * dpsds[k])[:, None] * base
+    return out
 
 
 def solve_linearised(

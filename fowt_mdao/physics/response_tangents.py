@@ -6,7 +6,7 @@ per excitation channel. Differentiating Z x = F, a change dZ, dF moves the respo
     dx = Z^-1 (dF - dZ x)                                                       (T1)
 
 at every frequency on its own. The Borgman damping sees the response only through three velocity
-moments per channel (:func:`~fowt_mdao.physics.frequency_domain.strip_velocity_std`),
+moments per channel (:func:`~fowt_mdao.physics.frequency_domain.velocity_moments`),
 
     V = sum_w w^2 S dw (|x_1|^2, Re x_1 conj(x_5), |x_5|^2),                    (T2)
 
@@ -39,37 +39,6 @@ def response_tangent(z_inv: np.ndarray, raos: list[np.ndarray], dz, forces) -> l
         if dz is not None:
             rhs = rhs - np.einsum("nij,nj->ni", dz, x)
         out.append(np.einsum("nij,nj->ni", z_inv, rhs))
-    return out
-
-
-def velocity_moments(omega: np.ndarray, raos: list[np.ndarray], psds: list[np.ndarray]) -> np.ndarray:
-    """(T2) summed over the channels: (V_0, V_1, V_2)."""
-    return moment_density(omega, raos, psds, None, None).sum(axis=0)
-
-
-def moment_density(omega, raos, psds, draos, dpsds) -> np.ndarray:
-    """Per-frequency terms (n, 3) of (T2), or of its change for dx (``draos``) and dS (``dpsds``).
-
-    With ``draos`` and ``dpsds`` None the terms of V itself; otherwise those of dV, either part
-    None (or a channel's entry None) meaning no change.
-    """
-    scale = omega**2 * np.gradient(omega)
-    out = np.zeros((omega.size, 3))
-    changes = draos is not None or dpsds is not None
-    for k, (x, s) in enumerate(zip(raos, psds, strict=True)):
-        x1, x5 = x[:, 0], x[:, 2]
-        base = np.column_stack([np.abs(x1) ** 2, (x1 * x5.conj()).real, np.abs(x5) ** 2])
-        if not changes:
-            out += (scale * s)[:, None] * base
-            continue
-        if draos is not None and draos[k] is not None:
-            d1, d5 = draos[k][:, 0], draos[k][:, 2]
-            dbase = np.column_stack(
-                [2.0 * (x1.conj() * d1).real, (d1 * x5.conj() + x1 * d5.conj()).real, 2.0 * (x5.conj() * d5).real]
-            )
-            out += (scale * s)[:, None] * dbase
-        if dpsds is not None and dpsds[k] is not None:
-            out += (scale * dpsds[k])[:, None] * base
     return out
 
 

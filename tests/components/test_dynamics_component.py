@@ -6,8 +6,8 @@ import pytest
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
 from fowt_mdao.components.dynamics import VISCOUS, FrequencyDomainDynamics, ViscousDamping
-from fowt_mdao.physics.frequency_domain import impedance, solve_motion
-from fowt_mdao.physics.response_tangents import borgman_entries, velocity_moments, viscous_matrix
+from fowt_mdao.physics.frequency_domain import impedance, solve_motion, velocity_moments
+from fowt_mdao.physics.response_tangents import borgman_entries, viscous_matrix
 from fowt_mdao.physics.time_series import fft_grid
 
 BEM_OMEGA = np.array([0.1, 0.3, 0.6, 1.0, 1.5])

@@ -4,8 +4,9 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.adapters.rainflow import rainflow_cycle_points, rainflow_cycles
-from fowt_mdao.adapters.spectral_fatigue import spectral_damage
+from fowt_mdao.adapters.spectral_fatigue import spectral_damage, spectral_damage_slopes
 from fowt_mdao.physics.fatigue import SNCurve, cycle_sum_gradient, damage_equivalent_load, miner_damage
+from fowt_mdao.physics.periodogram import periodogram_gradient
 from fowt_mdao.physics.stresses import TubeSection, chain_stress, corroded_chain_diameter, tower_base_stress
 
 LOCATIONS = ("tower_base", "fairlead")
@@ -54,17 +55,20 @@ class FatigueDamage(om.ExplicitComponent):
         self.add_output("del_tower_base_my", 0.0, units="N*m", desc="damage-equivalent tower-base moment range")
         self.add_output("del_fairlead_tension", 0.0, units="N", desc="damage-equivalent fairlead tension range")
         # Analytic: the stresses are linear in the series; a rainflow count's damage moves with each
-        # cycle's two end samples (physics/fatigue.cycle_sum_gradient). Spectral damages: none yet.
+        # cycle's two end samples (physics/fatigue.cycle_sum_gradient); a spectral damage with the
+        # periodogram's moments (adapters/spectral_fatigue.spectral_damage_slopes). A constant
+        # offset (the weight above the tower base) moves no range and no PSD bin.
         diagonal, first = np.arange(nt), np.zeros(nt, int)
         self.declare_partials("tower_base_stress_ts", "tower_base_my_ts", rows=diagonal, cols=diagonal)
         self.declare_partials("tower_base_stress_ts", ["mean_pitch", "tower_mass", "rna_mass"])
+        damages = {loc: [f"damage_1h_{loc}"] + [f"damage_1h_{loc}_{m}" for m in SPECTRAL] for loc in LOCATIONS}
         for name in ("tower_outer_diameter", "tower_wall_thickness"):  # the base station alone
             self.declare_partials("tower_base_stress_ts", name, rows=diagonal, cols=first)
-            self.declare_partials("damage_1h_tower_base", name, rows=[0], cols=[0])
+            self.declare_partials(damages["tower_base"], name, rows=[0], cols=[0])
         self.declare_partials("fairlead_stress_ts", "fairlead_tension_ts", rows=diagonal, cols=diagonal)
-        self.declare_partials(["fairlead_stress_ts", "damage_1h_fairlead"], "chain_diameter")
-        self.declare_partials(["damage_1h_tower_base", "del_tower_base_my"], "tower_base_my_ts")
-        self.declare_partials(["damage_1h_fairlead", "del_fairlead_tension"], "fairlead_tension_ts")
+        self.declare_partials(["fairlead_stress_ts", *damages["fairlead"]], "chain_diameter")
+        self.declare_partials([*damages["tower_base"], "del_tower_base_my"], "tower_base_my_ts")
+        self.declare_partials([*damages["fairlead"], "del_fairlead_tension"], "fairlead_tension_ts")
 
     def _section(self, inputs) -> TubeSection:
         return TubeSection(inputs["tower_outer_diameter"][0], inputs["tower_wall_thickness"][0])
@@ -82,16 +86,21 @@ class FatigueDamage(om.ExplicitComponent):
         partials["tower_base_stress_ts", "rna_mass"] = partials["tower_base_stress_ts", "tower_mass"]
         h = 1e-30
         damage, grad = self._rainflow(my * bend, o["curves"]["tower_base"])
+        spectral, spectral_grads = self._spectral(my * bend, o["curves"]["tower_base"], "tower_base")
         for k, name in enumerate(("tower_outer_diameter", "tower_wall_thickness")):
             d, t = complex(section.diameter), complex(section.thickness)
             step = TubeSection(d + 1j * h, t) if k == 0 else TubeSection(d, t + 1j * h)
             sigma = tower_base_stress(my, step, mass, pitch, o["g"], o["scf"]) / 1e6
             partials["tower_base_stress_ts", name] = sigma.imag / h
             bend_step = (o["scf"] * 0.5 * step.diameter / step.second_moment / 1e6).imag / h
-            # ranges scale with the bending factor: D ~ bend^m
+            # ranges (and the PSD's square root) scale with the bending factor: D ~ bend^m
+            for key, value in spectral.items():
+                partials[key, name] = o["curves"]["tower_base"].m * value / bend * bend_step
             partials["damage_1h_tower_base", name] = o["curves"]["tower_base"].m * damage / bend * bend_step
         # tower-base damage and DEL against the moment series
         partials["damage_1h_tower_base", "tower_base_my_ts"] = grad * bend
+        for key, value in spectral_grads.items():
+            partials[key, "tower_base_my_ts"] = value * bend
         partials["del_tower_base_my", "tower_base_my_ts"] = self._del_gradient(my, o["curves"]["tower_base"].m)
         # fairlead: sigma = T / area(d - corrosion) [MPa]
         d_c = corroded_chain_diameter(inputs["chain_diameter"].item(), o["corrosion_allowance"], 1.0)
@@ -101,6 +110,10 @@ class FatigueDamage(om.ExplicitComponent):
         damage, grad = self._rainflow(tension * area_inv, o["curves"]["fairlead"])
         partials["damage_1h_fairlead", "fairlead_tension_ts"] = grad * area_inv
         partials["damage_1h_fairlead", "chain_diameter"] = -o["curves"]["fairlead"].m * damage * 2.0 / d_c
+        spectral, spectral_grads = self._spectral(tension * area_inv, o["curves"]["fairlead"], "fairlead")
+        for key, value in spectral.items():
+            partials[key, "fairlead_tension_ts"] = spectral_grads[key] * area_inv
+            partials[key, "chain_diameter"] = -o["curves"]["fairlead"].m * value * 2.0 / d_c
         partials["del_fairlead_tension", "fairlead_tension_ts"] = self._del_gradient(tension, o["curves"]["fairlead"].m)
 
     def _rainflow(self, stress: np.ndarray, curve: SNCurve) -> tuple[float, np.ndarray]:
@@ -109,6 +122,20 @@ class FatigueDamage(om.ExplicitComponent):
         total, grad = cycle_sum_gradient(stress, starts, ends, counts, curve.m)
         scale = self.options["r_mu"] / curve.a
         return total * scale, grad * scale
+
+    def _spectral(self, stress: np.ndarray, curve: SNCurve, loc: str) -> tuple[dict, dict]:
+        """Spectral damages x R_mu of a stress series [MPa] (up to a constant) and their gradients."""
+        o = self.options
+        freq, psd = _periodogram(stress, fs=1.0 / o["dt"], detrend="constant")
+        duration = o["n_time"] * o["dt"]
+        values = spectral_damage(freq, psd, curve, duration)
+        slopes = spectral_damage_slopes(freq, psd, curve, duration)
+        damages, grads = {}, {}
+        for method in SPECTRAL:
+            key = f"damage_1h_{loc}_{method}"
+            damages[key] = values[method] * o["r_mu"]
+            grads[key] = periodogram_gradient(stress, o["dt"], slopes[method]) * o["r_mu"]
+        return damages, grads
 
     def _del_gradient(self, series: np.ndarray, m: float) -> np.ndarray:
         """D DEL / d samples: DEL = (sum n S^m / n_ref)^(1/m)."""

@@ -4,11 +4,12 @@ import numpy as np
 import openmdao.api as om
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
-from fowt_mdao.components.fatigue_damage import FatigueDamage
+from fowt_mdao.components.fatigue_damage import SPECTRAL, FatigueDamage
 from fowt_mdao.physics.fatigue import SNCurve
 from tests.components.test_dynamics_component import scaled
 
 N, DT = 400, 0.5
+OFFSET_INPUTS = ("tower_mass", "rna_mass", "mean_pitch")
 CURVES = {"tower_base": SNCurve("dnv_c1_air", 3.0, 10**12.449), "fairlead": SNCurve("chain", 3.0, 6.0e10)}
 
 
@@ -63,13 +64,30 @@ def test_partials():
     my = 5e7 + 3e7 * np.sin(0.3 * t) + 1e7 * rng.normal(size=N)
     tension = 1.2e6 + 1e5 * np.sin(0.2 * t + 1.0) + 3e4 * rng.normal(size=N)
     prob = problem(my, tension)
-    data = prob.check_partials(method="fd", form="central", step=1e-7, step_calc="rel_element", out_stream=None)
-    spectral = ("dirlik", "tovo", "narrow")  # no partials yet
-    # a constant stress offset (the weight above, its inclination) leaves every range as it is:
-    # those blocks are zero, their differences round-off alone
-    offset = {("damage_1h_tower_base", x) for x in ("tower_mass", "rna_mass", "mean_pitch")}
-    analytic = {"f": {k: v for k, v in data["f"].items() if not any(m in k[0] for m in spectral) and k not in offset}}
     # per block relative to its largest entry; central differences of a fixed rainflow count
     # (steps far below any reversal's margin): measured at most 2.7e-6 (the stress against the
     # small mean pitch: the differences' round-off), held at 5e-6
-    assert_check_partials(scaled(analytic), atol=5e-6, rtol=0.0)
+    rainflow = checked_blocks(prob, 1e-7, spectral=False)
+    assert_check_partials(rainflow, atol=5e-6, rtol=0.0)
+    # FLife's spectral damages through the periodogram's moments, against 10x larger steps (no
+    # reversal to cross; at 1e-7 the differences' round-off is 1e-5): measured at most 1.77e-6
+    # (tower-base Dirlik against the moment record), held at 3.6e-6
+    spectral = checked_blocks(prob, 1e-6, spectral=True)
+    assert len(spectral["f"]) == 15
+    assert_check_partials(spectral, atol=3.6e-6, rtol=0.0)
+
+
+def checked_blocks(prob: om.Problem, step: float, spectral: bool) -> dict:
+    """Scaled check_partials blocks of the rainflow or the spectral outputs.
+
+    A constant stress offset (the weight above, its inclination) leaves every range and every PSD
+    bin as it is: those blocks are undeclared, zero, and their differences round-off alone.
+    """
+    data = prob.check_partials(method="fd", form="central", step=step, step_calc="rel_element", out_stream=None)
+    kept = {}
+    for key, block in data["f"].items():
+        if key[0].startswith("damage_1h_tower_base") and key[1] in OFFSET_INPUTS:
+            assert not np.any(block.get("J_fwd", 0.0))
+        elif key[0].endswith(SPECTRAL) == spectral:
+            kept[key] = block
+    return scaled({"f": kept})

@@ -131,3 +131,28 @@ def test_spectral_methods_against_rainflow(seed):
         assert_near_equal(d["dirlik"], d_rf, dirlik_tol)
         assert tb_range[0] < d["tovo_benasciutti"] / d_rf - 1.0 < tb_range[1]
         assert d["narrow_band"] >= d["dirlik"] and d["narrow_band"] >= d["tovo_benasciutti"]
+
+
+def test_spectral_damage_slopes():
+    """Narrow band against its closed form; Dirlik and Tovo-Benasciutti along random PSD changes."""
+    pytest.importorskip("FLife")
+    from fowt_mdao.adapters.spectral_fatigue import spectral_damage, spectral_damage_slopes
+
+    f = np.linspace(0.0, 0.5, 2001)
+    psd = _gaussian_psd(f, 0.1, 0.03, 12.0) + _gaussian_psd(f, 0.3, 0.02, 4.0)
+    slopes = spectral_damage_slopes(f, psd, C1, 3600.0)
+    w = np.full(f.size, f[1])  # trapezoidal weights of the uniform grid
+    w[[0, -1]] /= 2.0
+    m0, m2 = w @ psd, w @ ((2 * np.pi * f) ** 2 * psd)
+    nb = spectral_damage(f, psd, C1, 3600.0)["narrow_band"]
+    # D_NB ~ m0^((m - 1)/2) m2^(1/2): the moment differences' error, measured 3.9e-10, held at 8e-10
+    exact = nb * ((C1.m - 1.0) / 2.0 * w / m0 + 0.5 * w * (2 * np.pi * f) ** 2 / m2)
+    assert_near_equal(slopes["narrow_band"], exact, 8e-10)
+    rng = np.random.default_rng(3)
+    for _ in range(3):
+        change = rng.uniform(size=f.size) * psd
+        h = 1e-5
+        up, down = (spectral_damage(f, psd + s * h * change, C1, 3600.0) for s in (1.0, -1.0))
+        for method in ("dirlik", "tovo_benasciutti"):
+            # against central differences along the change: measured at most 5.2e-10, held at 1.1e-9
+            assert_near_equal(slopes[method] @ change, (up[method] - down[method]) / (2 * h), 1.1e-9)

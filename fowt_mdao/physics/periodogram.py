@@ -1,0 +1,66 @@
+"""Gradient of a linear functional of a record's periodogram in the record's samples.
+
+The periodogram is ``scipy.signal.periodogram(x, fs, detrend="constant")`` (boxcar window,
+one-sided density)::
+
+    X_k = sum_n (x_n - mean x) exp(-2 pi i k n / N),    G_k = s_k |X_k|^2,
+    s_k = 2 / (fs N),  and 1 / (fs N) at k = 0 and at the Nyquist bin of an even N,
+
+at f_k = k fs / N [Hz]. For a functional ``L = sum_k c_k G_k`` with fixed weights c_k::
+
+    dL/dx_n = 2 Re sum_k c_k s_k X_k exp(+2 pi i k n / N),
+
+one inverse real FFT. The mean's removal changes X_0 alone, which is zero, so it drops out.
+Spectral moments ``m_i = int (2 pi f)^i G df`` by the trapezoidal rule are such functionals,
+with ``c_k = w_k (2 pi f_k)^i`` (:func:`trapezoid_moment_weights`).
+"""
+
+import numpy as np
+
+
+def periodogram_frequencies(n: int, dt: float) -> np.ndarray:
+    """Frequencies f_k = k / (N dt) of the one-sided periodogram [Hz], shape (N // 2 + 1,)."""
+    return np.fft.rfftfreq(n, dt)
+
+
+def trapezoid_moment_weights(freq_hz: np.ndarray, order: float) -> np.ndarray:
+    """Weights c_k with ``sum c_k G_k = trapz((2 pi f)^order G, f)`` on the given frequencies."""
+    f = np.asarray(freq_hz, float)
+    w = np.zeros(f.size)
+    step = np.diff(f)
+    w[:-1] += 0.5 * step
+    w[1:] += 0.5 * step
+    return w * (2.0 * np.pi * f) ** order
+
+
+def periodogram_gradient(series: np.ndarray, dt: float, weights: np.ndarray) -> np.ndarray:
+    """Gradient of ``sum_k weights_k G_k`` in the samples of ``series``.
+
+    Parameters
+    ----------
+    series : numpy.ndarray
+        Record x, shape (N,).
+    dt : float
+        Sample interval [s].
+    weights : numpy.ndarray
+        Weights c_k on the periodogram bins, shape (N // 2 + 1,) [per unit of G].
+
+    Returns
+    -------
+    numpy.ndarray
+        dL/dx_n, shape (N,).
+
+    """
+    x = np.asarray(series, float)
+    n = x.size
+    spectrum = np.fft.rfft(x - x.mean())
+    scale = np.full(spectrum.size, 2.0 * dt / n)
+    scale[0] = dt / n
+    if n % 2 == 0:
+        scale[-1] = dt / n
+    product = np.asarray(weights, float) * scale * spectrum
+    # irfft counts bins 1..N/2-1 twice and the first (and an even N's last) once: undo the halving
+    product[0] *= 2.0
+    if n % 2 == 0:
+        product[-1] *= 2.0
+    return n * np.fft.irfft(product, n)

@@ -1,0 +1,43 @@
+"""Gradient of periodogram functionals against scipy.signal.periodogram and its central differences."""
+
+import numpy as np
+import pytest
+from openmdao.utils.assert_utils import assert_near_equal
+from scipy.signal import periodogram
+
+from fowt_mdao.physics.periodogram import periodogram_frequencies, periodogram_gradient, trapezoid_moment_weights
+
+DT = 0.5
+
+
+def spectrum(x: np.ndarray) -> np.ndarray:
+    return periodogram(x, fs=1.0 / DT, detrend="constant")[1]
+
+
+@pytest.mark.parametrize("n", [400, 401])
+@pytest.mark.parametrize("order", [0, 1, 2, 4])
+def test_moment_gradient_against_differences(n, order):
+    """Even and odd records (the Nyquist bin), each moment FLife uses."""
+    x = 3.0 + np.random.default_rng(1).normal(size=n)
+    f = periodogram_frequencies(n, DT)
+    assert_near_equal(f, periodogram(x, fs=1.0 / DT)[0], 1e-15)
+    w = trapezoid_moment_weights(f, order)
+    g = spectrum(x)
+    # the weights reproduce numpy's trapezoid: measured 3e-16
+    assert_near_equal(w @ g, np.trapezoid((2 * np.pi * f) ** order * g, f), 1e-14)
+    grad = periodogram_gradient(x, DT, w)
+    h = 1e-6
+    samples = [0, 1, n // 2, n - 1]
+    fd = [(w @ spectrum(x + h * e) - w @ spectrum(x - h * e)) / (2 * h) for e in np.eye(n)[samples]]
+    # central differences' round-off: measured at most 1.1e-8 of the largest entry, held at 2.5e-8
+    assert np.abs(np.array(fd) - grad[samples]).max() < 2.5e-8 * np.abs(grad).max()
+
+
+def test_variance_gradient_is_twice_the_deviation():
+    """With rectangle weights on every bin the functional is the variance (Parseval): d var/dx = 2 (x - mean)/N."""
+    n = 512
+    x = np.random.default_rng(2).normal(size=n)
+    f = periodogram_frequencies(n, DT)
+    w = np.full(f.size, f[1])
+    assert_near_equal(w @ spectrum(x), x.var(), 1e-12)  # exact identity, round-off alone
+    assert_near_equal(periodogram_gradient(x, DT, w), 2.0 * (x - x.mean()) / n, 1e-12)

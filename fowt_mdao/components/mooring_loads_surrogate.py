@@ -4,14 +4,13 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
-from fowt_mdao.components.mooring_tension import LOAD_INPUTS, MooringTensionQuasiStatic, motion_slopes
+from fowt_mdao.components.mooring_tension import LOAD_INPUTS, MOTIONS, MooringTensionQuasiStatic, motion_slopes
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.registry import MOORING_FALLBACKS
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, surrogate_fairlead_loads
 from fowt_mdao.surrogates.mooring_windows import layout_scalars
 
-_MOTIONS = ("surge_ts", "heave_ts", "pitch_ts")
 _LOADS = ("tension", "fx", "fz")
 
 
@@ -57,7 +56,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         """
         lin = self._linearise(inputs)
         if mode == "fwd":
-            dm = [d_inputs[m] if m in d_inputs else 0.0 for m in _MOTIONS]
+            dm = [d_inputs[m] if m in d_inputs else 0.0 for m in MOTIONS]
             d = self._motion_tangent(lin, dm)
             for g in MOORING_GEOMETRY:
                 if g in d_inputs:
@@ -69,7 +68,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             return
         n = self.options["n_time"]
         bar = [d_outputs[f"fairlead_{k}_ts"] if f"fairlead_{k}_ts" in d_outputs else np.zeros(n) for k in _LOADS]
-        for m, value in zip(_MOTIONS, self._motion_adjoint(lin, bar), strict=True):
+        for m, value in zip(MOTIONS, self._motion_adjoint(lin, bar), strict=True):
             if m in d_inputs:
                 d_inputs[m] += value
         for g in MOORING_GEOMETRY:
@@ -79,27 +78,27 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
     def _motion_tangent(self, lin: dict, dm: list) -> list[np.ndarray]:
         qs = lin["table"]
         if lin["network"] is None:  # the quasi-static fallback
-            return [sum(qs[f"fairlead_{k}_ts", m] * v for m, v in zip(_MOTIONS, dm, strict=True)) for k in _LOADS]
-        dx = sum(lin["path"][0][m] * v for m, v in zip(_MOTIONS, dm, strict=True))
-        dz = sum(lin["path"][1][m] * v for m, v in zip(_MOTIONS, dm, strict=True))
+            return [sum(qs[f"fairlead_{k}_ts", m] * v for m, v in zip(MOTIONS, dm, strict=True)) for k in _LOADS]
+        dx = sum(lin["path"][0][m] * v for m, v in zip(MOTIONS, dm, strict=True))
+        dz = sum(lin["path"][1][m] * v for m, v in zip(MOTIONS, dm, strict=True))
         n = self.options["n_time"]
         dfx, dfz = self._surrogate.network_product(*lin["network"], tangent=(dx + np.zeros(n), dz + np.zeros(n)))
         if qs is not None:  # residual model: the quasi-static baseline's slopes
-            dfx = dfx + sum(qs["fairlead_fx_ts", m] * v for m, v in zip(_MOTIONS, dm, strict=True))
-            dfz = dfz + sum(qs["fairlead_fz_ts", m] * v for m, v in zip(_MOTIONS, dm, strict=True))
+            dfx = dfx + sum(qs["fairlead_fx_ts", m] * v for m, v in zip(MOTIONS, dm, strict=True))
+            dfz = dfz + sum(qs["fairlead_fz_ts", m] * v for m, v in zip(MOTIONS, dm, strict=True))
         fx, fz, t = lin["loads"]
         return [(fx * dfx + fz * dfz) / t, dfx, dfz]
 
     def _motion_adjoint(self, lin: dict, bar: list[np.ndarray]) -> list[np.ndarray]:
         qs = lin["table"]
         if lin["network"] is None:
-            return [sum(qs[f"fairlead_{k}_ts", m] * b for k, b in zip(_LOADS, bar, strict=True)) for m in _MOTIONS]
+            return [sum(qs[f"fairlead_{k}_ts", m] * b for k, b in zip(_LOADS, bar, strict=True)) for m in MOTIONS]
         fx, fz, t = lin["loads"]
         bfx, bfz = bar[1] + bar[0] * fx / t, bar[2] + bar[0] * fz / t
         bx, bz = self._surrogate.network_product(*lin["network"], adjoint=(bfx, bfz))
-        out = [lin["path"][0][m] * bx + lin["path"][1][m] * bz for m in _MOTIONS]
+        out = [lin["path"][0][m] * bx + lin["path"][1][m] * bz for m in MOTIONS]
         if qs is not None:
-            out = [o + qs["fairlead_fx_ts", m] * bfx + qs["fairlead_fz_ts", m] * bfz for o, m in zip(out, _MOTIONS)]
+            out = [o + qs["fairlead_fx_ts", m] * bfx + qs["fairlead_fz_ts", m] * bfz for o, m in zip(out, MOTIONS)]
         return out
 
     def _linearise(self, inputs) -> dict:
@@ -108,7 +107,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         if self._linear is not None and self._linear["key"] == key:
             return self._linear
         layout = self.layout(inputs)
-        motions = [inputs[m].copy() for m in _MOTIONS]
+        motions = [inputs[m].copy() for m in MOTIONS]
         line = most_loaded_line(inputs["fairlead_tension"], layout.headings_deg)
         scalars = layout_scalars(layout)
         try:
@@ -133,7 +132,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
 
     def compute(self, inputs, outputs):
         layout = self.layout(inputs)
-        motions = [inputs[name] for name in _MOTIONS]
+        motions = [inputs[name] for name in MOTIONS]
         if not all(np.all(np.isfinite(m)) for m in motions):
             raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
 

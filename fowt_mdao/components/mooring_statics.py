@@ -102,7 +102,10 @@ class MooringStatics(om.ExplicitComponent):
 
     def compute_partials(self, inputs, partials):
         eta = self._eta(inputs)
-        state = self._model.state(eta)
+        try:
+            state = self._system(inputs).state(eta)  # the inputs' own system, whatever ran last
+        except MooringError as exc:
+            raise om.AnalysisError(str(exc)) from exc
         k = state.stiffness
         for i, f in enumerate(_FORCES):
             for j, dof in enumerate(_OFFSETS):
@@ -141,7 +144,8 @@ class MooringStatics(om.ExplicitComponent):
         """The mooring layout for the current geometry inputs."""
         return layout_from_inputs(self.options, inputs)
 
-    def compute(self, inputs, outputs):
+    def _system(self, inputs) -> MoorPyMooring:
+        """The MoorPy system of the inputs' geometry: the last one, or a new one if the geometry moved."""
         layout = self.layout(inputs)
         geometry = (
             layout.fairlead_radius,
@@ -150,12 +154,16 @@ class MooringStatics(om.ExplicitComponent):
             layout.unstretched_length,
             layout.nominal_diameter,
         )
+        if self._model is None or geometry != self._geometry:
+            check_line_reach(layout.unstretched_length, *line_spans(layout))
+            self._model = MoorPyMooring(layout, self.options["water_depth"], self.options["rho"], self.options["g"])
+            self._geometry = geometry
+        return self._model
+
+    def compute(self, inputs, outputs):
+        layout = self.layout(inputs)
         try:
-            if self._model is None or geometry != self._geometry:
-                check_line_reach(layout.unstretched_length, *line_spans(layout))
-                self._model = MoorPyMooring(layout, self.options["water_depth"], self.options["rho"], self.options["g"])
-                self._geometry = geometry
-            state = self._model.state(self._eta(inputs))
+            state = self._system(inputs).state(self._eta(inputs))
         except MooringError as exc:
             raise om.AnalysisError(str(exc)) from exc
         outputs["mooring_force_surge"], outputs["mooring_force_heave"], outputs["mooring_moment_pitch"] = state.force

@@ -9,11 +9,11 @@ from fowt_mdao.components.mooring_statics import GEOMETRY_STEPS, MOORING_GEOMETR
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, most_loaded_line
 from fowt_mdao.physics.physics_errors import MooringError
 
-_MOTIONS = {"surge_ts": "m", "heave_ts": "m", "pitch_ts": "rad"}
-_MOTION_STEPS = (1e-4, 1e-4, 1e-6)  # inside the table's spline, far below its node spacing
-_OUTPUTS = ("fairlead_tension_ts", "fairlead_fx_ts", "fairlead_fz_ts")
+MOTIONS = {"surge_ts": "m", "heave_ts": "m", "pitch_ts": "rad"}
+MOTION_STEPS = (1e-4, 1e-4, 1e-6)  # inside the table's spline, far below its node spacing
+LOAD_OUTPUTS = ("fairlead_tension_ts", "fairlead_fx_ts", "fairlead_fz_ts")
 #: every input the loads depend on, as the differences copy them
-LOAD_INPUTS = (*_MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
+LOAD_INPUTS = (*MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
 
 
 def motion_slopes(fn, motions: list[np.ndarray]) -> dict[str, tuple[np.ndarray, ...]]:
@@ -22,7 +22,7 @@ def motion_slopes(fn, motions: list[np.ndarray]) -> dict[str, tuple[np.ndarray, 
     ``fn(surge, heave, pitch)`` returns a tuple of arrays and is pointwise in time.
     """
     out = {}
-    for k, (name, step) in enumerate(zip(_MOTIONS, _MOTION_STEPS, strict=True)):
+    for k, (name, step) in enumerate(zip(MOTIONS, MOTION_STEPS, strict=True)):
         ends = []
         for sign in (1.0, -1.0):
             moved = list(motions)
@@ -50,6 +50,7 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
     """
 
     DECLARES_PARTIALS = True  # exact totals through this component (optimize/problem.exact_totals)
+    DERIVATIVE_MODE = "auto"  # OpenMDAO's mode for problems with this component (optimize/problem.derivative_mode)
 
     def initialize(self):
         self.options.declare("n_time", types=int, desc="number of time steps of the motion records")
@@ -70,7 +71,7 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         self.add_input("fairlead_z", -70.0, units="m", desc="fairlead height (negative below the waterline)")
         self.add_input("anchor_radius", 800.0, units="m", desc="anchor radius from the spar axis")
         self.add_input("line_length", 900.0, units="m", desc="unstretched line length")
-        for name, units in _MOTIONS.items():
+        for name, units in MOTIONS.items():
             self.add_input(name, np.zeros(nt), units=units, desc=f"platform {name[:-3]} time series")
         self.add_input(
             "fairlead_tension",
@@ -97,8 +98,8 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
     def declare_load_partials(self) -> None:
         """The quasi-static loads' partials (subclasses with other loads declare their own)."""
         diagonal = np.arange(self.options["n_time"])
-        for out in _OUTPUTS:
-            self.declare_partials(out, list(_MOTIONS), rows=diagonal, cols=diagonal)
+        for out in LOAD_OUTPUTS:
+            self.declare_partials(out, list(MOTIONS), rows=diagonal, cols=diagonal)
             self.declare_partials(out, MOORING_GEOMETRY)
 
     def compute_partials(self, inputs, partials):
@@ -107,14 +108,14 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         for key, slope in self.table_slopes(inputs).items():
             partials[key] = slope
         for name, columns in self.geometry_slopes(inputs).items():
-            for out, column in zip(_OUTPUTS, columns, strict=True):
+            for out, column in zip(LOAD_OUTPUTS, columns, strict=True):
                 partials[out, name] = column
 
     def _loads(self, values: dict) -> np.ndarray:
         """(tension, fx, fz) of this component's own compute at ``values`` (scratch outputs)."""
-        res = {out: np.zeros(self.options["n_time"]) for out in _OUTPUTS}
+        res = {out: np.zeros(self.options["n_time"]) for out in LOAD_OUTPUTS}
         self.compute(values, res)
-        return np.stack([res[out] for out in _OUTPUTS])
+        return np.stack([res[out] for out in LOAD_OUTPUTS])
 
     def geometry_slopes(self, inputs) -> dict[str, np.ndarray]:
         """Geometry input -> d(tension, fx, fz)/d input (3, n_time): central differences of the whole compute.
@@ -141,31 +142,37 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
 
     def table_slopes(self, inputs) -> dict[tuple[str, str], np.ndarray]:
         """(output, motion) -> the table's slope at every sample, by central differences through it."""
+        table = self._current_table(inputs)  # the inputs' own table, whatever ran last
 
         def loads(*motions):
-            at = self._table(*motions)
+            at = table(*motions)
             return at.tension, at.fx, at.fz
 
-        slopes = motion_slopes(loads, [inputs[name] for name in _MOTIONS])
-        return {(out, m): s for m, per in slopes.items() for out, s in zip(_OUTPUTS, per, strict=True)}
+        slopes = motion_slopes(loads, [inputs[name] for name in MOTIONS])
+        return {(out, m): s for m, per in slopes.items() for out, s in zip(LOAD_OUTPUTS, per, strict=True)}
 
     def layout(self, inputs) -> MooringLayout:
         """The mooring layout for the current geometry inputs."""
         return layout_from_inputs(self.options, inputs)
 
-    def compute(self, inputs, outputs):
+    def _current_table(self, inputs) -> MooringTable:
+        """The table for the inputs' geometry, line and record: the last one, or a new one."""
         o = self.options
         layout, line = self.layout(inputs), most_loaded_line(inputs["fairlead_tension"], o["headings_deg"])
-        motions = [inputs[name] for name in _MOTIONS]
+        motions = [inputs[name] for name in MOTIONS]
+        candidate = MooringTable.box_for_motions(layout, *motions, o["margin"], o["spacing"], line)
+        table = self._table
+        if table is None or table.layout != layout or table.line != line or table.box != candidate:
+            table = MooringTable(layout, o["water_depth"], o["rho"], o["g"], candidate, o["spacing"], line)
+            self._table = table
+        return table
+
+    def compute(self, inputs, outputs):
+        motions = [inputs[name] for name in MOTIONS]
         if not all(np.all(np.isfinite(m)) for m in motions):
             raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
         try:
-            candidate = MooringTable.box_for_motions(layout, *motions, o["margin"], o["spacing"], line)
-            table = self._table
-            if table is None or table.layout != layout or table.line != line or table.box != candidate:
-                table = MooringTable(layout, o["water_depth"], o["rho"], o["g"], candidate, o["spacing"], line)
-                self._table = table
-            loads = table(*motions)
+            loads = self._current_table(inputs)(*motions)
         except MooringError as exc:
             raise om.AnalysisError(str(exc)) from exc
         outputs["fairlead_tension_ts"] = loads.tension

@@ -64,18 +64,35 @@ def _narrowed_surrogate_design(tmp_path, lower_d: float) -> Path:
     return path
 
 
-def test_failed_evaluations_are_flagged_and_the_optimiser_goes_on(tmp_path, cache_dir):
+_RUNS: dict[str, dict] = {}
+
+
+def _failing_run(backend: str, tmp_path_factory, cache_dir) -> dict:
+    """optimization.json of a 3-iteration C2 run whose surrogate domain starts at 66 mm (once per backend)."""
+    if backend not in _RUNS:
+        tmp_path = tmp_path_factory.mktemp(backend)
+        cfg = _config(tmp_path, driver__max_iter=3, driver__backend=backend)
+        doc = yaml.safe_load(cfg.read_text())
+        doc["design"] = str(_narrowed_surrogate_design(tmp_path, 0.066))
+        cfg.write_text(yaml.safe_dump(doc))
+        out = tmp_path / "out"
+        assert main(["--cache-dir", str(cache_dir), "optimize", str(cfg), "--model", "C2", "--out", str(out)]) == 0
+        _RUNS[backend] = json.loads((out / "optimization.json").read_text())
+    return _RUNS[backend]
+
+
+@pytest.mark.parametrize("backend", ["cyipopt", "pyoptsparse"])
+def test_failed_evaluations_are_flagged_and_the_optimiser_goes_on(backend, tmp_path_factory, cache_dir):
     """The C2 optimum's chain (58.5 mm) lies below a surrogate domain cut at 66 mm: IPOPT steps there,
     such evaluations fail with a flagged domain error (others with a line stretched taut), IPOPT backs
     off and continues, and ends inside the domain."""
-    cfg = _config(tmp_path, driver__max_iter=3)
-    doc = yaml.safe_load(cfg.read_text())
-    doc["design"] = str(_narrowed_surrogate_design(tmp_path, 0.066))
-    cfg.write_text(yaml.safe_dump(doc))
-    out = tmp_path / "out"
-    assert main(["--cache-dir", str(cache_dir), "optimize", str(cfg), "--model", "C2", "--out", str(out)]) == 0
-    r = json.loads((out / "optimization.json").read_text())
+    if backend == "pyoptsparse":
+        pytest.importorskip("pyoptsparse")
+    r = _failing_run(backend, tmp_path_factory, cache_dir)
+    assert r["driver"].startswith({"cyipopt": "IpoptDriver", "pyoptsparse": "pyOptSparseDriver"}[backend])
     assert r["failed_evaluations"] == len(r["failures"]) > 0 and r["iterations"] == 3
+    assert all(list(f) == ["evaluation", "design_variables", "error"] for f in r["failures"])
+    assert all(f["evaluation"] is not None and 0 < f["evaluation"] < r["model_evaluations"] for f in r["failures"])
     domain = [f for f in r["failures"] if "chain_diameter_m" in f["error"]]
     assert domain and all(f["design_variables"]["chain_diameter_m"] < 0.066 for f in domain)
     for failure in r["failures"]:
@@ -84,6 +101,19 @@ def test_failed_evaluations_are_flagged_and_the_optimiser_goes_on(tmp_path, cach
     final = r["final"]
     assert 0.066 <= final["design_variables"]["chain_diameter_m"] and final["cost_usd"] < r["initial"]["cost_usd"]
     assert all(np.isfinite(c["value"]) and c["margin"] > -0.01 * c["limit"] for c in final["constraints"].values())
+
+
+def test_both_drivers_give_the_same_failure_record(tmp_path_factory, cache_dir):
+    """The same IPOPT on the same model: the same evaluations fail, with the same errors, on both paths."""
+    pytest.importorskip("pyoptsparse")
+    ours, theirs = (_failing_run(b, tmp_path_factory, cache_dir) for b in ("cyipopt", "pyoptsparse"))
+    assert [(f["evaluation"], f["error"]) for f in ours["failures"]] == [
+        (f["evaluation"], f["error"]) for f in theirs["failures"]
+    ]
+    for a, b in zip(ours["failures"], theirs["failures"], strict=True):
+        # the two interfaces hand IPOPT the same numbers: measured equal to 1e-9 (the cost, 1.2e-9)
+        assert_near_equal(list(a["design_variables"].values()), list(b["design_variables"].values()), 1e-9)
+    assert ours["model_evaluations"] == theirs["model_evaluations"]
 
 
 def test_bad_bounds_exit_2(tmp_path, capsys):

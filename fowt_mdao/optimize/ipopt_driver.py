@@ -5,11 +5,12 @@ It mirrors what ``om.pyOptSparseDriver(optimizer="IPOPT")`` does for this projec
 total derivatives (from the components' declared partials), a recorded iteration per
 model evaluation. An evaluation that raises ``om.AnalysisError`` is reported to IPOPT as an
 evaluation error (``CyIpoptEvaluationError``), whose line search then cuts the step back (as
-pyOptSparse's ``fail=1`` does); ``failed_iterations`` and ``failure_messages`` record them.
+pyOptSparse's ``fail=1`` does); the problem's model logs them
+(:class:`~fowt_mdao.optimize.problem.LoggedOptimizationGroup`), and ``failed_gradients`` counts
+the gradients that failed.
 """
 
 import time
-from contextlib import nullcontext
 
 import numpy as np
 import openmdao.api as om
@@ -32,9 +33,7 @@ class IpoptDriver(Driver):
         self.supports["gradients"] = True
         self.opt_settings: dict = {}
         self.status: dict = {}
-        self.failed_iterations: list[int] = []  # recorder iteration numbers whose evaluation failed
         self.failed_gradients = 0
-        self.failure_messages: list[str] = []
 
     def _declare_options(self):
         self.options.declare("tol", 1e-6, lower=0.0, desc="IPOPT tol (scaled NLP error)")
@@ -48,24 +47,19 @@ class IpoptDriver(Driver):
         return "IpoptDriver_IPOPT"
 
     # -- evaluation -------------------------------------------------------------------------------
-    def _evaluate(self, x: np.ndarray, record: bool = True) -> bool:
+    def _evaluate(self, x: np.ndarray) -> bool:
         """Run the model at x (driver scaling) unless it was the last point; False when it failed."""
         if self._last_x is not None and np.array_equal(x, self._last_x):
             return self._last_ok
         self._vectors["design_var"].set_data(x, driver_scaling=True)  # as OpenMDAO's own drivers do
         self._set_design_vars(driver_scaling=True)
         ok = True
-        recording = RecordingDebugging(self._get_name(), self.iter_count, self) if record else nullcontext()
-        with recording:
-            if record:
-                self.iter_count += 1
+        with RecordingDebugging(self._get_name(), self.iter_count, self):
+            self.iter_count += 1
             try:
                 self._run_solve_nonlinear()
-            except om.AnalysisError as exc:
+            except om.AnalysisError:
                 ok = False
-                if record:
-                    self.failed_iterations.append(self.iter_count - 1)
-                    self.failure_messages.append(str(exc).splitlines()[-1][:300])
         self._last_x, self._last_ok = x.copy(), ok
         if ok:
             self._obj_val = float(next(iter(self.get_objective_values().values())).item())
@@ -90,10 +84,9 @@ class IpoptDriver(Driver):
             cached = (self._last_x, self._last_ok, self._obj_val, self._con_val)
             try:
                 jac = self._compute_totals(of=self._of, wrt=self._dv_names, return_format="array")
-            except om.AnalysisError as exc:
+            except om.AnalysisError:
                 # both steps of a component's own difference failed: IPOPT backs off, as for a value
                 self.failed_gradients += 1
-                self.failure_messages.append("gradient: " + str(exc).splitlines()[-1][:300])
                 return None
             finally:
                 # finite-difference totals (a component without partials) move the model, but the
@@ -115,8 +108,7 @@ class IpoptDriver(Driver):
         """Optimise; returns True on failure (OpenMDAO's convention)."""
         cyipopt = self._cyipopt = require("cyipopt", "optimize")
         self.result.reset()
-        self.iter_count, self.failed_iterations, self.failed_gradients = 0, [], 0
-        self.failure_messages = []
+        self.iter_count, self.failed_gradients = 0, 0
         self._last_x, self._last_ok, self._jac_x = None, False, None
         self._dv_names, self._dv_slices, n = _design_layout(self)
         self._con_names = list(self._cons)

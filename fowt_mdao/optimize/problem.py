@@ -27,6 +27,29 @@ DESIGN_VARIABLES = {
 RECORDED = ["line_cost", "line_mass", "line_length", "fairlead_z", "max_offset", "tension_mean", "tension_std"]
 
 
+class LoggedOptimizationGroup(MooringOptimizationGroup):
+    """The Sec. 5 problem's model, keeping each failed evaluation whichever driver runs it.
+
+    Both drivers (and ``run_model``) evaluate the model through ``run_solve_nonlinear``; an
+    evaluation that raises ``om.AnalysisError`` is logged in ``failures`` with its design
+    variables and the error's last line, then re-raised for the driver to back off.
+    """
+
+    def initialize(self):
+        super().initialize()
+        self.failures: list[dict] = []
+
+    def run_solve_nonlinear(self):
+        try:
+            super().run_solve_nonlinear()
+        except om.AnalysisError as exc:
+            design = {
+                key: float(self.get_val(name, units=units).item()) for key, (name, units) in DESIGN_VARIABLES.items()
+            }
+            self.failures.append({"design_variables": design, "error": str(exc).strip().splitlines()[-1][:300]})
+            raise
+
+
 def initial_values(design: Design) -> dict[str, float]:
     """The design variables of a design file (alpha_moor from its line length)."""
     m = design.mooring
@@ -78,6 +101,11 @@ def exact_totals(design: Design, model: str) -> bool:
     the rest of the chain declares them.
     """
     return mooring_loads_component(disciplines(design, model)["mooring_loads"]).DECLARES_PARTIALS
+
+
+def derivative_mode(design: Design, model: str) -> str:
+    """OpenMDAO's derivative mode: the mooring loads' ``DERIVATIVE_MODE`` (MoorDyn's is forward only)."""
+    return mooring_loads_component(disciplines(design, model)["mooring_loads"]).DERIVATIVE_MODE
 
 
 def has_pyoptsparse() -> bool:
@@ -133,7 +161,7 @@ def build_optimization(
     )
     a, chain = cases.analysis, design.mooring.chain
     c = opt.cost
-    group = MooringOptimizationGroup(
+    group = LoggedOptimizationGroup(
         model=inner,
         case_path=f"cases.{case_group_name(opt.case)}",
         n_time=fft_grid(a.duration_s, a.time_step_s, a.omega_min_rad_s, a.omega_max_rad_s).n_time,
@@ -156,7 +184,7 @@ def build_optimization(
         prob.model.add_constraint("line_length", lower=length[0], upper=length[1], units="m", ref=length[1])
     d = opt.driver
     if not exact_totals(design, model):
-        # a component on the path without partials (the mooring surrogate's loads): finite differences
+        # a registered mooring-loads component without partials: finite differences
         prob.model.approx_totals(method="fd", step=d.fd_step, form=d.fd_form, step_calc="rel_avg")
     prob.driver, name = make_driver(d, opt.cases)
     if work_dir is not None and "output_dir" in prob.driver.options:
@@ -164,7 +192,7 @@ def build_optimization(
     prob.driver.recording_options["includes"] = RECORDED
     if recorder is not None:
         prob.driver.add_recorder(om.SqliteRecorder(str(recorder)))
-    prob.setup()
+    prob.setup(mode=derivative_mode(design, model))
     set_design_values(prob, design, skip=frozenset({"fairlead_z", "line_length"}))
     set_case_environment(prob, opt.case, case)
     for key, value in start.items():

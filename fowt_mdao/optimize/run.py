@@ -56,34 +56,33 @@ def driver_status(driver, out_dir: Path) -> dict:
     return {"status": value, "message": text or "", "iterations": iterations}
 
 
-def history_from(recorder: Path, failed: list[int]) -> dict[str, np.ndarray]:
-    """Per recorded evaluation: cost, constraint quantities, design variables, failure flag."""
+def history_from(recorder: Path, failures: list[dict]) -> tuple[dict[str, np.ndarray], list[dict]]:
+    """Per recorded evaluation: cost, constraint quantities, design variables, failure flag; and the failures.
+
+    Each logged failure (:class:`~fowt_mdao.optimize.problem.LoggedOptimizationGroup`) is matched to
+    the recorded evaluation with the same design variables, its ``evaluation`` index (``None`` for
+    a run the driver did not record).
+    """
     cases = om.CaseReader(str(recorder)).get_cases("driver", recurse=False)
     rows = {k: [] for k in ("cost_usd", "max_offset_m", "tension_std_kN", *DESIGN_VARIABLES)}
-    flags = []
-    for k, case in enumerate(cases):
+    for case in cases:
         rows["cost_usd"].append(case.get_val("line_cost").item())
         rows["max_offset_m"].append(case.get_val("max_offset", units="m").item())
         rows["tension_std_kN"].append(case.get_val("tension_std", units="kN").item())
         for key, (name, units) in DESIGN_VARIABLES.items():
             rows[key].append(case.get_val(name, units=units).item())
-        flags.append(k in failed)
-    return {k: np.array(v) for k, v in rows.items()} | {"failed": np.array(flags, bool)}
-
-
-def failure_records(history: dict[str, np.ndarray], driver) -> list[dict]:
-    """Each failed evaluation, flagged: its index, its (finite) design variables and the error that stopped it."""
-    messages = [m for m in getattr(driver, "failure_messages", []) if not m.startswith("gradient: ")]
-    indices = np.flatnonzero(history["failed"])
-    messages += [""] * (len(indices) - len(messages))  # a driver that keeps no messages
-    return [
-        {
-            "evaluation": int(k),
-            "design_variables": {key: float(history[key][k]) for key in DESIGN_VARIABLES},
-            "error": message,
-        }
-        for k, message in zip(indices, messages)
-    ]
+    history = {k: np.array(v) for k, v in rows.items()}
+    flags = np.zeros(len(cases), bool)
+    records = []
+    for failure in failures:
+        same = np.ones(len(cases), bool) & ~flags
+        for key, value in failure["design_variables"].items():
+            same &= history[key] == value
+        index = int(np.flatnonzero(same)[0]) if same.any() else None
+        if index is not None:
+            flags[index] = True
+        records.append({"evaluation": index} | failure)
+    return history | {"failed": flags}, records
 
 
 def _profile(layout: MooringLayout, design, point: dict) -> np.ndarray:
@@ -129,16 +128,16 @@ def optimize(
         f"tension std {initial['constraints']['tension_std_kN']['value']:.1f} kN"
     )
     t0 = time.perf_counter()
+    prob.model.failures.clear()
     prob.run_driver()
     wall = time.perf_counter() - t0
     final = snapshot(prob, limits)
     driver = prob.driver
     status = driver_status(driver, out_dir)
-    failed = list(getattr(driver, "failed_iterations", []))
     prob.cleanup()
     layout = mooring_layout(design)
     profiles = {"initial": _profile(layout, design, initial), f"{name} optimum": _profile(layout, design, final)}
-    history = history_from(recorder, failed)
+    history, failures = history_from(recorder, prob.model.failures)
     plot_optimization_history(out_dir / f"history_{name}.png", history, limits, profiles, f"{opt.name}: model {name}")
     result = {
         "name": opt.name,
@@ -151,9 +150,9 @@ def optimize(
         "message": status.get("message", ""),
         "iterations": status.get("iterations"),
         "model_evaluations": driver.iter_count,
-        "failed_evaluations": len(failed),
+        "failed_evaluations": len(failures),
         "failed_gradients": int(getattr(driver, "failed_gradients", 0)),
-        "failures": failure_records(history, driver),
+        "failures": failures,
         "wall_time_s": wall,
         "total_time_s": time.perf_counter() - t_start,
         "driver": driver_name,

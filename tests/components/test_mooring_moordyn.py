@@ -3,15 +3,17 @@
 import numpy as np
 import openmdao.api as om
 import pytest
-from openmdao.utils.assert_utils import assert_near_equal
+from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
 from fowt_mdao.components.mooring_moordyn import MooringTensionMoorDyn
 from fowt_mdao.components.mooring_tension import MooringTensionQuasiStatic
 from fowt_mdao.options import mooring_loads_options, mooring_options
 from fowt_mdao.registry import disciplines, mooring_loads_component
+from tests.components.test_dynamics_component import scaled
 from tests.components.test_mooring_tension import geometry
 
 DT = 0.5
+STEP_M, STEP_RAD = 3e-4, 3e-6  # the check's steps of the motion records
 N_TIME = 241  # 120 s
 
 
@@ -65,3 +67,37 @@ def test_slow_motion_matches_the_quasi_static_loads(design):
     # worst sample: line drag and seabed contact at 0.05 m/s; held at twice the measured
     assert_near_equal(dyn["tension"][settled], qs["tension"][settled], tolerance=3.5e-3)
     assert_near_equal(dyn["fz"][settled], qs["fz"][settled], tolerance=3.2e-3)
+
+
+def test_partials_against_central_differences(design):
+    """Forward products (two MoorDyn runs each) and reverse (the full Jacobian) against central differences."""
+    pytest.importorskip("moordyn")
+    n, dt = 11, 0.5
+    opts = mooring_loads_options(design, "moordyn", dt)
+    opts.pop("method")
+    comp = MooringTensionMoorDyn(n_time=n, **mooring_options(design), **opts)
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("t", comp, promotes=["*"])
+    prob.setup()
+    for name, value in geometry(design).items():
+        prob.set_val(name, value)
+    t = np.arange(n) * dt
+    prob.set_val("surge_ts", 2.0 * np.sin(2 * np.pi * t / 8.0))
+    prob.set_val("heave_ts", 0.5 * np.sin(2 * np.pi * t / 6.0))
+    prob.set_val("pitch_ts", 0.02 * np.sin(2 * np.pi * t / 7.0))
+    prob.set_val("fairlead_tension", [1.0, 0.5, 0.5])
+    prob.run_model()
+    # the check's own steps differ from the component's (1 mm, 1e-5 rad, the geometry steps) and
+    # sit where its truncation and MoorDyn's round-off are both small
+    for wrt, step in (
+        (["surge_ts", "heave_ts"], STEP_M),
+        (["fairlead_radius", "fairlead_z", "anchor_radius", "line_length"], 1e-3),
+        (["pitch_ts"], STEP_RAD),
+        (["chain_diameter"], 3e-4),
+    ):
+        comp.set_check_partial_options(wrt=wrt, step=step, form="central")
+    data = prob.check_partials(method="fd", form="central", step=1e-6, out_stream=None)
+    assert not any(np.any(v["J_fwd"]) for (_, wrt), v in data["t"].items() if wrt == "fairlead_tension")
+    # per block relative to its largest entry: measured at most 8.4e-5 (fz against the fairlead
+    # height), held at 1.7e-4; the reverse products are the same differences, transposed
+    assert_check_partials(scaled(data), atol=1.7e-4, rtol=0.0)

@@ -2,6 +2,13 @@
 
 Prediction is plain numpy (no PyTorch). Inputs outside the training domain raise
 :class:`SurrogateDomainError`; a caller may then fall back to Capytaine.
+
+The network predicts A and X; the radiation damping B follows from the predicted X by the Haskind
+relation (:mod:`fowt_mdao.physics.haskind`), so it is non-negative and positive semi-definite by
+construction. On Capytaine's own solutions the relation reproduces Capytaine's B within 1.3 %
+NRMSE (the mesh's own consistency, ``tests/physics/test_haskind.py``); on four unseen spars it
+brings the worst B33 NRMSE from 42.5 % (the network's own damping outputs, which went down to
+-18 % of the peak) to 16.7 %. The network's damping columns are trained but not used.
 """
 
 from dataclasses import dataclass
@@ -9,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fowt_mdao.physics.haskind import haskind_damping, haskind_damping_tangent, haskind_factor
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficients
 from fowt_mdao.physics.hydrostatics import hydrostatics
 from fowt_mdao.physics.spar_geometry import SparProfile, make_profile
@@ -70,15 +78,29 @@ class BemPredictor:
             [np.full(n, draft), np.tile(radii, (n, 1)), np.full(n, mass), np.full(n, hs.cb_z), omega]
         )
 
-    def output_jacobian(self, draft: float, radii: np.ndarray, omega: np.ndarray) -> np.ndarray:
-        """d(network outputs) / d(draft, radii), (n_omega + 1, 14, 1 + n_radii), rows as :meth:`predict`'s.
+    def _haskind_factor(self, omega: np.ndarray) -> np.ndarray:
+        env = self.metadata["environment"]
+        return haskind_factor(omega, env["water_depth_m"], env["rho"], env["g"])
 
-        Analytic through the network (:meth:`Mlp.jacobian`); the dependent mass and centre of buoyancy
-        of the features by complex step through the hydrostatics.
+    def outputs(self, features: np.ndarray) -> np.ndarray:
+        """The 14 target columns (dataset order) for feature rows: the network's A and X, Haskind's B."""
+        y = self.y_scaler.inverse(self.model(self.x_scaler.transform(features)))
+        b = haskind_damping(self._haskind_factor(features[:, -1]), y[:, 8::2] + 1j * y[:, 9::2])
+        for k, (i, j) in enumerate(RADIATION_PAIRS):
+            y[:, 4 + k] = b[:, i, j]
+        return y
+
+    def output_jacobian(self, draft: float, radii: np.ndarray, omega: np.ndarray) -> np.ndarray:
+        """d(outputs) / d(draft, radii), (n_omega + 1, 14, 1 + n_radii), rows and columns as :meth:`predict`'s.
+
+        Columns: A per pair, B per pair (Haskind's, from X), X re and im per DOF. Analytic through the
+        network (:meth:`Mlp.jacobian`) and the Haskind relation; the dependent mass and centre of
+        buoyancy of the features by complex step through the hydrostatics.
         """
         radii, omega = np.asarray(radii, float), np.asarray(omega, float)
         top = np.array([self.metadata["domain"]["omega_rad_s"][1]])
-        x = self.features(draft, radii, np.concatenate([omega, top]))
+        omegas = np.concatenate([omega, top])
+        x = self.features(draft, radii, omegas)
         net = self.model.jacobian(self.x_scaler.transform(x))  # scaled outputs / scaled inputs
         net = self.y_scaler.std[None, :, None] * net / self.x_scaler.std[None, None, :]
         env, h = self.metadata["environment"], 1e-30
@@ -95,17 +117,22 @@ class BemPredictor:
             hs = hydrostatics(SparProfile(z=np.linspace(-d, 0.0, n_r), r=r), env["rho"], env["g"])
             dx[1 + n_r, col] = env["rho"] * hs.volume.imag / h
             dx[2 + n_r, col] = hs.cb_z.imag / h
-        return net @ dx
+        jac = net @ dx
+        y = self.outputs(x)
+        exc = y[:, 8::2] + 1j * y[:, 9::2]
+        d_exc = jac[:, 8::2] + 1j * jac[:, 9::2]
+        db = haskind_damping_tangent(self._haskind_factor(omegas), exc, d_exc)
+        for k, (i, j) in enumerate(RADIATION_PAIRS):
+            jac[:, 4 + k] = db[:, i, j]
+        return jac
 
     def predict(self, draft: float, radii: np.ndarray, omega: np.ndarray) -> HydroCoefficients:
         """A, B, X on ``omega`` (same conventions as Capytaine's adapter); A_inf is A at the domain's top frequency."""
         radii, omega = np.asarray(radii, float), np.asarray(omega, float)
         self.check_domain(draft, radii, omega)
         top = np.array([self.metadata["domain"]["omega_rad_s"][1]])
-        x = self.features(draft, radii, np.concatenate([omega, top]))
-        y = self.y_scaler.inverse(self.model(self.x_scaler.transform(x)))
-        n = omega.size + 1
-        a, b = np.zeros((n, 3, 3)), np.zeros((n, 3, 3))
+        y = self.outputs(self.features(draft, radii, np.concatenate([omega, top])))
+        a, b = np.zeros((omega.size + 1, 3, 3)), np.zeros((omega.size + 1, 3, 3))
         for k, (i, j) in enumerate(RADIATION_PAIRS):
             a[:, i, j] = a[:, j, i] = y[:, k]
             b[:, i, j] = b[:, j, i] = y[:, 4 + k]

@@ -36,7 +36,7 @@ def bem_report(model_path: Path, data_dir: Path, out_md: Path, figures: Path) ->
     keep = np.isin(data["sample_id"], test_ids)
     sub = {k: (v[keep] if k != "omega" else v) for k, v in data.items()}
     x, y, groups = feature_table(sub)
-    p = sur.y_scaler.inverse(sur.model(sur.x_scaler.transform(x)))
+    p = sur.outputs(x)  # the damping from the predicted excitation (Haskind), as the model predicts it
     by_mode, by_col = metrics_by_mode(y, p, TARGETS), metrics_by_column(y, p, TARGETS)
     figures.mkdir(parents=True, exist_ok=True)
     plot_true_vs_predicted(figures / "bem_true_vs_predicted.png", y, p, TARGETS)

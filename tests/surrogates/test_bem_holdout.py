@@ -18,13 +18,15 @@ from fowt_mdao.surrogates.bem_dataset import TARGETS
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
 ROOT = Path(__file__).resolve().parents[2]
-# worst NRMSE over the four designs, measured with the shipped model
+# worst NRMSE over the four designs, measured with the shipped model (damping from its excitation by
+# the Haskind relation; the network's own damping outputs had B33 42.5 %, B11 2.3 %, B15 2.7 %,
+# B55 2.2 %, median 1.21 %)
 MEASURED_WORST = {
     "A11": 0.0124, "A15": 0.0169, "A33": 0.0501, "A55": 0.0117,
-    "B11": 0.0228, "B15": 0.0272, "B33": 0.4253, "B55": 0.0221,
+    "B11": 0.0301, "B15": 0.0188, "B33": 0.1665, "B55": 0.0239,
     "X1_re": 0.0239, "X1_im": 0.0116, "X3_re": 0.0461, "X3_im": 0.1054, "X5_re": 0.0270, "X5_im": 0.0110,
 }  # fmt: skip
-MEASURED_MEDIAN = 0.0121
+MEASURED_MEDIAN = 0.0160
 
 
 @pytest.fixture(scope="module")
@@ -52,10 +54,10 @@ def test_nrmse_per_coefficient_on_unseen_spars(holdout):
     assert not bad, f"coefficients worse than 1.5x their measured worst NRMSE: {bad}"
 
 
-@pytest.mark.xfail(strict=True, reason="the shipped network predicts B33 down to -18 % of its peak on these spars")
 def test_predicted_radiation_damping_is_not_negative(holdout):
+    """Haskind's damping is non-negative by construction (the network's own went down to -18 % of the peak)."""
     _, predictions = holdout
     for h in predictions:
         for i in range(3):
             b = h.damping[:, i, i]
-            assert b.min() >= -1e-3 * np.abs(b).max()
+            assert b.min() >= 0.0

@@ -165,8 +165,13 @@ def remarks(res: dict) -> list[str]:
     a33, x3 = coef["A33"], coef["X3"]
     heave = max(abs(rel[cid]["heave_m"]) for cid in CASE_IDS)
 
-    def listed(name: str) -> str:
-        return ", ".join(f"{w:g}" for w in coef[name]["surrogate_negative_at_omega"]) or "none"
+    negative = {n: ", ".join(f"{w:g}" for w in coef[n]["surrogate_negative_at_omega"]) for n in ("B33", "B11")}
+    passive = (
+        "the surrogate's radiation damping is nowhere negative (Haskind's, from its excitation)"
+        if not any(negative.values())
+        else f"the surrogate's radiation damping is negative (not passive) for B33 at ω = {negative['B33'] or 'none'} "
+        f"rad/s and for B11 at {negative['B11'] or 'none'} rad/s"
+    )
 
     return [
         f"- Surge and fairlead tension come almost entirely from one number. In case {c}, Capytaine's coefficients "
@@ -182,8 +187,7 @@ def remarks(res: dict) -> list[str]:
         f"- The larger coefficient errors barely show in these cases: A33 is {a33['surrogate']:.3g} against "
         f"{a33['capytaine']:.3g} kg at {a33['at_omega']:g} rad/s; |X3| at {x3['at_omega']:g} rad/s is "
         f"{abs(complex(*x3['surrogate'])):.3g} against {abs(complex(*x3['capytaine'])):.3g} N/m (long-wave limit "
-        f"ρ g A_wp = {res['rho_g_awp_N_per_m']:.3g} N/m); the surrogate's radiation damping is negative (not "
-        f"passive) for B33 at ω = {listed('B33')} rad/s and for B11 at {listed('B11')} rad/s. Heave is damped "
+        f"ρ g A_wp = {res['rho_g_awp_N_per_m']:.3g} N/m); {passive}. Heave is damped "
         "mainly by the 1.3e5 N s/m additional damping, the wind seas (Tp 7.5-8.1 s) excite little long-wave heave "
         f"and the added mass is small against the heave mass, so the heave std moves by at most {heave:.2f} % here; "
         "in swell (Tp 16-32 s) these errors would matter more (not checked here).",

@@ -41,7 +41,8 @@ def test_run_writes_summary_time_series_and_plots(tmp_path, cache_dir, capsys):
     table = np.genfromtxt(out / "timeseries_ww.csv", delimiter=",", names=True)
     assert table.dtype.names == ("time_s", "wave_elevation_m", *summary["cases"]["ww"]["mean"])
     assert table.size == 72000
-    assert np.isclose(table["surge_m"].std(), summary["cases"]["ww"]["std"]["surge_m"], rtol=1e-4)
+    # the CSV's 6 significant digits: measured 1.45e-8, held at twice that
+    assert np.isclose(table["surge_m"].std(), summary["cases"]["ww"]["std"]["surge_m"], rtol=3e-8)
     assert not list(out.glob("*.png")) and "fowt-mdao plot" in printed  # figures only when asked
     spectra = np.genfromtxt(out / "spectra_w.csv", delimiter=",", names=True)
     assert {"omega_rad_s", "psd_wave", "psd_surge", "rao_pitch_im"} <= set(spectra.dtype.names)
@@ -191,7 +192,8 @@ def test_standard_outputs_netcdf_and_recorder(tmp_path, cache_dir):
         assert np.isnan(ds["rao"].sel(case="u")).all() and not np.isnan(ds["rao"].sel(case="w")).any()
         psd = ds["spectral_density"].sel(case="w", channel="Surge").values
         var = np.sum(psd) * float(ds["omega"][1] - ds["omega"][0])  # one-sided PSD -> variance
-        assert np.isclose(np.sqrt(var), summary["cases"]["w"]["std"]["surge_m"], rtol=0.02)
+        # the saved one-sided PSD integrates to the record's variance (Parseval): round-off, measured 1.9e-12
+        assert np.isclose(np.sqrt(var), summary["cases"]["w"]["std"]["surge_m"], rtol=1e-10)
     final = om.CaseReader(str(out / "cases.sql")).get_case("final")
     surge = final.get_val("cases.case_w.surge_ts")
     assert np.isclose(surge.std(), summary["cases"]["w"]["std"]["surge_m"], rtol=1e-9)

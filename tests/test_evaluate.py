@@ -93,14 +93,17 @@ def test_rainflow_damage_recomputed_from_the_saved_stress(evaluation):
     expected = (
         miner_damage(r, n, SN_CURVES["dnv_studless_chain"]) * ev["fatigue"]["fairlead"]["per_case"]["F05"]["r_mu"]
     )
-    assert_near_equal(ev["fatigue"]["fairlead"]["per_case"]["F05"]["damage_1h"], expected, 1e-4)  # CSV has 6 digits
+    # the CSV's 6 significant digits move each range by at most 5e-6 and a cubic damage by 1.5e-5
+    # (measured 7.2e-6)
+    assert_near_equal(ev["fatigue"]["fairlead"]["per_case"]["F05"]["damage_1h"], expected, 1.5e-5)
 
 
 def test_ultimate_and_serviceability_are_maxima_of_the_series(evaluation):
     ev, out = evaluation
     t = np.genfromtxt(out / "timeseries_U01.csv", delimiter=",", names=True)
-    assert_near_equal(ev["ultimate"]["max_fairlead_tension_kN"]["value"], t["fairlead_tension_kN"].max(), 1e-5)
-    assert_near_equal(ev["ultimate"]["max_offset_m"]["value"], np.abs(t["surge_m"]).max(), 1e-5)
+    # the CSV's 6 significant digits: at most 5e-6 (measured 3.6e-6 and 1.4e-6)
+    assert_near_equal(ev["ultimate"]["max_fairlead_tension_kN"]["value"], t["fairlead_tension_kN"].max(), 5e-6)
+    assert_near_equal(ev["ultimate"]["max_offset_m"]["value"], np.abs(t["surge_m"]).max(), 5e-6)
 
 
 @pytest.mark.parametrize(

@@ -111,8 +111,9 @@ def test_both_drivers_give_the_same_failure_record(tmp_path_factory, cache_dir):
         (f["evaluation"], f["error"]) for f in theirs["failures"]
     ]
     for a, b in zip(ours["failures"], theirs["failures"], strict=True):
-        # the two interfaces hand IPOPT the same numbers: measured equal to 1e-9 (the cost, 1.2e-9)
-        assert_near_equal(list(a["design_variables"].values()), list(b["design_variables"].values()), 1e-9)
+        # the two interfaces hand IPOPT the same numbers, to round-off in its iterates: measured
+        # 1.3e-10 to 1.5e-9 over runs, held at 3e-9
+        assert_near_equal(list(a["design_variables"].values()), list(b["design_variables"].values()), 3e-9)
     assert ours["model_evaluations"] == theirs["model_evaluations"]
 
 

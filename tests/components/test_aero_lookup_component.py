@@ -50,8 +50,8 @@ def test_partials_against_the_table_slopes(prob):
     t0, t1 = (lookup(t, U, TI, t.inclination_deg[k]).thrust for k in (ii, ii + 1))
     slope = (t1 - t0) / np.deg2rad(t.inclination_deg[ii + 1] - t.inclination_deg[ii])
     thrust = lookup(t, U, TI, deg).thrust
-    # a forward difference of a linear function: measured 1.6e-12 (round-off), held at 5e-12
-    assert_near_equal(jac["aero_thrust", "mean_pitch"].item(), slope, 5e-12)
+    # a forward difference of a linear function: measured 1.6e-12 (round-off), held at 3.2e-12
+    assert_near_equal(jac["aero_thrust", "mean_pitch"].item(), slope, 3.2e-12)
     # surge force T(incl) cos(incl): declared forward differences (step 1e-4 rad), measured 9.3e-5,
     # the step's truncation error h f''/(2 f') on the cosine; held at 2e-4
     assert_near_equal(jac["aero_force_surge", "mean_pitch"].item(), slope * np.cos(incl) - thrust * np.sin(incl), 2e-4)

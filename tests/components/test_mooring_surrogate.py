@@ -62,7 +62,7 @@ def test_slow_motion_is_quasi_static(design):
     rec = harmonic(200.0, 3.0)
     qs_mean, qs_std = stats(run(design, MooringTensionQuasiStatic, rec))
     su_mean, su_std = stats(run(design, MooringTensionSurrogate, rec))
-    assert_near_equal(su_mean, qs_mean, 0.002)
+    assert_near_equal(su_mean, qs_mean, 1.7e-3)  # measured 8.3e-4, held at twice that
     assert_near_equal(su_std, qs_std, 0.016)
 
 

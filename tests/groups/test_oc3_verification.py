@@ -40,7 +40,9 @@ def test_heave_excitation_tends_to_the_froude_krylov_long_wave_limit(hydro_probl
     ring = np.trapezoid(np.cosh(k * (zt + h)), zt) / 8.0
     fk = 1025 * 9.80665 * (a_keel * np.cosh(k * (h - 120)) - a_ring * ring) / np.cosh(k * h)
     x3 = hydro_problem.get_val("X3_re")[0] + 1j * hydro_problem.get_val("X3_im")[0]
-    assert_near_equal(abs(x3), fk, 0.01)
+    # Froude-Krylov alone leaves out diffraction, which at the lowest frequency is measured 2.85e-3
+    # of |X3|; held at twice that
+    assert_near_equal(abs(x3), fk, 5.7e-3)
 
 
 @pytest.mark.parametrize(

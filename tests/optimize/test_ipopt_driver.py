@@ -118,4 +118,5 @@ def test_pyoptsparse_path_matches(tmp_path):
     x_ref, _ = reference()
     prob = problem(_pyoptsparse_driver(tmp_path))
     prob.run_driver()
-    assert_near_equal(prob.get_val("x").item(), x_ref, 1e-5)
+    # IPOPT's tol is 1e-8: measured 4.8e-9
+    assert_near_equal(prob.get_val("x").item(), x_ref, 1e-8)

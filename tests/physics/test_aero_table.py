@@ -102,5 +102,6 @@ def test_precompute_tiny_grid_and_resume(tmp_path):
     assert loaded.pitch_deg[1] > 5.0 and np.all(loaded.thrust[:, 1] < loaded.thrust[:, 0])
     std = np.sqrt(0.5 * np.sum(np.abs(loaded.thrust_fft) ** 2, axis=-1))
     assert np.all(std[:, 1] > std[:, 0])
-    # quasi-steady and nearly linear in the wind fluctuation: thrust std scales with TI (0.16 / 0.12)
-    assert_near_equal(std[:, 1] / std[:, 0], np.full((2, 2), 0.16 / 0.12), 0.05)
+    # quasi-steady and nearly linear in the wind fluctuation: thrust std scales with TI (0.16 / 0.12);
+    # the thrust curve's curvature leaves 5.5e-3, held at twice that
+    assert_near_equal(std[:, 1] / std[:, 0], np.full((2, 2), 0.16 / 0.12), 1.1e-2)

@@ -46,8 +46,10 @@ def test_metacentric_height_vs_table1(profile):
 def test_tower_mass_matches_table2(design):
     t = design.turbine.tower
     tower = tower_mass_item(t.stations_z_m, t.outer_diameter_m, t.wall_thickness_m, t.material_density_kg_m3)
-    assert_near_equal(tower.mass, 249_718.0, 0.005)
-    assert_near_equal(tower.cg_z, 43.4, 0.005)
+    # thin-walled stations against Table 2: measured 2.9e-4 (mass) and 1.24e-3 (CG, printed to 3
+    # figures); held at twice the measured
+    assert_near_equal(tower.mass, 249_718.0, 6e-4)
+    assert_near_equal(tower.cg_z, 43.4, 2.5e-3)
 
 
 def test_mass_matrix_and_gravity_stiffness_by_hand():

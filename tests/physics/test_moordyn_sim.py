@@ -52,7 +52,8 @@ def test_static_tension_settles_at_moorpy_pretension(lay, chain):
     zero = np.zeros_like(t)
     for line in range(3):
         loads = simulate_fairlead_loads(lay, *ENV, t, zero, zero, zero, chain, line=line)
-        assert_near_equal(loads.tension[t > 50.0], np.full((t > 50.0).sum(), expected[line]), 0.01)
+        # measured at most 1.32e-3, held at twice that
+        assert_near_equal(loads.tension[t > 50.0], np.full((t > 50.0).sum(), expected[line]), 2.7e-3)
         assert np.ptp(loads.tension) < 1e-4 * expected[line]
         assert_near_equal(loads.tension, np.hypot(loads.fx, loads.fz), 1e-12)
         assert np.all(loads.fx > 0) and np.all(loads.fz > 0)  # pulled towards the anchor and down
@@ -68,7 +69,8 @@ def test_slow_surge_is_quasi_static(lay, chain):
     ref = quasi_static(lay, surge, zero, zero)
     assert loads.line == lay.upwind_line
     for name in ("tension", "fx", "fz"):
-        assert_near_equal(getattr(loads, name), getattr(ref, name), 0.02)
+        # measured at most 1.54e-3 (line drag at the 600 s period), held at twice that
+        assert_near_equal(getattr(loads, name), getattr(ref, name), 3.1e-3)
     assert np.ptp(ref.tension) > 150e3  # the check is not trivially satisfied
 
 

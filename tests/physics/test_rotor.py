@@ -31,7 +31,8 @@ def test_design_power_coefficient(rotor):
 
 def test_rated_wind_speed_and_thrust_at_rated(rotor):
     lim = schedule_limits(rotor.rotor)
-    assert_near_equal(rated_wind_speed(power(rotor), lim, 8.0, 16.0), 11.4, 0.02)
+    # CCBlade's rotor against the NREL 5 MW rated speed: measured 3.9e-3, held at twice that
+    assert_near_equal(rated_wind_speed(power(rotor), lim, 8.0, 16.0), 11.4, 8e-3)
     # Table 2 gives 805.11 kN; CCBlade with this blade data gives ~714 kN (see README): not tuned.
     op = operating_point(11.4, power(rotor), lim)
     thrust = rotor.loads(11.4, op.rotor_speed_rpm, op.pitch_deg).thrust
@@ -44,8 +45,8 @@ def test_region3_holds_rated_power_and_matches_the_table_pitch(rotor, u):
     lim = schedule_limits(r)
     op = operating_point(u, power(rotor), lim)
     assert op.region == 3
-    # measured at most 2.9e-6 (25 m/s): the pitch root's tolerance; 1e-5 allows 3x
-    assert_near_equal(rotor.loads(u, op.rotor_speed_rpm, op.pitch_deg).power, r.control.rated_mechanical_power, 1e-5)
+    # measured at most 2.9e-6 (25 m/s): the pitch root's tolerance; held at twice that
+    assert_near_equal(rotor.loads(u, op.rotor_speed_rpm, op.pitch_deg).power, r.control.rated_mechanical_power, 6e-6)
     ops = r.operating_points
     if u <= ops.wind_speed_m_s[-1]:
         assert abs(op.pitch_deg - np.interp(u, ops.wind_speed_m_s, ops.pitch_deg)) < 1.0

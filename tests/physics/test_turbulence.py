@@ -46,9 +46,10 @@ def test_hub_intensity_is_exact_and_grid_intensity_is_statistical(box):
     # an identity: round-off alone (measured below 1e-14)
     assert_near_equal(box.u_hub.std(ddof=1) / box.u_hub.mean(), TI, 1e-12)
     # Other points mix several random phasors per frequency; over 40 seeds the grid RMS std
-    # stayed within 0.956-1.045 sigma and single points within 0.86-1.14 sigma.
+    # stayed within 0.956-1.045 sigma and single points within 0.86-1.14 sigma: the grid RMS is held
+    # at the seeds' scatter (this seed: 5.9e-3)
     point_std = box.u.std(axis=0, ddof=1)
-    assert_near_equal(np.sqrt(np.mean(point_std**2)), SIGMA, 0.10)
+    assert_near_equal(np.sqrt(np.mean(point_std**2)), SIGMA, 0.046)
     np.testing.assert_allclose(point_std, SIGMA, rtol=0.20)
 
 

@@ -29,4 +29,5 @@ def test_dispersion_deep_and_shallow_limits():
     g = 9.80665
     assert_near_equal(wavenumber(2.0, 320.0, g), 4.0 / g, 1e-9)
     h, w = 5.0, 0.05  # shallow water: k = w / sqrt(g h)
-    assert_near_equal(wavenumber(w, h, g), w / np.sqrt(g * h), 2e-3)
+    # the next term of the long-wave expansion, (kh)^2 / 6 = 2.1e-4 (measured 2.1e-4), held at 4.2e-4
+    assert_near_equal(wavenumber(w, h, g), w / np.sqrt(g * h), 4.2e-4)

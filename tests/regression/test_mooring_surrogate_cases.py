@@ -4,7 +4,7 @@ Measured by ``benchmarks/mooring_case32.py`` (``benchmarks/results_mooring_case3
 tension std of the most loaded line (line 2), quasi-static / MoorDyn / surrogate, case 3.2
 69.05 / 69.11 / 69.17 kN (DEL 36.1 / 40.1 / 39.6 kN), wave-only case 1.2 0.64 / 3.41 / 3.31 kN.
 The runs are deterministic. Held here: in case 1.2 quasi-static misses most of MoorDyn's std and the
-surrogate is within 6 % of it (measured -3.2 %); in case 3.2 the surrogate's std is within 0.3 %
+surrogate is within 6 % of it (measured -3.2 %); in case 3.2 the surrogate's std is within 0.18 %
 (measured +0.09 %) and its DEL within 2.5 % (measured -1.2 %) of MoorDyn's.
 """
 
@@ -59,7 +59,7 @@ def test_wave_only_dynamics(tensions):
 
 def test_rated_case_std_and_del(tensions):
     t = tensions["3.2"]
-    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.003)
+    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 1.8e-3)  # measured 8.8e-4
     dels = {m: damage_equivalent_load(*rainflow_cycles(v, "half"), 3.0, 3600.0) for m, v in t.items()}
     assert_near_equal(dels["surrogate"], dels["moordyn"], 0.025)
     assert dels["quasi-static"] < 0.95 * dels["moordyn"]  # misses the wave-frequency cycles (measured 0.90)

@@ -77,7 +77,8 @@ def test_train_and_predict(tmp_path):
     sur = MooringPredictor.load(tmp_path / "m.npz")
     layout = sample_layout(dict(zip(VARIABLES, [0.07, 5.2, -70.0, 845.2, -320.0, 900.0], strict=False)), PHYSICS.chain)
     fx, fz = sur.predict(layout, np.zeros(50), np.full(50, -70.0), 0.05)
-    assert fx.shape == (50,) and np.allclose(fz, 0.8 * fx, rtol=0.05)
+    # the synthetic samples' fz = 0.8 fx, learned to 0.84 % (seeded training), held at twice that
+    assert fx.shape == (50,) and np.allclose(fz, 0.8 * fx, rtol=0.017)
     dom = sur.metadata["domain"]
     assert {k: dom[k] for k in DOMAIN} == DOMAIN
     lo, hi = dom["alpha_moor"]  # line shapes of the samples: L 880-920 m, R 840 m, z 250 m

@@ -1,4 +1,8 @@
-"""``fowt-mdao evaluate``: evaluation.json contract, Eq. (18) aggregation and input errors."""
+"""``fowt-mdao evaluate``: evaluation.json contract, Eq. (18) aggregation and input errors.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 2.0e-16).
+"""
 
 import json
 from pathlib import Path

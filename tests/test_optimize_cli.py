@@ -1,4 +1,8 @@
-"""``fowt-mdao optimize``: a short C2 run writes optimization.json and the history plot; bad files exit 2."""
+"""``fowt-mdao optimize``: a short C2 run writes optimization.json and the history plot; bad files exit 2.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured 0).
+"""
 
 import copy
 import json

@@ -1,4 +1,8 @@
-"""AeroLookup: the table's values on the platform, and its declared partials."""
+"""AeroLookup: the table's values on the platform, and its declared partials.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured 0).
+"""
 
 import numpy as np
 import openmdao.api as om

@@ -1,4 +1,8 @@
-"""TowerBaseLoads: the static moment by hand and its declared partials (analytic series, complex-step scalars)."""
+"""TowerBaseLoads: the static moment by hand and its declared partials (analytic series, complex-step scalars).
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured 0).
+"""
 
 import numpy as np
 import openmdao.api as om

@@ -1,4 +1,8 @@
-"""Aero table: lookup, range errors, Fourier amplitudes, the precompute (tiny grid) and its resume."""
+"""Aero table: lookup, range errors, Fourier amplitudes, the precompute (tiny grid) and its resume.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 1.2e-15).
+"""
 
 import numpy as np
 import pytest

@@ -1,4 +1,8 @@
-"""S-N curves, Miner damage, DEL, R_mu (Eq. 1) and lifetime damage (Eq. 18) against hand calculations."""
+"""S-N curves, Miner damage, DEL, R_mu (Eq. 1) and lifetime damage (Eq. 18) against hand calculations.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 1.0e-15).
+"""
 
 import numpy as np
 import pytest

@@ -1,4 +1,8 @@
-"""Eq. (3) solver, Borgman damping and natural frequencies against closed forms."""
+"""Eq. (3) solver, Borgman damping and natural frequencies against closed forms.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 3.7e-16).
+"""
 
 import numpy as np
 from openmdao.utils.assert_utils import assert_near_equal

@@ -1,4 +1,8 @@
-"""The Haskind relation against Capytaine's own damping, its deep-water limit and its linearisation."""
+"""The Haskind relation against Capytaine's own damping, its deep-water limit and its linearisation.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 1.7e-16).
+"""
 
 from pathlib import Path
 

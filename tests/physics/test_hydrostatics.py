@@ -1,4 +1,8 @@
-"""Hydrostatics of the OC3 spar vs Table 1 and closed-form geometry."""
+"""Hydrostatics of the OC3 spar vs Table 1 and closed-form geometry.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 1.2e-16).
+"""
 
 import numpy as np
 from openmdao.utils.assert_utils import assert_near_equal

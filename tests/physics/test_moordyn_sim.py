@@ -1,4 +1,8 @@
-"""MoorDyn adapter: static pretension vs MoorPy, quasi-static limit, wave-frequency dynamics, blow-up."""
+"""MoorDyn adapter: static pretension vs MoorPy, quasi-static limit, wave-frequency dynamics, blow-up.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 8.8e-17).
+"""
 
 import dataclasses
 

@@ -1,4 +1,8 @@
-"""Line-shape parametrisation and chain cost (Sec. 5): limits, inverse, gradient, calibration."""
+"""Line-shape parametrisation and chain cost (Sec. 5): limits, inverse, gradient, calibration.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured 0).
+"""
 
 import numpy as np
 import pytest

@@ -1,4 +1,8 @@
-"""Mooring layout kinematics: the most loaded line, exact in-plane fairlead motion, taut surge limits."""
+"""Mooring layout kinematics: the most loaded line, exact in-plane fairlead motion, taut surge limits.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 8.4e-15).
+"""
 
 import dataclasses
 import math

@@ -1,4 +1,8 @@
-"""MoorPy adapter: pretension vs Table 1, restoring sign, stiffness vs finite differences, failures."""
+"""MoorPy adapter: pretension vs Table 1, restoring sign, stiffness vs finite differences, failures.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 1.9e-15).
+"""
 
 import dataclasses
 

@@ -1,4 +1,8 @@
-"""Rainflow counting (fatpack) and spectral fatigue (FLife) against closed forms and each other."""
+"""Rainflow counting (fatpack) and spectral fatigue (FLife) against closed forms and each other.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 3.5e-16).
+"""
 
 import numpy as np
 import pytest

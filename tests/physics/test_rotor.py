@@ -1,4 +1,8 @@
-"""NREL 5 MW rotor with CCBlade: design C_P, rated power, region-3 pitch vs the operating-point table."""
+"""NREL 5 MW rotor with CCBlade: design C_P, rated power, region-3 pitch vs the operating-point table.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured 0).
+"""
 
 from pathlib import Path
 

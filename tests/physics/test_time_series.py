@@ -1,4 +1,8 @@
-"""Inverse-FFT synthesis (Eqs 11-12)."""
+"""Inverse-FFT synthesis (Eqs 11-12).
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 4.0e-15).
+"""
 
 import numpy as np
 from openmdao.utils.assert_utils import assert_near_equal

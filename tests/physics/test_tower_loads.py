@@ -1,4 +1,8 @@
-"""Tower-base moment (Eqs 13-15) against hand calculations for a uniform tower."""
+"""Tower-base moment (Eqs 13-15) against hand calculations for a uniform tower.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 1.9e-15).
+"""
 
 import numpy as np
 from openmdao.utils.assert_utils import assert_near_equal

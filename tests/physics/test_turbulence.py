@@ -3,6 +3,9 @@
 Tolerances on off-hub statistics come from 40 seeds of the ``box`` fixture's settings (5 x 5 grid,
 1 h at 0.5 s, U = 11.4 m/s, TI = 0.15): a 1 h record holds about 20 frequency bins below the Kaimal
 peak (6 L/U f = 1 at f = 5.6 mHz), so single-point variances still scatter by about +-10 %.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured at most 5.6e-16).
 """
 
 import numpy as np

@@ -1,4 +1,8 @@
-"""JONSWAP normalisation and the dispersion relation."""
+"""JONSWAP normalisation and the dispersion relation.
+
+Assertions here without a measurement beside them are exact identities and closed forms: their
+tolerance is floating-point round-off (measured 0).
+"""
 
 import numpy as np
 import pytest

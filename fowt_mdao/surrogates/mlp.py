@@ -60,6 +60,16 @@ class Mlp:
                 z = act(z)
         return z
 
+    def after_first_layer(self, pre: np.ndarray) -> np.ndarray:
+        """The outputs (n, n_out) from the first layer's pre-activations (n, n_hidden)."""
+        act = _ACTIVATIONS[self.activation]
+        z = act(pre)
+        for k, (w, b) in enumerate(zip(self.weights[1:], self.biases[1:], strict=True)):
+            z = z @ w.T + b
+            if k < len(self.weights) - 2:
+                z = act(z)
+        return z
+
     def jacobian(self, z: np.ndarray) -> np.ndarray:
         """D outputs / d inputs (n, n_out, n_in) at scaled inputs z (n, n_in): forward-mode products."""
         tangent = np.broadcast_to(np.eye(z.shape[1]), (z.shape[0],) + (z.shape[1],) * 2)  # d z / d z

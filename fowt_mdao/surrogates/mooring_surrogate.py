@@ -13,7 +13,13 @@ from fowt_mdao.physics.mooring_design import shape_parameter
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads
-from fowt_mdao.surrogates.mooring_windows import SCALAR_NAMES, layout_scalars, window_adjoint, window_features
+from fowt_mdao.surrogates.mooring_windows import (
+    SCALAR_NAMES,
+    WindowLayer,
+    layout_scalars,
+    window_adjoint,
+    window_features,
+)
 
 ROWS_PER_BLOCK = 8192  # time steps whose window features are built and evaluated at once (~21 MB)
 
@@ -110,6 +116,13 @@ class MooringPredictor:
     def unscaled_model(self) -> Mlp:
         """The network on unscaled features (the input scaler folded into its first layer)."""
         return self.model.with_input_scaling(self.x_scaler)
+
+    @cached_property
+    def window_layer(self) -> WindowLayer:
+        """The unscaled first layer as correlations over the motion records (:class:`WindowLayer`)."""
+        m = self.unscaled_model
+        form = self.metadata.get("window_form", "absolute")
+        return WindowLayer(m.weights[0], m.biases[0], len(SCALAR_NAMES), int(self.metadata["half_width"]), form)
 
     def check_domain(self, scalars: np.ndarray) -> None:
         """Raise :class:`SurrogateDomainError` outside the DOE box, the covered line shapes or the support."""
@@ -218,13 +231,8 @@ class MooringPredictor:
         t = np.arange(x_f.size) * dt
         grid = np.arange(0.0, t[-1] + 1e-9, step)
         xs, zs = np.interp(grid, t, x_f), np.interp(grid, t, z_f)
-        form = self.metadata.get("window_form", "absolute")
-        scalars, half = np.asarray(scalars, float), int(self.metadata["half_width"])
-        z = np.empty((grid.size, len(self.y_scaler.mean)))
-        for start in range(0, grid.size, ROWS_PER_BLOCK):  # blocks: 1.6x faster than all rows at once
-            rows = slice(start, min(start + ROWS_PER_BLOCK, grid.size))
-            z[rows] = self.unscaled_model(window_features(scalars, xs, zs, half, rows=rows, form=form))
-        y = self.y_scaler.inverse(z) * 1e3  # kN -> N
+        pre = self.window_layer(np.asarray(scalars, float), xs, zs)
+        y = self.y_scaler.inverse(self.unscaled_model.after_first_layer(pre)) * 1e3  # kN -> N
         return np.interp(t, grid, y[:, 0]), np.interp(t, grid, y[:, 1])
 
 

@@ -6,6 +6,7 @@ first and last samples, so every time step of a record gets a prediction.
 """
 
 import numpy as np
+from scipy.fft import next_fast_len
 
 SCALAR_NAMES = ("chain_diameter_m", "line_length_m", "height_m", "span_m")
 
@@ -104,3 +105,57 @@ def layout_scalars(layout) -> np.ndarray:
         layout.fairlead_radius,
         layout.anchor_radius,
     )
+
+
+def window_taps(columns: np.ndarray, half_width: int, form: str = "absolute") -> np.ndarray:
+    """A dense layer's weights on one motion's window columns -> weights per window sample (n_out, width).
+
+    ``columns`` are the layer's columns of that motion in :func:`window_features` order. In the
+    relative form the centre sample carries its own column less all the offsets' columns.
+    """
+    if form != "relative":
+        return columns.copy()
+    taps = np.empty_like(columns)
+    others = [j for j in range(2 * half_width + 1) if j != half_width]
+    taps[:, others] = columns[:, 1:]
+    taps[:, half_width] = columns[:, 0] - columns[:, 1:].sum(axis=1)
+    return taps
+
+
+class WindowLayer:
+    """A first dense layer on :func:`window_features`, evaluated without building the features.
+
+    The features are linear in the motion samples, so each output unit's pre-activation is a
+    constant (bias and scalars) plus a correlation of each edge-padded motion with that unit's
+    window taps (:func:`window_taps`). With both motions' spectra summed, a record costs two real
+    FFTs and one inverse per unit instead of a (n, 2 width + 4) feature matrix times the layer;
+    the taps' spectra are kept per FFT length. Each motion's mean is taken out first and added back
+    exactly, so the correlation only carries the fluctuation (8e-13 of the loads against the
+    feature matrix on a 1 h record).
+    """
+
+    def __init__(self, weights: np.ndarray, bias: np.ndarray, n_scalars: int, half_width: int, form: str):
+        width = 2 * half_width + 1
+        self.weights, self.bias, self.n_scalars, self.half_width = weights, bias, n_scalars, half_width
+        self.taps = [
+            window_taps(weights[:, n_scalars + k * width : n_scalars + (k + 1) * width], half_width, form)
+            for k in range(2)
+        ]
+        self._spectra: dict[int, list[np.ndarray]] = {}
+
+    def __call__(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray) -> np.ndarray:
+        """Pre-activations (n, n_out) of every time step of the record."""
+        n, h = x_f.size, self.half_width
+        width = 2 * h + 1
+        size = next_fast_len(n + 2 * h + width - 1, real=True)
+        if size not in self._spectra:
+            self._spectra[size] = [np.fft.rfft(t[:, ::-1], size, axis=1) for t in self.taps]
+        constant = self.bias + self.weights[:, : self.n_scalars] @ scalars
+        spectrum = 0.0
+        for series, taps, taps_spectrum in zip((x_f, z_f), self.taps, self._spectra[size], strict=True):
+            mean = float(np.mean(series))
+            constant = constant + mean * taps.sum(axis=1)
+            padded = np.pad(np.asarray(series, float) - mean, h, mode="edge")
+            spectrum = spectrum + np.fft.rfft(padded, size) * taps_spectrum
+        out = np.fft.irfft(spectrum, size, axis=1)[:, width - 1 : width - 1 + n]
+        return (out + constant[:, None]).T

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features
+from fowt_mdao.surrogates.mooring_windows import WindowLayer, line_scalars, window_features
 
 
 def test_windows_are_centred_and_edge_padded():
@@ -13,6 +13,23 @@ def test_windows_are_centred_and_edge_padded():
     f = window_features(np.array([1.0, 2, 3, 4]), np.arange(5.0), -np.arange(5.0), 1, rows=np.array([1, 4]))
     assert np.array_equal(f[0], [1, 2, 3, 4, 0, 1, 2, 0, -1, -2])
     assert np.array_equal(f[1][-3:], [-3, -4, -4])
+
+
+@pytest.mark.parametrize("form", ["absolute", "relative"])
+def test_window_layer_equals_the_feature_matrix_times_the_layer(form):
+    """The FFT correlations give the dense layer on every window (edge padding included)."""
+    rng = np.random.default_rng(7)
+    n, half = 3001, 40
+    t = np.arange(n) * 0.1
+    x = 840.0 + 5.0 * np.sin(0.05 * t) + 0.3 * rng.normal(size=n)  # a mean offset of hundreds of metres
+    z = -70.0 + 0.2 * np.sin(0.7 * t)
+    scalars = np.array([0.07, 902.2, 250.0, 840.0])
+    w, b = rng.normal(size=(16, 4 + 2 * (2 * half + 1))), rng.normal(size=16)
+    dense = window_features(scalars, x, z, half, form=form) @ w.T + b
+    fast = WindowLayer(w, b, 4, half, form)(scalars, x, z)
+    # FFT round-off on the fluctuations (the means are exact): measured 3.4e-15 of the largest
+    # pre-activation, held at 7e-15
+    assert np.abs(fast - dense).max() < 7e-15 * np.abs(dense).max()
 
 
 def test_line_scalars():

@@ -39,7 +39,7 @@ from fowt_mdao.options import mooring_layout  # noqa: E402
 from fowt_mdao.physics.mooring import fairlead_positions, line_fairlead_motion  # noqa: E402
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads  # noqa: E402
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor  # noqa: E402
-from fowt_mdao.surrogates.mooring_windows import layout_scalars, window_features  # noqa: E402
+from fowt_mdao.surrogates.mooring_windows import layout_scalars  # noqa: E402
 from fowt_mdao.workflows.tension_records import _surrogate_loads  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -97,14 +97,15 @@ def profile_predict(sur: MooringPredictor, layout, x_f, z_f, dt: float, repeat: 
         grid = np.arange(0.0, tt[-1] + 1e-9, step)
         xs, zs = np.interp(grid, tt, x_f), np.interp(grid, tt, z_f)
         t = tick("resample to the training step", t)
-        form = sur.metadata.get("window_form", "absolute")
-        feats = window_features(np.asarray(scalars, float), xs, zs, int(sur.metadata["half_width"]), form=form)
-        t = tick("feature windows", t)
-        z, net = feats, sur.unscaled_model  # the input scaling is folded into the first layer
+        z = sur.window_layer(np.asarray(scalars, float), xs, zs)  # the input scaling is folded in
+        w1 = sur.unscaled_model.weights[0]
+        t = tick(f"layer 1 over every window (FFT correlations) {w1.shape[1]}->{w1.shape[0]}", t)
+        net = sur.unscaled_model
         n_layers = len(net.weights)
         for k, (w, b) in enumerate(zip(net.weights, net.biases, strict=True)):
-            z = z @ w.T + b
-            t = tick(f"layer {k + 1} matmul + bias {w.shape[1]}->{w.shape[0]}", t)
+            if k > 0:
+                z = z @ w.T + b
+                t = tick(f"layer {k + 1} matmul + bias {w.shape[1]}->{w.shape[0]}", t)
             if k < n_layers - 1:
                 z = np.maximum(z, 0.0) if net.activation == "relu" else 1.0 / (1.0 + np.exp(-z))
                 t = tick(f"layer {k + 1} {net.activation}", t)
@@ -120,7 +121,7 @@ def profile_predict(sur: MooringPredictor, layout, x_f, z_f, dt: float, repeat: 
     total = sum(med.values())
     return {
         "n_rows": int(grid.size),
-        "n_features": int(feats.shape[1]),
+        "n_features": int(sur.unscaled_model.weights[0].shape[1]),
         "stages_median_s": med,
         "sum_of_medians_s": total,
         "share": {k: v / total for k, v in med.items()},

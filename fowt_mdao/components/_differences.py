@@ -30,3 +30,29 @@ def slope(evaluate: Callable[[float], np.ndarray], step: float, base: Callable[[
     if ends[0] is not None:
         return (ends[0] - np.asarray(base())) / step
     return (np.asarray(base()) - ends[1]) / step
+
+
+CS_STEP = 1e-30  # complex step: exact to round-off for complex-step-safe numpy
+
+
+def complex_step(compute: Callable[[dict, dict], None], inputs, names: list[str]) -> dict[tuple[str, str], np.ndarray]:
+    """(output, input) -> d output / d input (size_out, size_in) by complex step through ``compute``.
+
+    ``compute(inputs, outputs)`` is a component's own compute on plain dictionaries; each column
+    perturbs one entry of one input by 1e-30 i. Done here rather than declared as ``method="cs"``:
+    OpenMDAO would otherwise allocate complex vectors for the whole model (55 MB for ``run``).
+    """
+    base = {name: np.array(inputs[name], dtype=complex) for name in inputs.keys()}
+    out: dict[tuple[str, str], np.ndarray] = {}
+    for name in names:
+        x = base[name]
+        for j in range(x.size):
+            moved = dict(base)
+            moved[name] = x.copy()
+            moved[name].flat[j] += 1j * CS_STEP
+            result: dict = {}
+            compute(moved, result)
+            for of, value in result.items():
+                column = np.imag(np.atleast_1d(value)).ravel() / CS_STEP
+                out.setdefault((of, name), np.zeros((column.size, x.size)))[:, j] = column
+    return out

@@ -3,6 +3,7 @@
 import numpy as np
 import openmdao.api as om
 
+from fowt_mdao.components._differences import complex_step
 from fowt_mdao.physics.hydrostatics import (
     MassItem,
     gravitational_c55,
@@ -101,9 +102,16 @@ class SparHydrostatics(om.ExplicitComponent):
             desc="pitch moment of the RNA weight about the origin, g m_RNA x_RNA (CG off the tower axis)",
         )
 
-        # pure numpy and complex-step safe (physics/hydrostatics, physics/spar_geometry)
+        # pure numpy and complex-step safe (physics/hydrostatics, physics/spar_geometry): filled by
+        # complex step in compute_partials, with the sparsity of _DEPENDS
         for of, wrt in _DEPENDS.items():
-            self.declare_partials(of, wrt, method="cs")
+            self.declare_partials(of, wrt)
+
+    def compute_partials(self, inputs, partials):
+        names = sorted({w for wrt in _DEPENDS.values() for w in wrt})
+        for (of, wrt), value in complex_step(self.compute, inputs, names).items():
+            if wrt in _DEPENDS[of]:
+                partials[of, wrt] = value
 
     def compute(self, inputs, outputs):
         rho, g = self.options["rho"], self.options["g"]

@@ -3,6 +3,7 @@
 import numpy as np
 import openmdao.api as om
 
+from fowt_mdao.components._differences import complex_step
 from fowt_mdao.physics.tower_loads import (
     tower_base_moment,
     tower_base_moment_slopes,
@@ -13,6 +14,8 @@ from fowt_mdao.physics.tower_loads import (
 _SERIES = {"thrust": "thrust_ts", "surge_acc": "surge_acc_ts", "pitch_acc": "pitch_acc_ts", "pitch": "pitch_ts"}
 _TOWER = ["tower_stations_z", "tower_outer_diameter", "tower_wall_thickness", "tower_density"]
 _RNA = ["rna_mass", "rna_cg_x", "rna_cg_z", "rna_pitch_inertia"]
+_SCALARS = ["aero_hub_moment", "wind_speed", *_TOWER, *_RNA]
+_DRAG = ["wind_speed", *_TOWER[:2]]  # what the mean tower drag depends on
 
 
 class TowerBaseLoads(om.ExplicitComponent):
@@ -51,9 +54,9 @@ class TowerBaseLoads(om.ExplicitComponent):
         self.add_output("tower_drag_moment", 0.0, units="N*m", desc="mean tower-base moment of the tower drag")
         diagonal = np.arange(nt)
         self.declare_partials("tower_base_my_ts", list(_SERIES.values()), rows=diagonal, cols=diagonal)
-        # the scalars by complex step (physics/tower_loads is complex-step safe): a column each
-        self.declare_partials("tower_base_my_ts", ["aero_hub_moment", "wind_speed", *_TOWER, *_RNA], method="cs")
-        self.declare_partials("tower_drag_moment", ["wind_speed", *_TOWER[:2]], method="cs")
+        # the scalars by complex step in compute_partials (physics/tower_loads is complex-step safe)
+        self.declare_partials("tower_base_my_ts", _SCALARS)
+        self.declare_partials("tower_drag_moment", _DRAG)
 
     def _strips(self, inputs):
         z = inputs["tower_stations_z"]
@@ -78,6 +81,9 @@ class TowerBaseLoads(om.ExplicitComponent):
         )
         for key, name in _SERIES.items():
             partials["tower_base_my_ts", name] = slopes[key]
+        for (of, wrt), value in complex_step(self.compute, inputs, _SCALARS).items():
+            if of == "tower_base_my_ts" or wrt in _DRAG:
+                partials[of, wrt] = value
 
     def compute(self, inputs, outputs):
         o = self.options

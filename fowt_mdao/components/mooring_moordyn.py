@@ -33,10 +33,11 @@ class MooringTensionMoorDyn(MooringTensionQuasiStatic):
     MoorDyn failures (no initial equilibrium, a blow-up) are ``AnalysisError``.
 
     Derivatives are matrix-free central differences of whole MoorDyn runs: a forward product
-    J v costs two runs, along v scaled so that no input moves by more than its step (1e-4 m of
-    motion, 1e-6 rad of pitch, the geometry steps of the mooring statics). A reverse product
+    J v costs two runs, along v scaled so that no input moves by more than its step (1 mm of
+    motion, 1e-5 rad of pitch, the geometry steps of the mooring statics). A reverse product
     needs the whole Jacobian, two runs per motion sample and geometry input, built once per
-    linearisation point: use forward mode (the optimisation sets it up so).
+    linearisation point and refused above 1 GB (a 1 h record would need 373 GB): use forward mode
+    (the optimisation sets it up so).
     """
 
     DECLARES_PARTIALS = True  # exact totals through this component (optimize/problem.exact_totals)
@@ -88,6 +89,12 @@ class MooringTensionMoorDyn(MooringTensionQuasiStatic):
         if self._full_jacobian_at is not None and self._full_jacobian_at[0] == key:
             return self._full_jacobian_at[1]
         runs = 2 * sum(np.size(inputs[name]) for name in _STEPS)
+        size_gb = len(LOAD_OUTPUTS) * self.options["n_time"] * runs / 2 * 8 / 1e9
+        if size_gb > 1.0:
+            raise RuntimeError(
+                f"{self.msginfo}: reverse-mode derivatives need MoorDyn's full Jacobian ({runs} runs, "
+                f"{size_gb:.3g} GB); set the problem up in forward mode (setup(mode='fwd'))"
+            )
         _LOG.info("%s: reverse-mode products need the full Jacobian: %d MoorDyn runs", self.msginfo, runs)
         jac = {}
         for name in _STEPS:

@@ -101,3 +101,18 @@ def test_partials_against_central_differences(design):
     # per block relative to its largest entry: measured at most 8.4e-5 (fz against the fairlead
     # height), held at 1.7e-4; the reverse products are the same differences, transposed
     assert_check_partials(scaled(data), atol=1.7e-4, rtol=0.0)
+
+
+def test_reverse_mode_on_a_long_record_is_refused_by_name(design):
+    """A reverse product of a 1 h record would need a 373 GB Jacobian: a clear error, before any run."""
+    n = 72000
+    opts = mooring_loads_options(design, "moordyn", 0.05)
+    opts.pop("method")
+    comp = MooringTensionMoorDyn(n_time=n, **mooring_options(design), **opts)
+    prob = om.Problem(reports=False)
+    prob.model.add_subsystem("t", comp, promotes=["*"])
+    prob.setup()
+    inputs = {name: prob.get_val(name) for name in (*geometry(design), "surge_ts", "heave_ts", "pitch_ts")}
+    inputs["fairlead_tension"] = np.array([1.0, 0.5, 0.5])
+    with pytest.raises(RuntimeError, match="forward mode"):
+        comp._full_jacobian(inputs)

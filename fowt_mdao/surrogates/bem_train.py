@@ -14,7 +14,10 @@ from fowt_mdao.io.files import remove_stale_temporaries, write_json
 from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, load_dataset
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
-from fowt_mdao.surrogates.training import Hyper, search
+from fowt_mdao.surrogates.training import Hyper, content_hash, sample_ids_by_split, search
+
+#: the dataset arrays whose hash the model file records (its identity: designs, frequencies, targets)
+DATASET_ARRAYS = ("sample_id", "draft", "radii", "omega", "targets")
 
 
 def grid_from(cfg: dict) -> list[Hyper]:
@@ -91,7 +94,8 @@ def train_bem_surrogate(
             "n_train_designs": int(np.unique(groups[tr]).size),
             "n_validation_designs": int(np.unique(groups[va]).size),
             "n_test_designs": int(np.unique(groups[te]).size),
-            "test_sample_ids": [int(v) for v in np.unique(data["sample_id"][groups[te]])],
+            **sample_ids_by_split(data["sample_id"], groups, res.split),
+            "content_sha256": content_hash({k: data[k] for k in DATASET_ARRAYS}),
             "mean_solve_time_s_per_design": float(np.mean(data["solve_time_s"])),
         },
         "chosen": res.table()[res.trials.index(res.chosen)],

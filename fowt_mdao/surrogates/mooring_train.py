@@ -13,7 +13,7 @@ from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, sample_support, shape_coverage
 from fowt_mdao.surrogates.mooring_windows import line_scalars, window_features
-from fowt_mdao.surrogates.training import search, select
+from fowt_mdao.surrogates.training import content_hash, sample_ids_by_split, search, select
 
 
 def load_records(data_dirs: Path | list[Path]) -> dict[str, np.ndarray]:
@@ -130,7 +130,8 @@ def train_mooring_surrogate(
         "n_samples": int(recs["x_f"].shape[0]),
         "data": [str(d) for d in ([data_dir] if isinstance(data_dir, str | Path) else data_dir)],
         "n_test_samples": int(test.size),
-        "test_sample_ids": [int(recs["sample_id"][k]) for k in test],
+        **sample_ids_by_split(recs["sample_id"], groups, res.split),
+        "content_sha256": content_hash(recs),
         "chosen": res.table()[res.trials.index(res.chosen)],
         "test_metrics": table,
         "training_time_s": time.perf_counter() - t0,

@@ -7,6 +7,7 @@ smallest (fewest parameters) whose validation MSE is within ``tolerance`` (5 %) 
 are fixed; a GPU is used when present.
 """
 
+import hashlib
 import multiprocessing
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -43,6 +44,22 @@ class Trial:
     n_parameters: int
     model: Mlp
     final_lr: float | None = None  # learning rate at the end (below the initial one after plateaus)
+
+
+def content_hash(arrays: dict[str, np.ndarray]) -> str:
+    """SHA-256 of named arrays (names, dtypes, shapes and bytes, in name order): a dataset's identity."""
+    digest = hashlib.sha256()
+    for name in sorted(arrays):
+        a = np.ascontiguousarray(arrays[name])
+        digest.update(f"{name}|{a.dtype.str}|{a.shape}|".encode())
+        digest.update(a.tobytes())
+    return digest.hexdigest()
+
+
+def sample_ids_by_split(sample_id: np.ndarray, groups: np.ndarray, split: tuple[np.ndarray, ...]) -> dict[str, list]:
+    """The sample ids of the train, validation and test rows (each sorted)."""
+    names = ("train_sample_ids", "validation_sample_ids", "test_sample_ids")
+    return {name: [int(v) for v in np.unique(sample_id[groups[rows]])] for name, rows in zip(names, split, strict=True)}
 
 
 def split_by_group(groups: np.ndarray, fractions=(0.8, 0.1, 0.1), seed: int = 0) -> tuple[np.ndarray, ...]:

@@ -41,6 +41,21 @@ def tiny_model(tmp_path_factory):
     return tmp / "model.npz", cfg
 
 
+def test_model_file_names_its_dataset(tiny_model):
+    """Train, validation and test design ids (disjoint, all designs) and the dataset's content hash."""
+    from fowt_mdao.surrogates.bem_dataset import load_dataset
+    from fowt_mdao.surrogates.bem_surrogate import BemPredictor
+    from fowt_mdao.surrogates.bem_train import DATASET_ARRAYS
+    from fowt_mdao.surrogates.training import content_hash
+
+    path, _ = tiny_model
+    ds = BemPredictor.load(path).metadata["dataset"]
+    data = load_dataset(path.parent / "data")
+    splits = [set(ds[f"{s}_sample_ids"]) for s in ("train", "validation", "test")]
+    assert set.union(*splits) == set(data["sample_id"].tolist()) and sum(map(len, splits)) == data["sample_id"].size
+    assert ds["content_sha256"] == content_hash({k: data[k] for k in DATASET_ARRAYS})
+
+
 def _problem(comp):
     prob = om.Problem(reports=False)
     prob.model.add_subsystem("bem", comp, promotes=["*"])

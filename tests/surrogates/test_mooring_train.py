@@ -13,7 +13,8 @@ from fowt_mdao.surrogates.mooring_dataset import VARIABLES
 
 pytest.importorskip("torch")
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor  # noqa: E402
-from fowt_mdao.surrogates.mooring_train import train_mooring_surrogate  # noqa: E402
+from fowt_mdao.surrogates.mooring_train import load_records, train_mooring_surrogate  # noqa: E402
+from fowt_mdao.surrogates.training import content_hash  # noqa: E402
 
 #: OC3's chain (Table 11, ``inputs/oc3_reference.yaml``) and sea water: the quasi-static baseline's constants
 PHYSICS = BaselinePhysics(ChainProperties(2.0e4, 85.6e9, -3.93e7, 1.8), 1025.0, 9.80665)
@@ -72,6 +73,11 @@ def test_train_and_predict(tmp_path):
         tmp_path / "data", cfg, 0.1, tmp_path / "m.npz", DOMAIN, PHYSICS, echo=lambda _: None
     )
     assert meta["delta_s"] == 4.0  # a 2 s lag of broadband motion needs the wider window
+    # the model file names its dataset: every sample in exactly one split, and the content's hash
+    recs = load_records(tmp_path / "data")
+    splits = [set(meta[f"{s}_sample_ids"]) for s in ("train", "validation", "test")]
+    assert set.union(*splits) == set(recs["sample_id"].tolist()) and sum(map(len, splits)) == recs["sample_id"].size
+    assert meta["content_sha256"] == content_hash(recs)
     assert set(meta["test_metrics"]) == {"fx_mean", "fx_std", "fz_mean", "fz_std"}
     assert meta["test_metrics"]["fx_std"]["R2"] > 0.9
     sur = MooringPredictor.load(tmp_path / "m.npz")

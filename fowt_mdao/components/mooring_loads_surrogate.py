@@ -4,14 +4,18 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
-from fowt_mdao.components.mooring_tension import LOAD_INPUTS, MOTIONS, MooringTensionQuasiStatic, motion_slopes
+from fowt_mdao.components.mooring_tension import (
+    LOAD_INPUTS,
+    LOAD_OUTPUTS,
+    MOTIONS,
+    MooringTensionQuasiStatic,
+    motion_slopes,
+)
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.registry import MOORING_FALLBACKS
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, surrogate_fairlead_loads
 from fowt_mdao.surrogates.mooring_windows import layout_scalars
-
-_LOADS = ("tension", "fx", "fz")
 
 
 class MooringTensionSurrogate(MooringTensionQuasiStatic):
@@ -23,8 +27,6 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
     added to this component's quasi-static loads. Line geometry outside the training DOE is an
     ``AnalysisError``, or with ``fallback='quasi-static'`` a warning and the quasi-static loads.
     """
-
-    DECLARES_PARTIALS = True  # exact totals through this component (optimize/problem.exact_totals)
 
     def initialize(self):
         super().initialize()
@@ -62,12 +64,12 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
                 if g in d_inputs:
                     for k in range(3):
                         d[k] = d[k] + lin["geometry"][g][k] * d_inputs[g].item()
-            for k, key in enumerate(_LOADS):
-                if f"fairlead_{key}_ts" in d_outputs:
-                    d_outputs[f"fairlead_{key}_ts"] += d[k]
+            for k, key in enumerate(LOAD_OUTPUTS):
+                if key in d_outputs:
+                    d_outputs[key] += d[k]
             return
         n = self.options["n_time"]
-        bar = [d_outputs[f"fairlead_{k}_ts"] if f"fairlead_{k}_ts" in d_outputs else np.zeros(n) for k in _LOADS]
+        bar = [d_outputs[k] if k in d_outputs else np.zeros(n) for k in LOAD_OUTPUTS]
         for m, value in zip(MOTIONS, self._motion_adjoint(lin, bar), strict=True):
             if m in d_inputs:
                 d_inputs[m] += value
@@ -78,7 +80,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
     def _motion_tangent(self, lin: dict, dm: list) -> list[np.ndarray]:
         qs = lin["table"]
         if lin["network"] is None:  # the quasi-static fallback
-            return [sum(qs[f"fairlead_{k}_ts", m] * v for m, v in zip(MOTIONS, dm, strict=True)) for k in _LOADS]
+            return [sum(qs[k, m] * v for m, v in zip(MOTIONS, dm, strict=True)) for k in LOAD_OUTPUTS]
         dx = sum(lin["path"][0][m] * v for m, v in zip(MOTIONS, dm, strict=True))
         dz = sum(lin["path"][1][m] * v for m, v in zip(MOTIONS, dm, strict=True))
         n = self.options["n_time"]
@@ -92,7 +94,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
     def _motion_adjoint(self, lin: dict, bar: list[np.ndarray]) -> list[np.ndarray]:
         qs = lin["table"]
         if lin["network"] is None:
-            return [sum(qs[f"fairlead_{k}_ts", m] * b for k, b in zip(_LOADS, bar, strict=True)) for m in MOTIONS]
+            return [sum(qs[k, m] * b for k, b in zip(LOAD_OUTPUTS, bar, strict=True)) for m in MOTIONS]
         fx, fz, t = lin["loads"]
         bfx, bfz = bar[1] + bar[0] * fx / t, bar[2] + bar[0] * fz / t
         bx, bz = self._surrogate.network_product(*lin["network"], adjoint=(bfx, bfz))
@@ -116,7 +118,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         except SurrogateDomainError:
             inside = False
         values = {name: np.array(inputs[name], copy=True) for name in LOAD_INPUTS}
-        out = {f"fairlead_{k}_ts": np.zeros(self.options["n_time"]) for k in _LOADS}
+        out = {k: np.zeros(self.options["n_time"]) for k in LOAD_OUTPUTS}
         self.compute(values, out)  # the current table (the baseline or fallback) and loads
         table = self.table_slopes(values) if (not inside or self._surrogate.target == "residual") else None
         lin = {"key": key, "table": table, "network": None, "geometry": {}}
@@ -138,7 +140,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
 
         def quasi_static():
             super(MooringTensionSurrogate, self).compute(inputs, outputs)
-            return tuple(outputs[f"fairlead_{k}_ts"].copy() for k in _LOADS)
+            return tuple(outputs[k].copy() for k in LOAD_OUTPUTS)
 
         line = most_loaded_line(inputs["fairlead_tension"], layout.headings_deg)
         x_f, z_f = line_fairlead_motion(layout, *motions, line)
@@ -148,5 +150,5 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             )
         except SurrogateDomainError as exc:
             raise om.AnalysisError(f"{self.msginfo}: {exc}") from exc
-        for key, value in zip(_LOADS, loads, strict=True):
-            outputs[f"fairlead_{key}_ts"] = value
+        for key, value in zip(LOAD_OUTPUTS, loads, strict=True):
+            outputs[key] = value

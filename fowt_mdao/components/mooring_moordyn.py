@@ -40,7 +40,6 @@ class MooringTensionMoorDyn(MooringTensionQuasiStatic):
     (the optimisation sets it up so).
     """
 
-    DECLARES_PARTIALS = True  # exact totals through this component (optimize/problem.exact_totals)
     DERIVATIVE_MODE = "fwd"  # reverse products cost a full Jacobian of MoorDyn runs
 
     def initialize(self):
@@ -113,7 +112,7 @@ class MooringTensionMoorDyn(MooringTensionQuasiStatic):
 
         o = self.options
         layout = self.layout(inputs)
-        motions = [inputs[name] for name in ("surge_ts", "heave_ts", "pitch_ts")]
+        motions = [inputs[name] for name in MOTIONS]
         if not all(np.all(np.isfinite(m)) for m in motions):
             raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
         line = most_loaded_line(inputs["fairlead_tension"], layout.headings_deg)

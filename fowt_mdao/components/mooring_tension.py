@@ -10,7 +10,7 @@ from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, most_loade
 from fowt_mdao.physics.physics_errors import MooringError
 
 MOTIONS = {"surge_ts": "m", "heave_ts": "m", "pitch_ts": "rad"}
-MOTION_STEPS = (1e-4, 1e-4, 1e-6)  # inside the table's spline, far below its node spacing
+_MOTION_STEPS = (1e-4, 1e-4, 1e-6)  # inside the table's spline, far below its node spacing
 LOAD_OUTPUTS = ("fairlead_tension_ts", "fairlead_fx_ts", "fairlead_fz_ts")
 #: every input the loads depend on, as the differences copy them
 LOAD_INPUTS = (*MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
@@ -22,7 +22,7 @@ def motion_slopes(fn, motions: list[np.ndarray]) -> dict[str, tuple[np.ndarray, 
     ``fn(surge, heave, pitch)`` returns a tuple of arrays and is pointwise in time.
     """
     out = {}
-    for k, (name, step) in enumerate(zip(MOTIONS, MOTION_STEPS, strict=True)):
+    for k, (name, step) in enumerate(zip(MOTIONS, _MOTION_STEPS, strict=True)):
         ends = []
         for sign in (1.0, -1.0):
             moved = list(motions)

@@ -18,11 +18,6 @@ with ``c_k = w_k (2 pi f_k)^i`` (:func:`trapezoid_moment_weights`).
 import numpy as np
 
 
-def periodogram_frequencies(n: int, dt: float) -> np.ndarray:
-    """Frequencies f_k = k / (N dt) of the one-sided periodogram [Hz], shape (N // 2 + 1,)."""
-    return np.fft.rfftfreq(n, dt)
-
-
 def trapezoid_moment_weights(freq_hz: np.ndarray, order: float) -> np.ndarray:
     """Weights c_k with ``sum c_k G_k = trapz((2 pi f)^order G, f)`` on the given frequencies."""
     f = np.asarray(freq_hz, float)

@@ -9,7 +9,7 @@ import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 from scipy.signal import periodogram
 
-from fowt_mdao.physics.periodogram import periodogram_frequencies, periodogram_gradient, trapezoid_moment_weights
+from fowt_mdao.physics.periodogram import periodogram_gradient, trapezoid_moment_weights
 
 DT = 0.5
 
@@ -23,8 +23,7 @@ def spectrum(x: np.ndarray) -> np.ndarray:
 def test_moment_gradient_against_differences(n, order):
     """Even and odd records (the Nyquist bin), each moment FLife uses."""
     x = 3.0 + np.random.default_rng(1).normal(size=n)
-    f = periodogram_frequencies(n, DT)
-    assert_near_equal(f, periodogram(x, fs=1.0 / DT)[0], 1e-15)
+    f = periodogram(x, fs=1.0 / DT)[0]
     w = trapezoid_moment_weights(f, order)
     g = spectrum(x)
     # the weights reproduce numpy's trapezoid: measured 3e-16
@@ -41,7 +40,7 @@ def test_variance_gradient_is_twice_the_deviation():
     """With rectangle weights on every bin the functional is the variance (Parseval): d var/dx = 2 (x - mean)/N."""
     n = 512
     x = np.random.default_rng(2).normal(size=n)
-    f = periodogram_frequencies(n, DT)
+    f = periodogram(x, fs=1.0 / DT)[0]
     w = np.full(f.size, f[1])
     assert_near_equal(w @ spectrum(x), x.var(), 1e-12)  # exact identity, round-off alone
     assert_near_equal(periodogram_gradient(x, DT, w), 2.0 * (x - x.mean()) / n, 1e-12)

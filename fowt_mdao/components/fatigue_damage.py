@@ -6,18 +6,11 @@ import openmdao.api as om
 from fowt_mdao.adapters.rainflow import rainflow_cycle_points, rainflow_cycles
 from fowt_mdao.adapters.spectral_fatigue import spectral_damage, spectral_damage_slopes
 from fowt_mdao.physics.fatigue import SNCurve, cycle_sum_gradient, damage_equivalent_load, miner_damage
-from fowt_mdao.physics.periodogram import periodogram_gradient
+from fowt_mdao.physics.periodogram import periodogram, periodogram_gradient
 from fowt_mdao.physics.stresses import TubeSection, chain_stress, corroded_chain_diameter, tower_base_stress
 
 LOCATIONS = ("tower_base", "fairlead")
 SPECTRAL = ("dirlik", "tovo_benasciutti", "narrow_band")
-
-
-def _periodogram(*args, **kwargs):
-    """``scipy.signal.periodogram``, imported on first use (0.6 s that ``run`` does not need)."""
-    from scipy.signal import periodogram
-
-    return periodogram(*args, **kwargs)
 
 
 class FatigueDamage(om.ExplicitComponent):
@@ -126,7 +119,7 @@ class FatigueDamage(om.ExplicitComponent):
     def _spectral(self, stress: np.ndarray, curve: SNCurve, loc: str) -> tuple[dict, dict]:
         """Spectral damages x R_mu of a stress series [MPa] (up to a constant) and their gradients."""
         o = self.options
-        freq, psd = _periodogram(stress, fs=1.0 / o["dt"], detrend="constant")
+        freq, psd = periodogram(stress, o["dt"])
         duration = o["n_time"] * o["dt"]
         values = spectral_damage(freq, psd, curve, duration)
         slopes = spectral_damage_slopes(freq, psd, curve, duration)
@@ -166,7 +159,7 @@ class FatigueDamage(om.ExplicitComponent):
             curve: SNCurve = o["curves"][loc]
             ranges, counts = rainflow_cycles(stress[loc], o["half_cycles"])
             outputs[f"damage_1h_{loc}"] = miner_damage(ranges, counts, curve) * o["r_mu"]
-            freq, psd = _periodogram(stress[loc], fs=1.0 / o["dt"], detrend="constant")
+            freq, psd = periodogram(stress[loc], o["dt"])
             spectral = spectral_damage(freq, psd, curve, duration)
             for method in SPECTRAL:
                 outputs[f"damage_1h_{loc}_{method}"] = spectral[method] * o["r_mu"]

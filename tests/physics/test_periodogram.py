@@ -1,4 +1,4 @@
-"""Gradient of periodogram functionals against scipy.signal.periodogram and its central differences.
+"""The periodogram and the gradient of its functionals against scipy.signal.periodogram and central differences.
 
 Assertions here without a measurement beside them are exact identities and closed forms: their
 tolerance is floating-point round-off (measured at most 2.8e-16).
@@ -9,6 +9,7 @@ import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 from scipy.signal import periodogram
 
+from fowt_mdao.physics import periodogram as numpy_periodogram
 from fowt_mdao.physics.periodogram import periodogram_gradient, trapezoid_moment_weights
 
 DT = 0.5
@@ -16,6 +17,17 @@ DT = 0.5
 
 def spectrum(x: np.ndarray) -> np.ndarray:
     return periodogram(x, fs=1.0 / DT, detrend="constant")[1]
+
+
+@pytest.mark.parametrize("n", [400, 401, 72000])
+def test_periodogram_matches_scipy(n):
+    """Frequencies and density of an offset record, even and odd N, against scipy.signal.periodogram."""
+    x = 5.0 + np.random.default_rng(3).normal(size=n).cumsum()
+    f_ref, g_ref = periodogram(x, fs=1.0 / DT, detrend="constant")
+    f, g = numpy_periodogram.periodogram(x, DT)
+    assert f.shape == f_ref.shape
+    assert_near_equal(f, f_ref, 1e-15)
+    assert_near_equal(g, g_ref, 1e-15)  # the same FFT, the power summed differently: measured 6.5e-17
 
 
 @pytest.mark.parametrize("n", [400, 401])

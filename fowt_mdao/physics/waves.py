@@ -1,5 +1,7 @@
 """Linear wave kinematics and the JONSWAP spectrum."""
 
+from functools import lru_cache
+
 import numpy as np
 from scipy.optimize import brentq
 
@@ -44,9 +46,14 @@ def jonswap(omega: np.ndarray, hs: float, tp: float, gamma: float | None = None)
     """
     if gamma is None:
         gamma = dnv_peak_enhancement(hs, tp)
+    return hs**2 / 16.0 * _jonswap_shape(np.asarray(omega, float), tp, gamma) / _shape_m0(float(tp), float(gamma))
+
+
+@lru_cache(maxsize=256)
+def _shape_m0(tp: float, gamma: float) -> float:
+    """Zeroth moment of the unscaled shape over (0, inf); a 200,001-point quadrature, so memoised."""
     wp = 2.0 * np.pi / tp
     w_ref = np.linspace(0.2 * wp, 40.0 * wp, 200_001)
     m0_ref = np.trapezoid(_jonswap_shape(w_ref, tp, gamma), w_ref)
     # tail beyond 40 wp of the omega^-5 law: int_W^inf w^-5 dw = W^-4 / 4
-    m0_ref += (40.0 * wp) ** -4 / 4.0
-    return hs**2 / 16.0 * _jonswap_shape(np.asarray(omega, float), tp, gamma) / m0_ref
+    return float(m0_ref + (40.0 * wp) ** -4 / 4.0)

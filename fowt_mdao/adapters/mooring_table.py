@@ -7,8 +7,12 @@ exactly, by rigid-body kinematics, onto these two line coordinates, and MoorPy i
 2-D grid in them and interpolated with bicubic splines. This is MoorPy's own model, not a fit: on
 the OC3 reference design the table agrees with direct per-step MoorPy solves within 1.1e-6 of
 the tension (the catenary solver's tolerance) for wave-case records (6 x 6 or 7 x 6 nodes, about
-0.03 s to build, 0.06 s to evaluate 72,000 steps) and within 6e-5 over a surge -10..35 m, heave
+0.02 s to build, 0.014 s to evaluate 72,000 steps) and within 6e-5 over a surge -10..35 m, heave
 +-2 m, pitch -2..10 deg envelope (32 x 15 nodes, 0.25 s).
+
+Every node is solved from MoorPy's cold start, so a node's loads depend on its coordinates
+alone and not on the nodes solved before it. Tables on the lattice of one :class:`NodeMemo`
+therefore share their nodes: the conditions an evaluation runs on one problem solve each node once.
 
 Sign conventions of :class:`FairleadLoads` (force of the line on the platform at the fairlead):
 ``fx`` is the horizontal component along the horizontal direction from the fairlead to the
@@ -22,7 +26,7 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.interpolate import RectBivariateSpline
+from scipy.interpolate import NdBSpline, RectBivariateSpline
 
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.physics.mooring import MooringLayout, fairlead_span_height
@@ -83,6 +87,29 @@ class LineBox:
         )
 
 
+class NodeMemo:
+    """Solved nodes of one layout and environment on one lattice, shared by the tables built with it.
+
+    Nodes are kept by their lattice indices (span / spacing, z / spacing); a memo for another
+    layout, environment or spacing is refused, so a caller keeps one memo per layout.
+    """
+
+    def __init__(self, layout: MooringLayout, environment: tuple[float, float, float], spacing: tuple[float, float]):
+        self.key = (layout, tuple(environment), tuple(spacing))
+        self.nodes: dict[tuple[int, int], np.ndarray] = {}
+
+    def __len__(self) -> int:
+        return len(self.nodes)
+
+
+def _lattice_indices(bounds: tuple[float, float], h: float) -> np.ndarray | None:
+    """Integer lattice indices lo..hi of a bound pair on multiples of ``h``, or None when off the lattice."""
+    lo, hi = bounds[0] / h, bounds[1] / h
+    if abs(lo - round(lo)) > 1e-9 or abs(hi - round(hi)) > 1e-9:
+        return None
+    return np.arange(round(lo), round(hi) + 1)
+
+
 class MooringTable:
     """Fairlead tension and force components of one line, tabulated from MoorPy over a :class:`LineBox`.
 
@@ -99,6 +126,9 @@ class MooringTable:
         below 1e-4 of the tension up to 1.5 MN on OC3 (1.7 times its pretension).
     line : int, optional
         Zero-based line index.
+    memo : NodeMemo, optional
+        Nodes already solved for this layout, environment and spacing; the table's own nodes are
+        added to it. Used only when the box lies on the spacing's lattice.
 
     Raises
     ------
@@ -116,15 +146,34 @@ class MooringTable:
         box: LineBox,
         spacing: tuple[float, float] = (1.0, 0.5),
         line: int | None = None,
+        memo: NodeMemo | None = None,
     ):
         start = time.perf_counter()
         self.layout, self.box, self.line = layout, box, layout.upwind_line if line is None else line
-        n_span = max(_MIN_POINTS, round((box.span[1] - box.span[0]) / spacing[0]) + 1)
-        n_z = max(_MIN_POINTS, round((box.z[1] - box.z[0]) / spacing[1]) + 1)
-        self.span_grid = np.linspace(*box.span, n_span)
-        self.z_grid = np.linspace(*box.z, n_z)
-        values = _tabulate(layout, water_depth, rho, g, self.span_grid, self.z_grid)
-        self._splines = [RectBivariateSpline(self.span_grid, self.z_grid, v, kx=3, ky=3) for v in values]
+        i_span, i_z = _lattice_indices(box.span, spacing[0]), _lattice_indices(box.z, spacing[1])
+        on_lattice = i_span is not None and i_z is not None and min(i_span.size, i_z.size) >= _MIN_POINTS
+        if on_lattice:
+            self.span_grid, self.z_grid = i_span * spacing[0], i_z * spacing[1]
+        else:
+            n_span = max(_MIN_POINTS, round((box.span[1] - box.span[0]) / spacing[0]) + 1)
+            n_z = max(_MIN_POINTS, round((box.z[1] - box.z[0]) / spacing[1]) + 1)
+            self.span_grid, self.z_grid = np.linspace(*box.span, n_span), np.linspace(*box.z, n_z)
+        if memo is not None and on_lattice:
+            if memo.key != (layout, (water_depth, rho, g), tuple(spacing)):
+                raise ValueError("mooring table: the node memo belongs to another layout, environment or spacing")
+            nodes = memo.nodes
+        else:
+            nodes, i_span, i_z = {}, np.arange(self.span_grid.size), np.arange(self.z_grid.size)
+        # MoorPy solves this table made (the nodes not yet in the memo)
+        self.solves = _tabulate(layout, water_depth, rho, g, self.span_grid, self.z_grid, (i_span, i_z), nodes)
+        values = np.moveaxis(np.array([[nodes[i, j] for j in i_z] for i in i_span]), -1, 0)  # (3, n_span, n_z)
+        # FITPACK's interpolating bicubics, evaluated for the three channels at once by NdBSpline
+        # (the same B-splines: 5e-16 apart, 2.6 times faster than three ``ev`` calls)
+        fits = [RectBivariateSpline(self.span_grid, self.z_grid, v, kx=3, ky=3) for v in values]
+        knots = fits[0].get_knots()
+        shape = (knots[0].size - 4, knots[1].size - 4)
+        coefficients = np.stack([f.get_coeffs().reshape(shape) for f in fits], axis=-1)
+        self._spline = NdBSpline(knots, coefficients, 3)
         self.build_time_s = time.perf_counter() - start
 
     @classmethod
@@ -188,7 +237,7 @@ class MooringTable:
                 f"{np.nanmin(span):.2f}..{np.nanmax(span):.2f} m, z {np.nanmin(z):.2f}..{np.nanmax(z):.2f} m "
                 "(build a table for these motions, e.g. MooringTable.for_motions)"
             )
-        tension, fx, fz = (s.ev(span, z) for s in self._splines)
+        tension, fx, fz = np.moveaxis(self._spline(np.stack([span, z], axis=-1)), -1, 0)
         return FairleadLoads(tension=tension, fx=fx, fz=fz)
 
     def __call__(self, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray) -> FairleadLoads:
@@ -204,25 +253,36 @@ class MooringTable:
 
 
 def _tabulate(
-    layout: MooringLayout, water_depth: float, rho: float, g: float, span_grid: np.ndarray, z_grid: np.ndarray
-) -> np.ndarray:
-    """MoorPy (tension, fx, fz) on the grid, shape (3, n_span, n_z).
+    layout: MooringLayout,
+    water_depth: float,
+    rho: float,
+    g: float,
+    span_grid: np.ndarray,
+    z_grid: np.ndarray,
+    keys: tuple[np.ndarray, np.ndarray],
+    nodes: dict[tuple[int, int], np.ndarray],
+) -> int:
+    """Solve the grid's nodes missing from ``nodes`` (keyed by ``keys``) with MoorPy; returns the count.
 
-    One line with its anchor on -x is solved for every node: surge sets the span exactly
-    (span = anchor radius - fairlead radius + surge) and heave the fairlead height. A fresh
-    MoorPy system per table makes the values independent of earlier solves (warm starts).
+    Each node holds (tension, fx, fz). One line with its anchor on -x is solved per node from
+    MoorPy's cold start: surge sets the span exactly (span = anchor radius - fairlead radius +
+    surge) and heave the fairlead height.
     """
+    missing = [
+        (i, j) for i in range(span_grid.size) for j in range(z_grid.size) if (keys[0][i], keys[1][j]) not in nodes
+    ]
+    if not missing:
+        return 0
     single = MoorPyMooring(dataclasses.replace(layout, headings_deg=(180.0,)), water_depth, rho, g)
-    out = np.empty((3, span_grid.size, z_grid.size))
-    for i, span in enumerate(span_grid):
-        for j, z in enumerate(z_grid):
-            eta = np.array([span - (layout.anchor_radius - layout.fairlead_radius), z - layout.fairlead_z, 0.0])
-            try:
-                tension, force = single.fairlead_loads(eta)
-            except MooringError as exc:
-                raise MooringError(
-                    f"mooring table node at horizontal span {span:.2f} m, fairlead z {z:.2f} m: {exc}"
-                ) from exc
-            f = force[0]  # on the platform; the anchor lies towards -x
-            out[:, i, j] = tension[0], -f[0], -f[2]
-    return out
+    for i, j in missing:
+        span, z = span_grid[i], z_grid[j]
+        eta = np.array([span - (layout.anchor_radius - layout.fairlead_radius), z - layout.fairlead_z, 0.0])
+        try:
+            tension, force = single.fairlead_loads(eta, cold=True)
+        except MooringError as exc:
+            raise MooringError(
+                f"mooring table node at horizontal span {span:.2f} m, fairlead z {z:.2f} m: {exc}"
+            ) from exc
+        f = force[0]  # on the platform; the anchor lies towards -x
+        nodes[keys[0][i], keys[1][j]] = np.array([tension[0], -f[0], -f[2]])
+    return len(missing)

@@ -99,10 +99,11 @@ class MoorPyMooring:
             raise MooringError(f"MoorPy returned non-finite forces at offset {np.round(eta, 4)}")
         return out
 
-    def fairlead_loads(self, eta: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def fairlead_loads(self, eta: np.ndarray, cold: bool = False) -> tuple[np.ndarray, np.ndarray]:
         """Each line's fairlead tension (n_lines,) and force on the platform (n_lines, 3) [N] at ``eta``.
 
-        The line solves of :meth:`state` without the body's force sum and stiffness.
+        The line solves of :meth:`state` without the body's force sum and stiffness; each catenary
+        starts from the last solve's fairlead forces, or from MoorPy's default guess if ``cold``.
 
         Raises
         ------
@@ -116,7 +117,7 @@ class MoorPyMooring:
             with contextlib.redirect_stdout(io.StringIO()):
                 self._body.setPosition(r6)
                 for line in self._system.lineList:
-                    line.staticSolve(tol=1e-8)  # MoorPy default 1e-4 leaves noise that stalls Broyden
+                    line.staticSolve(tol=1e-8, reset=cold)  # MoorPy's 1e-4 leaves noise that stalls Broyden
         except Exception as exc:  # MoorPy raises CatenaryError, ValueError or worse
             raise MooringError(f"MoorPy catenary solve failed at offset {np.round(eta, 4)}: {exc}") from exc
         lines = self._system.lineList

@@ -3,7 +3,7 @@
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.adapters.mooring_table import MooringTable
+from fowt_mdao.adapters.mooring_table import MooringTable, NodeMemo
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components.mooring_statics import GEOMETRY_STEPS, MOORING_GEOMETRY, layout_from_inputs
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, most_loaded_line
@@ -93,6 +93,7 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
             desc="most loaded line's force on the fairlead, vertical, positive down",
         )
         self._table: MooringTable | None = None
+        self._memo: NodeMemo | None = None
         self.declare_load_partials()
 
     def declare_load_partials(self) -> None:
@@ -121,10 +122,10 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         """Geometry input -> d(tension, fx, fz)/d input (3, n_time): central differences of the whole compute.
 
         Steps above MoorPy's ~1e-4 m catenary tolerance (0.1 mm of diameter, 1 cm otherwise), one
-        side where the other leaves the domain; the component's own table is left as it was.
+        side where the other leaves the domain; the component's own table and node memo are left as they were.
         """
         values = {name: np.array(inputs[name], copy=True) for name in LOAD_INPUTS}
-        saved, out = self._table, {}
+        saved, out = (self._table, self._memo), {}
 
         def at(name: str, offset: float) -> np.ndarray:
             moved = dict(values)
@@ -137,7 +138,7 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
                     lambda h, n=name: at(n, h), step, lambda: self._loads(values), om.AnalysisError, name
                 )
         finally:
-            self._table = saved
+            self._table, self._memo = saved
         return out
 
     def table_slopes(self, inputs) -> dict[tuple[str, str], np.ndarray]:
@@ -163,7 +164,10 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         candidate = MooringTable.box_for_motions(layout, *motions, o["margin"], o["spacing"], line)
         table = self._table
         if table is None or table.layout != layout or table.line != line or table.box != candidate:
-            table = MooringTable(layout, o["water_depth"], o["rho"], o["g"], candidate, o["spacing"], line)
+            environment = (o["water_depth"], o["rho"], o["g"])
+            if self._memo is None or self._memo.key != (layout, environment, tuple(o["spacing"])):
+                self._memo = NodeMemo(layout, environment, o["spacing"])  # one layout's nodes at a time
+            table = MooringTable(layout, *environment, candidate, o["spacing"], line, self._memo)
             self._table = table
         return table
 

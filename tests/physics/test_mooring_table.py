@@ -6,6 +6,7 @@ import pytest
 from fowt_mdao.adapters.mooring_table import (
     LineBox,
     MooringTable,
+    NodeMemo,
     OutsideTableError,
 )
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
@@ -127,3 +128,34 @@ def test_over_strained_node_raises_named_error(oc3):
     # 120 m surge stretches the upwind line far beyond the chain's strain limit
     with pytest.raises(MooringError, match="mooring table node"):
         MooringTable.for_motions(oc3, *ENV, np.array([120.0]), np.zeros(1), np.zeros(1))
+
+
+def test_tables_sharing_a_node_memo_solve_each_node_once(oc3):
+    """Cold node solves depend on the node alone: a memo's tables equal tables built on their own."""
+    first = motion_record(400, 8.0, seed=5)
+    second = motion_record(400, 10.0, seed=6)
+    memo = NodeMemo(oc3, ENV, (1.0, 0.5))
+    boxes = [MooringTable.box_for_motions(oc3, *m) for m in (first, second)]
+    shared = [MooringTable(oc3, *ENV, box, memo=memo) for box in boxes]
+    alone = [MooringTable(oc3, *ENV, box) for box in boxes]
+    assert shared[0].solves == alone[0].solves == np.prod(alone[0].shape)
+    overlap = len(
+        {(i, j) for i in alone[0].span_grid for j in alone[0].z_grid}
+        & {(i, j) for i in alone[1].span_grid for j in alone[1].z_grid}
+    )
+    assert overlap > 0
+    assert shared[1].solves == np.prod(alone[1].shape) - overlap
+    assert len(memo) == shared[0].solves + shared[1].solves
+    for table_shared, table_alone, motions in zip(shared, alone, (first, second)):
+        a, b = table_shared(*motions), table_alone(*motions)
+        for name in ("tension", "fx", "fz"):
+            np.testing.assert_array_equal(getattr(a, name), getattr(b, name))  # the same nodes, bit for bit
+
+
+def test_a_node_memo_refuses_another_layout(oc3):
+    import dataclasses
+
+    memo = NodeMemo(dataclasses.replace(oc3, fairlead_z=oc3.fairlead_z - 1.0), ENV, (1.0, 0.5))
+    box = MooringTable.box_for_motions(oc3, *motion_record(50, 8.0, seed=7))
+    with pytest.raises(ValueError, match="another layout"):
+        MooringTable(oc3, *ENV, box, memo=memo)

@@ -27,7 +27,7 @@ OUT = ROOT / "tests" / "data" / "bem_holdout.npz"
 
 def main() -> None:
     cfg = load_bem_dataset_config(ROOT / "datasets" / "bem_dataset.yaml")
-    drafts, radii = sample_designs(cfg.model_copy(update={"seed": SEED, "n_designs": N_DESIGNS}))
+    drafts, radii = sample_designs(cfg.model_copy(update={"seed": SEED, "n_designs": N_DESIGNS, "draw_block": None}))
     try:
         seen = load_dataset(ROOT / "datasets" / "bem")
         known = {(float(d), *map(float, r)) for d, r in zip(seen["draft"], seen["radii"], strict=True)}

@@ -26,6 +26,12 @@ class BemDatasetConfig(StrictModel):
     name: str
     seed: int = Field(ge=0)
     n_designs: int = Field(gt=0)
+    draw_block: int | None = Field(
+        None,
+        gt=0,
+        description="designs are drawn in blocks of this size, each from its own seed stream, so that "
+        "raising n_designs keeps every design drawn before (None: one block of n_designs)",
+    )
     shard_size: int = Field(5, gt=0)
     draft_m: Lattice
     radius_m: Lattice

@@ -41,13 +41,35 @@ def frequency_grid(cfg: BemDatasetConfig) -> np.ndarray:
     return np.unique(np.round(np.concatenate(parts), 6))
 
 
+def _draw(cfg: BemDatasetConfig, n_total: int) -> np.ndarray:
+    """Lattice indices of the designs, shape (n_designs,).
+
+    One block (``draw_block`` unset) is ``choice(n_total, n_designs, replace=False)`` of the seed.
+    With blocks of size b, block 0 is that draw of b and block j > 0 that of the seed stream
+    ``(seed, j)``, less the designs drawn before; blocks are added until n_designs are drawn, so a
+    larger n_designs extends the list and leaves its start as it was.
+    """
+    block = cfg.draw_block or cfg.n_designs
+    drawn: list[int] = []
+    seen: set[int] = set()
+    j = 0
+    while len(drawn) < cfg.n_designs:
+        rng = np.random.default_rng(cfg.seed if j == 0 else [cfg.seed, j])
+        for index in rng.choice(n_total, size=min(block, n_total), replace=False).tolist():
+            if index not in seen and len(drawn) < cfg.n_designs:
+                seen.add(index)
+                drawn.append(index)
+        j += 1
+    return np.array(drawn, dtype=np.int64)
+
+
 def sample_designs(cfg: BemDatasetConfig) -> tuple[np.ndarray, np.ndarray]:
     """Drafts (n,) and radii (n, n_radii) of the sampled designs, without replacement from the lattice."""
     drafts, radii = levels(cfg.draft_m), levels(cfg.radius_m)
     n_total = drafts.size * radii.size**cfg.n_radii
     if cfg.n_designs > n_total:
         raise ValueError(f"n_designs {cfg.n_designs} exceeds the lattice size {n_total}")
-    flat = np.random.default_rng(cfg.seed).choice(n_total, size=cfg.n_designs, replace=False)
+    flat = _draw(cfg, n_total)
     digits = np.empty((cfg.n_designs, cfg.n_radii), dtype=np.int64)
     rest = flat.copy()
     for k in range(cfg.n_radii):

@@ -22,10 +22,11 @@ from fowt_mdao.surrogates.bem_dataset import (
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def tiny(n_designs=6, shard_size=2) -> dict:
+def tiny(n_designs=6, shard_size=2, draw_block=None) -> dict:
     cfg = yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text())
     cfg.update(
         n_designs=n_designs,
+        draw_block=draw_block,
         shard_size=shard_size,
         omega_segments_rad_s=[[0.4, 0.8, 0.4]],
         max_panel_size_m=12.0,
@@ -48,6 +49,25 @@ def test_sampling_is_without_replacement_on_the_lattice():
     assert np.unique(rows, axis=0).shape[0] == 2000
     again = sample_designs(cfg)
     assert np.array_equal(again[0], drafts)  # the seed fixes the sample list
+
+
+def test_blocks_extend_the_sample_list_and_keep_its_start():
+    """Raising n_designs in blocks keeps the earlier designs; block 0 is the one-block draw."""
+    one = sample_designs(BemDatasetConfig.model_validate(tiny(n_designs=300)))
+    blocks = sample_designs(BemDatasetConfig.model_validate(tiny(n_designs=750, draw_block=300)))
+    shorter = sample_designs(BemDatasetConfig.model_validate(tiny(n_designs=450, draw_block=300)))
+    assert np.array_equal(blocks[0][:300], one[0]) and np.array_equal(blocks[1][:300], one[1])
+    assert np.array_equal(blocks[0][:450], shorter[0]) and np.array_equal(blocks[1][:450], shorter[1])
+    assert np.unique(np.column_stack(blocks), axis=0).shape[0] == 750
+
+
+def test_the_shipped_dataset_is_the_start_of_the_sample_list():
+    """The committed shards hold the designs the config's draw gives their sample ids."""
+    cfg = BemDatasetConfig.model_validate(yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text()))
+    data = load_dataset(ROOT / "datasets" / "bem")
+    drafts, radii = sample_designs(cfg)
+    assert np.array_equal(drafts[data["sample_id"]], data["draft"])
+    assert np.array_equal(radii[data["sample_id"]], data["radii"])
 
 
 def test_mass_rule_reproduces_the_reference_platform_mass():

@@ -54,10 +54,10 @@ def test_raft_oc3_imports_to_the_reference_hydrostatics_tower_and_raft_mass(impo
     plat = design.platform
     # the member's shell, keel plate and ballast as RAFT computes them (RAFT differs from Table 1 by 0.27 %)
     assert np.isclose(plat.mass_kg, RAFT_OC3_MASS_KG, rtol=1e-12)
-    # measured 1.0e-8 m (RAFT's value as printed, 8 decimals) and 6.3e-8 (the inertia's thin
-    # slices against RAFT's closed forms), held at twice that
-    assert np.isclose(plat.cg_z_m, RAFT_OC3_CG_Z_M, atol=2e-8, rtol=0.0)
-    assert np.isclose(plat.pitch_inertia_cg_kg_m2, RAFT_OC3_PITCH_INERTIA, rtol=1.3e-7)
+    # the exact integrals against RAFT's closed forms, as RAFT printed them: the CG to 8 decimals
+    # (+-5e-9 m; measured 6.3e-10 m), the inertia to 0.01 kg m^2 (1.3e-12; measured 6.6e-13)
+    assert np.isclose(plat.cg_z_m, RAFT_OC3_CG_Z_M, atol=5e-9, rtol=0.0)
+    assert np.isclose(plat.pitch_inertia_cg_kg_m2, RAFT_OC3_PITCH_INERTIA, rtol=1.3e-12)
     assert np.isclose(plat.mass_kg, ref.platform.mass_kg, rtol=5.4e-3)  # twice the 0.27 %
     assert design.mooring.line_headings_deg == [0.0, 120.0, 240.0]
     rotor, ours = load_rotor(imported / "rotor.yaml"), load_rotor(ROOT / "inputs" / "nrel5mw_rotor.yaml")

@@ -6,9 +6,13 @@ the wall thickness vary linearly between stations; the shell is the annulus betw
 and the inner diameter (outer minus twice the wall); the ballast of a segment fills the inner
 diameter from the segment's lower station up to ``l_fill``; a cap is a disk of the inner
 diameter (less its own hole) and of thickness ``cap_t`` centred on its station, or set inside
-the member where the station is one of its ends (RAFT's OC3 keel plate). Every part is
-integrated in thin slices (midpoint rule): a slice of radii r_o > r_i and mass dm contributes
-dm (r_o^2 + r_i^2) / 4 + dm z^2 to the pitch inertia about the waterline.
+the member where the station is one of its ends (RAFT's OC3 keel plate). A part of radii
+r_o(z) > r_i(z) and density rho has, per unit height, the mass dm = rho pi (r_o^2 - r_i^2) dz and
+adds dm (r_o^2 + r_i^2) / 4 + dm z^2 to the pitch inertia about the waterline. Between stations
+these integrands are polynomials in z of degree at most four, so each piece between stations is
+integrated exactly by three-point Gauss-Legendre quadrature.
+
+Every function takes complex values (complex-step derivatives): branches look at real parts only.
 """
 
 import dataclasses
@@ -18,7 +22,7 @@ import numpy as np
 
 from fowt_mdao.physics.physics_errors import BallastError
 
-_SLICES_PER_M = 50  # midpoint-rule slices per metre of member
+_GAUSS_X, _GAUSS_W = np.polynomial.legendre.leggauss(3)  # exact to degree 5 on [-1, 1]
 
 
 @dataclass(frozen=True)
@@ -54,24 +58,62 @@ class VerticalMember:
     caps: tuple[tuple[float, float, float], ...] = ()
 
     def inner_diameter(self, z: np.ndarray) -> np.ndarray:
-        """Inner diameter [m] at heights ``z``."""
+        """Inner diameter [m] at heights ``z`` (real heights)."""
         return np.interp(z, self.z, self.outer_diameter) - 2.0 * np.interp(z, self.z, self.wall_thickness)
 
 
-def _slices(z0: float, z1: float) -> tuple[np.ndarray, float]:
-    n = max(1, int(np.ceil((z1 - z0) * _SLICES_PER_M)))
-    dz = (z1 - z0) / n
-    return z0 + dz * (np.arange(n) + 0.5), dz
+def _linear(z, stations, values, k: int):
+    """Value at heights ``z`` of the piecewise-linear ``values`` on segment k (complex-safe)."""
+    z0, z1 = stations[k], stations[k + 1]
+    return values[k] + (values[k + 1] - values[k]) * (z - z0) / (z1 - z0)
 
 
-def _annulus(z: np.ndarray, dz: float, r_out: np.ndarray, r_in: np.ndarray, density: float) -> MassProperties:
-    dm = density * np.pi * (r_out**2 - r_in**2) * dz
-    mass = float(dm.sum())
-    if mass <= 0.0:
+def _moments(pieces, density) -> MassProperties:
+    """Mass properties of radial profiles integrated over height intervals.
+
+    ``pieces`` are (z0, z1, r_out(z), r_in(z)) with radii callables polynomial in z of degree at
+    most two on [z0, z1] (so three Gauss points integrate every term exactly).
+    """
+    mass = first = second = radial = 0.0
+    for z0, z1, r_out, r_in in pieces:
+        half = (z1 - z0) / 2.0
+        z = (z0 + z1) / 2.0 + half * _GAUSS_X
+        ro2, ri2 = r_out(z) ** 2, r_in(z) ** 2
+        dm = density * np.pi * (ro2 - ri2) * _GAUSS_W * half
+        mass, first, second = mass + dm.sum(), first + (dm * z).sum(), second + (dm * z**2).sum()
+        radial = radial + (dm * (ro2 + ri2) / 4.0).sum()
+    if np.real(mass) <= 0.0:
         return MassProperties(0.0, 0.0, 0.0)
-    cg = float((dm * z).sum() / mass)
-    inertia = float((dm * ((r_out**2 + r_in**2) / 4.0 + (z - cg) ** 2)).sum())
-    return MassProperties(mass, cg, inertia)
+    cg = first / mass
+    return MassProperties(mass, cg, radial + second - mass * cg**2)
+
+
+def _pieces(m: VerticalMember, z0, z1, r_in_of_hole=None) -> list:
+    """The interval [z0, z1] split at the member's stations, with the outer and inner radius of each piece.
+
+    With ``r_in_of_hole`` (a radius) the piece's outer radius is the member's inner radius and its
+    inner radius that constant (a cap, a fill with 0): the shell otherwise.
+    """
+    z = m.z
+    out = []
+    for k in range(z.size - 1):
+        lo, hi = _clip_interval(z0, z1, z[k], z[k + 1])
+        if np.real(hi - lo) <= 0.0:
+            continue
+        outer = lambda s, k=k: _linear(s, z, m.outer_diameter, k) / 2.0  # noqa: E731
+        inner = lambda s, k=k, outer=outer: outer(s) - _linear(s, z, m.wall_thickness, k)  # noqa: E731
+        if r_in_of_hole is None:
+            out.append((lo, hi, outer, inner))
+        else:
+            out.append((lo, hi, inner, lambda s, r=r_in_of_hole: np.zeros_like(s) + r))
+    return out
+
+
+def _clip_interval(z0, z1, a, b):
+    """[z0, z1] intersected with [a, b], by real parts (the values keep their imaginary parts)."""
+    lo = z0 if np.real(z0) > np.real(a) else a
+    hi = z1 if np.real(z1) < np.real(b) else b
+    return lo, hi
 
 
 def member_mass(m: VerticalMember) -> dict[str, MassProperties]:
@@ -84,33 +126,31 @@ def member_mass(m: VerticalMember) -> dict[str, MassProperties]:
         a fill longer than its segment, a cap outside the member.
 
     """
-    z = np.asarray(m.z, float)
-    if z.ndim != 1 or z.size < 2 or np.any(np.diff(z) <= 0.0):
+    z = np.asarray(m.z)
+    zr = np.real(z)
+    if z.ndim != 1 or z.size < 2 or np.any(np.diff(zr) <= 0.0):
         raise ValueError("member stations must be at least two strictly increasing heights")
-    if np.any(m.inner_diameter(z) < 0.0):
+    if np.any(np.real(m.outer_diameter) - 2.0 * np.real(m.wall_thickness) < 0.0):
         raise ValueError("a wall thickness exceeds half the outer diameter")
-    parts: dict[str, MassProperties] = {}
-    zs, dz = _slices(float(z[0]), float(z[-1]))
-    shell = _annulus(zs, dz, np.interp(zs, z, m.outer_diameter) / 2.0, m.inner_diameter(zs) / 2.0, m.shell_density)
-    parts["shell"] = shell
+    parts: dict[str, MassProperties] = {"shell": _moments(_pieces(m, z[0], z[-1]), m.shell_density)}
     for zc, thickness, hole in m.caps:
-        if not z[0] <= zc <= z[-1]:
-            raise ValueError(f"cap at z = {zc} m lies outside the member ({z[0]} to {z[-1]} m)")
-        lo = min(max(zc - thickness / 2.0, z[0]), z[-1] - thickness)  # kept inside the member
-        hi = lo + thickness
-        zc_s, dzc = _slices(lo, hi)
-        r_in = np.full(zc_s.shape, hole / 2.0)
-        cap = _annulus(zc_s, dzc, m.inner_diameter(zc_s) / 2.0, r_in, m.shell_density)
+        if not zr[0] <= np.real(zc) <= zr[-1]:
+            raise ValueError(f"cap at z = {np.real(zc)} m lies outside the member ({zr[0]} to {zr[-1]} m)")
+        lo = zc - thickness / 2.0  # kept inside the member
+        lo = z[0] if np.real(lo) < zr[0] else lo
+        lo = z[-1] - thickness if np.real(lo) > zr[-1] - np.real(thickness) else lo
+        cap = _moments(_pieces(m, lo, lo + thickness, hole / 2.0), m.shell_density)
         parts["caps"] = parts["caps"] + cap if "caps" in parts else cap
     for k, (length, density) in enumerate(zip(m.fill_length, m.fill_density, strict=True)):
-        if length <= 0.0 or density <= 0.0:
+        if np.real(length) <= 0.0 or np.real(density) <= 0.0:
             continue
-        if length > z[k + 1] - z[k] + 1e-9:
-            raise ValueError(f"fill of segment {k} ({length} m) is longer than the segment ({z[k + 1] - z[k]} m)")
-        zf, dzf = _slices(float(z[k]), float(z[k] + length))
-        fill = _annulus(zf, dzf, m.inner_diameter(zf) / 2.0, np.zeros(zf.shape), density)
+        if np.real(length) > zr[k + 1] - zr[k] + 1e-9:
+            raise ValueError(
+                f"fill of segment {k} ({np.real(length)} m) is longer than the segment ({zr[k + 1] - zr[k]} m)"
+            )
+        fill = _moments(_pieces(m, z[k], z[k] + length, 0.0), density)
         parts["ballast"] = parts["ballast"] + fill if "ballast" in parts else fill
-    return {k: v for k, v in parts.items() if v.mass > 0.0}
+    return {k: v for k, v in parts.items() if np.real(v.mass) > 0.0}
 
 
 def total(parts: dict[str, MassProperties]) -> MassProperties:
@@ -124,9 +164,20 @@ def total(parts: dict[str, MassProperties]) -> MassProperties:
 
 def keel_filled(member: VerticalMember, height: float, density: float) -> VerticalMember:
     """The member with ballast of one density [kg/m^3] filling it from the keel up to ``height`` [m] above it."""
-    z = np.asarray(member.z, float)
-    lengths = np.clip(height - (z[:-1] - z[0]), 0.0, np.diff(z))
-    return dataclasses.replace(member, fill_length=lengths, fill_density=np.where(lengths > 0.0, density, 0.0))
+    z = np.asarray(member.z)
+    raw = height - (z[:-1] - z[0])
+    segment = np.diff(z)
+    lengths = np.where(np.real(raw) <= 0.0, 0.0 * raw, np.where(np.real(raw) >= np.real(segment), segment, raw))
+    density = np.where(np.real(lengths) > 0.0, density, 0.0 * density)
+    return dataclasses.replace(member, fill_length=lengths, fill_density=density)
+
+
+def _inner_area(member: VerticalMember, z_top) -> complex:
+    """Inner cross-section area [m^2] at height ``z_top`` (d ballast mass / d fill height per unit density)."""
+    z = np.asarray(member.z)
+    k = int(np.clip(np.searchsorted(np.real(z), np.real(z_top)) - 1, 0, z.size - 2))
+    radius = _linear(z_top, z, member.outer_diameter, k) / 2.0 - _linear(z_top, z, member.wall_thickness, k)
+    return np.pi * radius**2
 
 
 def float_with_ballast(
@@ -135,8 +186,10 @@ def float_with_ballast(
     """The member filled from the keel with ballast of one density until it weighs ``platform_mass`` [kg].
 
     ``platform_mass`` is what floats the system at its draft (the BEM dataset's rule: rho V minus
-    the turbine's mass and the mooring's vertical load over g). The member's own fill is replaced;
-    the fill height is found by bisection (to 1e-9 m) on the monotonic ballast mass.
+    the turbine's mass and the mooring's vertical load over g). The member's own fill is replaced.
+    The fill height is bracketed by bisection (to 1e-9 m) on the monotonic ballast mass and then
+    polished by two Newton steps (slope: density x the inner area at the fill's top), which also
+    carry complex-step perturbations of the inputs into the height.
 
     Raises
     ------
@@ -145,25 +198,29 @@ def float_with_ballast(
         to the waterline (z = 0) or the member's top.
 
     """
-    z = np.asarray(member.z, float)
+    z = np.asarray(member.z)
     dry = total(member_mass(keel_filled(member, 0.0, 0.0)))
-    if dry.mass >= platform_mass:
+    if np.real(dry.mass) >= np.real(platform_mass):
         raise BallastError(
-            f"negative ballast: the shell and caps weigh {dry.mass:.4g} kg, the spar may weigh {platform_mass:.4g} kg"
+            f"negative ballast: the shell and caps weigh {np.real(dry.mass):.4g} kg, "
+            f"the spar may weigh {np.real(platform_mass):.4g} kg"
         )
-    top = min(0.0, float(z[-1])) - float(z[0])  # the ballast stays below the waterline
+    top = (0.0 if np.real(z[-1]) > 0.0 else z[-1]) - z[0]  # the ballast stays below the waterline
 
-    def mass(height: float) -> float:
-        return total(member_mass(keel_filled(member, height, ballast_density))).mass
+    def excess(height) -> complex:
+        return total(member_mass(keel_filled(member, height, ballast_density))).mass - platform_mass
 
-    if mass(top) < platform_mass:
+    if np.real(excess(top)) < 0.0:
         raise BallastError(
-            f"ballast above the waterline: filled to the waterline at {ballast_density:g} kg/m^3 the spar weighs "
-            f"{mass(top):.4g} kg of the {platform_mass:.4g} kg it must"
+            f"ballast above the waterline: filled to the waterline at {np.real(ballast_density):g} kg/m^3 the spar "
+            f"weighs {np.real(excess(top) + platform_mass):.4g} kg of the {np.real(platform_mass):.4g} kg it must"
         )
-    lo, hi = 0.0, top
+    lo, hi = 0.0, float(np.real(top))
     while hi - lo > 1e-9:
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if mass(mid) < platform_mass else (lo, mid)
-    out = keel_filled(member, 0.5 * (lo + hi), ballast_density)
+        lo, hi = (mid, hi) if np.real(excess(mid)) < 0.0 else (lo, mid)
+    height = 0.5 * (lo + hi)
+    for _ in range(2):
+        height = height - excess(height) / (ballast_density * _inner_area(member, z[0] + height))
+    out = keel_filled(member, height, ballast_density)
     return out, member_mass(out)

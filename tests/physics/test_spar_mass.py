@@ -25,13 +25,12 @@ def test_cylinder_shell_and_ballast_match_the_closed_forms():
     m_shell = 7850.0 * np.pi * (r_o**2 - r_i**2) * length
     assert shell.mass == pytest.approx(m_shell, rel=1e-12)
     assert shell.cg_z == pytest.approx(-45.0, abs=1e-9)
-    # thin slices: the midpoint rule is exact for the mass and CG, within (dz/L)^2 for the inertia
-    # (measured 3.3e-8 shell, 4.1e-7 ballast; held at twice that)
-    assert shell.pitch_inertia_cg == pytest.approx(m_shell * ((r_o**2 + r_i**2) / 4 + length**2 / 12), rel=6.6e-8)
+    # Gauss-Legendre on polynomial integrands: exact up to round-off (measured at most 2.7e-14)
+    assert shell.pitch_inertia_cg == pytest.approx(m_shell * ((r_o**2 + r_i**2) / 4 + length**2 / 12), rel=1e-13)
     m_ballast = 2500.0 * np.pi * r_i**2 * 30.0
     assert ballast.mass == pytest.approx(m_ballast, rel=1e-12)
     assert ballast.cg_z == pytest.approx(-85.0, abs=1e-9)
-    assert ballast.pitch_inertia_cg == pytest.approx(m_ballast * (r_i**2 / 4 + 30.0**2 / 12), rel=8.2e-7)
+    assert ballast.pitch_inertia_cg == pytest.approx(m_ballast * (r_i**2 / 4 + 30.0**2 / 12), rel=1e-13)
     both = total(parts)
     assert both.mass == pytest.approx(m_shell + m_ballast, rel=1e-12)
     assert both.cg_z == pytest.approx((m_shell * -45.0 + m_ballast * -85.0) / (m_shell + m_ballast), abs=1e-9)
@@ -71,10 +70,30 @@ def test_ballast_floats_the_oc3_spar_at_table1_mass_and_cg():
     target = 1025.0 * hs.volume - 599646.0 - 1.685e6 / 9.80665  # datasets/bem_dataset.yaml's rule and reference
     member, parts = float_with_ballast(_oc3(), 1800.0, target)
     spar = total(parts)
-    assert spar.mass == pytest.approx(target, rel=1.4e-11)  # the fill's root: measured 6.8e-12
+    assert spar.mass == pytest.approx(target, rel=1e-14)  # the fill's Newton-polished root: measured 2.2e-16
     assert member.fill_length[0] == pytest.approx(52.65, abs=0.01)  # RAFT's OC3 file: 52.9 m
     assert spar.mass == pytest.approx(7.47e6, rel=3.2e-3)  # Table 1; measured -0.16 %
     assert spar.cg_z == pytest.approx(-89.92, rel=2e-3)  # Table 1; measured +0.10 %
+
+
+def test_complex_steps_through_the_ballast_fill_match_the_closed_form_and_differences():
+    """d fill height / d platform mass = 1 / (rho_b A_inner); the wall's effect against central differences."""
+    target, h = 7.46e6, 1e-30
+    member, _ = float_with_ballast(_oc3(), 1800.0, target + 1j * h)
+    # one segment filled: the closed form, exact to round-off (measured 0)
+    assert member.fill_length[0].imag / h == pytest.approx(1.0 / (1800.0 * np.pi * (4.7 - 0.027) ** 2), rel=1e-14)
+
+    def filled(wall):
+        m, parts = float_with_ballast(_oc3(wall), 1800.0, target)
+        spar = total(parts)
+        return np.array([m.fill_length[0], spar.cg_z, spar.pitch_inertia_cg])
+
+    stepped = filled(0.027 + 1j * h).imag / h
+    step = 1e-6
+    central = (filled(0.027 + step) - filled(0.027 - step)).real / (2 * step)
+    # central differences' truncation and round-off: measured at most 2.1e-10, held at 5e-10
+    assert np.abs(stepped - central).max() <= 5e-10 * np.abs(stepped).max()
+    assert np.all(np.abs(stepped - central) <= 5e-10 * np.abs(stepped))
 
 
 def test_spars_that_cannot_float_at_their_draft_are_named():

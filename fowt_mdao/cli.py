@@ -13,6 +13,7 @@ from pathlib import Path
 os.environ.setdefault("MPLBACKEND", "Agg")
 
 from fowt_mdao.adapters import MissingDependencyError
+from fowt_mdao.cli_optimize import add_optimization_parsers
 from fowt_mdao.cli_surrogates import PARALLEL_SURROGATE_COMMANDS, add_surrogate_parsers
 from fowt_mdao.config import InputError
 from fowt_mdao.parallel import serial_only, world
@@ -122,47 +123,6 @@ def _cmd_n2(args) -> int:
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     om.n2(prob, outfile=args.out, show_browser=False, display_in_notebook=False)
     log.info(f"written {args.out} (model {args.model}, one example wave case)")
-    return 0
-
-
-def _cmd_optimize(args) -> int:
-    from fowt_mdao.optimize.run import optimize
-
-    log.info(f"fowt-mdao optimize {args.config} (model {args.model or 'from the file'})")
-    r = optimize(args.config, args.out, model=args.model, cache_dir=args.cache_dir, echo=log.info)
-    for label in ("initial", "final"):
-        p = r[label]
-        dv = ", ".join(f"{k} {v:.4g}" for k, v in p["design_variables"].items())
-        c = p["constraints"]
-        log.info(
-            f"  {label:7s}: cost ${p['cost_usd']:,.0f}; {dv}; offset {c['max_offset_m']['value']:.2f} "
-            f"(<= {c['max_offset_m']['limit']:.2f}) m; tension std {c['tension_std_kN']['value']:.1f} "
-            f"(<= {c['tension_std_kN']['limit']:.1f}) kN"
-        )
-    log.info(
-        f"  {r['driver']}: success {r['success']} ({r['message']}); {r['iterations']} iterations, "
-        f"{r['model_evaluations']} evaluations ({r['failed_evaluations']} failed), {r['wall_time_s']:.1f} s"
-    )
-    log.info(f"written {args.out}/optimization.json")
-    return 0
-
-
-def _cmd_optimize_report(args) -> int:
-    from fowt_mdao.optimize.verify import verify_optima
-
-    results = {}
-    for item in args.result:
-        label, sep, path = item.partition("=")
-        if not sep or not Path(path).is_file():
-            raise InputError("--result", "result", item, "must be LABEL=PATH to an existing optimization.json")
-        results[label] = Path(path)
-    table = verify_optima(args.config, results, Path(args.out), cache_dir=args.cache_dir)
-    for label, row in table.items():
-        log.info(
-            f"  {label}: cost ${row['cost_usd']:,.0f}, offset {row['max_offset_m']:.2f} m, tension std "
-            f"MoorDyn {row['tension_std_kN']['moordyn']:.1f} kN (limit {row['limits']['tension_std_kN']:.1f})"
-        )
-    log.info(f"written {args.out}")
     return 0
 
 
@@ -330,16 +290,7 @@ def build_parser() -> argparse.ArgumentParser:
     e.add_argument("--plots", action="store_true", help="also draw the fatigue figures (saves the time series)")
     e.add_argument("--record", action="store_true", help="OpenMDAO recorder of the final case: OUT/cases.sql")
     e.set_defaults(func=_cmd_evaluate)
-    o = sub.add_parser("optimize", help="mooring-cost optimisation with IPOPT (paper Sec. 5)")
-    o.add_argument("config")
-    o.add_argument("--model", default=None, choices=MODEL_NAMES, help="default: the file's model")
-    o.add_argument("--out", default="results/optimization")
-    o.set_defaults(func=_cmd_optimize)
-    orp = sub.add_parser("optimize-report", help="verify optima with Capytaine + MoorDyn (like Table 17)")
-    orp.add_argument("config")
-    orp.add_argument("--result", action="append", required=True, metavar="LABEL=optimization.json")
-    orp.add_argument("--out", default="docs/mooring_optimization.md")
-    orp.set_defaults(func=_cmd_optimize_report)
+    add_optimization_parsers(sub)
     m = sub.add_parser("mooring-tension", help="most loaded line's fairlead loads for a motion record (CSV)")
     m.add_argument("motion", help="CSV with time_s, surge_m, heave_m, pitch_deg")
     m.add_argument("--design", default="inputs/oc3_reference.yaml")

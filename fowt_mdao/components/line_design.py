@@ -10,10 +10,10 @@ class MooringShape(om.ExplicitComponent):
     """Fairlead height and unstretched line length from alpha_moor and the fairlead depth ratio z_F / T."""
 
     def initialize(self):
-        self.options.declare("draft", types=float, desc="platform draft T [m]")
         self.options.declare("anchor_z", types=float, desc="anchor height (negative) [m]")
 
     def setup(self):
+        self.add_input("draft", 120.0, units="m", desc="platform draft T")
         self.add_input("alpha_moor", 0.5, desc="line-shape parameter: 0 shortest, 1 longest feasible length")
         self.add_input("fairlead_depth_ratio", 0.5, desc="fairlead depth below the waterline over the draft")
         self.add_input("anchor_radius", 800.0, units="m", desc="anchor radius from the spar axis")
@@ -22,11 +22,11 @@ class MooringShape(om.ExplicitComponent):
         self.add_output("line_length", 900.0, units="m", desc="unstretched line length")
 
     def setup_partials(self):
-        self.declare_partials("fairlead_z", "fairlead_depth_ratio", val=-self.options["draft"])
+        self.declare_partials("fairlead_z", ["fairlead_depth_ratio", "draft"])
         self.declare_partials("line_length", "*")
 
     def _geometry(self, inputs) -> tuple[float, float, float]:
-        z_f = -inputs["fairlead_depth_ratio"].item() * self.options["draft"]
+        z_f = -inputs["fairlead_depth_ratio"].item() * inputs["draft"].item()
         span = inputs["anchor_radius"].item() - inputs["fairlead_radius"].item()
         return z_f, span, z_f - self.options["anchor_z"]
 
@@ -37,11 +37,15 @@ class MooringShape(om.ExplicitComponent):
 
     def compute_partials(self, inputs, partials):
         _, span, height = self._geometry(inputs)
+        ratio, draft = inputs["fairlead_depth_ratio"].item(), inputs["draft"].item()
         d_alpha, d_span, d_height = line_length_gradient(inputs["alpha_moor"].item(), span, height)
+        partials["fairlead_z", "fairlead_depth_ratio"] = -draft
+        partials["fairlead_z", "draft"] = -ratio
         partials["line_length", "alpha_moor"] = d_alpha
         partials["line_length", "anchor_radius"] = d_span
         partials["line_length", "fairlead_radius"] = -d_span
-        partials["line_length", "fairlead_depth_ratio"] = -d_height * self.options["draft"]
+        partials["line_length", "fairlead_depth_ratio"] = -d_height * draft
+        partials["line_length", "draft"] = -d_height * ratio
 
 
 class MooringLineCost(om.ExplicitComponent):

@@ -11,8 +11,13 @@ from fowt_mdao.physics.spar_geometry import SparProfile
 
 _HULL = ["hull_stations_z", "hull_radii", "shell_wall_thickness"]
 _TURBINE_MASS = ["tower_stations_z", "tower_outer_diameter", "tower_wall_thickness", "tower_density", "rna_mass"]
-_FLOATING = [*_HULL, "ballast_density", "mooring_vertical_load", *_TURBINE_MASS]
-_TARGET = ["hull_stations_z", "hull_radii", "mooring_vertical_load", *_TURBINE_MASS]  # rho V - turbine - F_z / g
+_FLOATING = [*_HULL, "ballast_density", "still_water_mooring_force_heave", *_TURBINE_MASS]
+_TARGET = [
+    "hull_stations_z",
+    "hull_radii",
+    "still_water_mooring_force_heave",
+    *_TURBINE_MASS,
+]  # rho V - turbine + F / g
 _DEPENDS = {  # output -> the inputs it depends on
     "platform_mass": _TARGET,
     "platform_cg_z": _FLOATING,
@@ -52,7 +57,12 @@ class SparMass(om.ExplicitComponent):
             desc="hull wall thickness at the hull stations and the freeboard top",
         )
         self.add_input("ballast_density", 1800.0, units="kg/m**3", desc="keel ballast density")
-        self.add_input("mooring_vertical_load", 0.0, units="N", desc="mooring's downward load at zero offset")
+        self.add_input(
+            "still_water_mooring_force_heave",
+            0.0,
+            units="N",
+            desc="mooring force on the platform at zero offset, heave (negative: the lines pull down)",
+        )
         self.add_input("tower_stations_z", np.linspace(0, 1, nt), units="m", desc="tower station heights")
         self.add_input("tower_outer_diameter", np.ones(nt), units="m", desc="tower outer diameter at the stations")
         self.add_input("tower_wall_thickness", np.full(nt, 0.01), units="m", desc="tower wall thickness")
@@ -88,7 +98,7 @@ class SparMass(om.ExplicitComponent):
                 o["shell_density"],
                 inputs["ballast_density"][0],
                 [MassItem(tower.mass, tower.cg_z, tower.inertia_cg), rna],
-                inputs["mooring_vertical_load"][0],
+                -inputs["still_water_mooring_force_heave"][0],
                 o["rho"],
                 o["g"],
                 o["gm_margin"],

@@ -12,14 +12,13 @@ class MooringOptimizationGroup(om.Group):
         self.options.declare("model", types=om.Group, recordable=False, desc="C1Group or C2Group with the rated case")
         self.options.declare("case_path", types=str, desc="path of the rated CaseGroup inside the model")
         self.options.declare("n_time", types=int, desc="time steps of the rated case")
-        self.options.declare("draft", types=float, desc="platform draft [m]")
         self.options.declare("anchor_z", types=float, desc="anchor height [m]")
         self.options.declare("mass_per_d2", types=float, desc="chain mass coefficient [kg/m/m^2]")
         self.options.declare("cost_per_kg", types=float, desc="chain cost rate [$/kg]")
 
     def setup(self):
         o = self.options
-        self.add_subsystem("shape", MooringShape(draft=o["draft"], anchor_z=o["anchor_z"]), promotes=["*"])
+        self.add_subsystem("shape", MooringShape(anchor_z=o["anchor_z"]), promotes=["*"])
         self.add_subsystem("model", o["model"], promotes=["*"])
         self.add_subsystem(
             "cost", MooringLineCost(mass_per_d2=o["mass_per_d2"], cost_per_kg=o["cost_per_kg"]), promotes=["*"]

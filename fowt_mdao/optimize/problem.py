@@ -27,13 +27,16 @@ DESIGN_VARIABLES = {
 RECORDED = ["line_cost", "line_mass", "line_length", "fairlead_z", "max_offset", "tension_mean", "tension_std"]
 
 
-class LoggedOptimizationGroup(MooringOptimizationGroup):
-    """The Sec. 5 problem's model, keeping each failed evaluation whichever driver runs it.
+class FailureLog:
+    """Mixin for a problem's model group: keeps each failed evaluation whichever driver runs it.
 
     Both drivers (and ``run_model``) evaluate the model through ``run_solve_nonlinear``; an
     evaluation that raises ``om.AnalysisError`` is logged in ``failures`` with its design
-    variables and the error's last line, then re-raised for the driver to back off.
+    variables (``LOGGED``: key -> (promoted name, units)) and the error's last line, then
+    re-raised for the driver to back off.
     """
+
+    LOGGED: dict[str, tuple[str, str | None]] = {}
 
     def initialize(self):
         super().initialize()
@@ -43,11 +46,18 @@ class LoggedOptimizationGroup(MooringOptimizationGroup):
         try:
             super().run_solve_nonlinear()
         except om.AnalysisError as exc:
-            design = {
-                key: float(self.get_val(name, units=units).item()) for key, (name, units) in DESIGN_VARIABLES.items()
-            }
+            design = {}
+            for key, (name, units) in self.LOGGED.items():
+                value = np.asarray(self.get_val(name, units=units), float)
+                design[key] = float(value.item()) if value.size == 1 else value.tolist()
             self.failures.append({"design_variables": design, "error": str(exc).strip().splitlines()[-1][:300]})
             raise
+
+
+class LoggedOptimizationGroup(FailureLog, MooringOptimizationGroup):
+    """The Sec. 5 problem's model, keeping each failed evaluation (:class:`FailureLog`)."""
+
+    LOGGED = DESIGN_VARIABLES
 
 
 def initial_values(design: Design) -> dict[str, float]:
@@ -63,16 +73,20 @@ def initial_values(design: Design) -> dict[str, float]:
 
 
 def effective_bounds(opt: OptimizationFile, design: Design) -> tuple[dict, tuple[float, float] | None]:
-    """Design-variable bounds and line-length range, narrowed to the mooring surrogate's domain if asked.
+    """Design-variable bounds and line-length range of the Sec. 5 file (:func:`line_bounds`)."""
+    return line_bounds(opt.design_variables, opt.constraints.line_length_m, opt.restrict_to_surrogate_domain, design)
+
+
+def line_bounds(variables, line_length, restrict: bool, design: Design) -> tuple[dict, tuple[float, float] | None]:
+    """The four line variables' bounds and the line-length range, narrowed to the mooring surrogate's domain if asked.
 
     The mooring surrogate was trained on line shapes alpha_moor within its ``domain`` (the central
     98 % of its samples) and lengths within the DOE's; outside, its loads are extrapolations that
     an optimiser would exploit. Narrowing applies to C1 and C2 alike, so both solve one problem.
     """
-    bounds = {key: (b.lower, b.upper) for key, b in opt.design_variables}
-    c = opt.constraints.line_length_m
-    length = (c.lower, c.upper) if c is not None else None
-    if opt.restrict_to_surrogate_domain:
+    bounds = {key: (b.lower, b.upper) for key, b in variables}
+    length = (line_length.lower, line_length.upper) if line_length is not None else None
+    if restrict:
         from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
 
         dom = MooringPredictor.load(design.mooring_loads.surrogate_model).metadata["domain"]
@@ -165,7 +179,6 @@ def build_optimization(
         model=inner,
         case_path=f"cases.{case_group_name(opt.case)}",
         n_time=fft_grid(a.duration_s, a.time_step_s, a.omega_min_rad_s, a.omega_max_rad_s).n_time,
-        draft=design.platform.hull.draft_m,
         anchor_z=design.mooring.anchor_z_m,
         mass_per_d2=chain.mass_per_d2_kg_m3,
         cost_per_kg=cost_rate(
@@ -195,6 +208,7 @@ def build_optimization(
     prob.setup(mode=derivative_mode(design, model))
     set_design_values(prob, design, skip=frozenset({"fairlead_z", "line_length"}))
     set_case_environment(prob, opt.case, case)
+    prob.set_val("draft", design.platform.hull.draft_m, units="m")
     for key, value in start.items():
         prob.set_val(DESIGN_VARIABLES[key][0], value, units=DESIGN_VARIABLES[key][1])
     return prob, name

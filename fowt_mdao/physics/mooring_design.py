@@ -51,3 +51,19 @@ def chain_mass(diameter: float, length: float, mass_per_d2: float) -> float:
 def cost_rate(reference_cost: float, diameter: float, length: float, mass_per_d2: float) -> float:
     """Cost per kg of chain [$/kg] that gives a reference line its reference cost."""
     return reference_cost / chain_mass(diameter, length, mass_per_d2)
+
+
+#: DNV-OS-E302 grade factors c of studless offshore chain: MBL [kN] = c d^2 (44 - 0.08 d), d in mm
+MBL_GRADE_FACTORS = {"R3": 0.0223, "R3S": 0.0249, "R4": 0.0274, "R4S": 0.0304, "R5": 0.0320}
+
+
+def minimum_breaking_load(diameter: float, grade: str = "R3") -> tuple[float, float]:
+    """Minimum breaking load [N] of studless chain of nominal ``diameter`` [m] and its slope [N/m].
+
+    DNV-OS-E302's formula, MBL = c d^2 (44 - 0.08 d) kN with d in mm (c from
+    :data:`MBL_GRADE_FACTORS`); 70 mm R3 chain breaks at 4,196 kN.
+    """
+    if grade not in MBL_GRADE_FACTORS:
+        raise ValueError(f"chain grade {grade!r}: one of {', '.join(MBL_GRADE_FACTORS)}")
+    c, d = MBL_GRADE_FACTORS[grade], diameter * 1e3
+    return c * d**2 * (44.0 - 0.08 * d) * 1e3, c * (88.0 * d - 0.24 * d**2) * 1e6

@@ -23,7 +23,8 @@ def _run(comp, **values):
 
 def test_shape_of_the_reference_line():
     prob = _run(
-        MooringShape(draft=120.0, anchor_z=-320.0),
+        MooringShape(anchor_z=-320.0),
+        draft=120.0,
         alpha_moor=(902.2 - np.hypot(840.0, 250.0)) / (1090.0 - np.hypot(840.0, 250.0)),
         fairlead_depth_ratio=70.0 / 120.0,
         anchor_radius=845.2,

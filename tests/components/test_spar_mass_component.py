@@ -39,7 +39,7 @@ def problem(gm_margin: float = 0.0) -> om.Problem:
     prob.set_val("hull_stations_z", hull.stations_z_m)
     prob.set_val("hull_radii", hull.radii_m)
     prob.set_val("shell_wall_thickness", np.linspace(0.035, 0.025, len(hull.radii_m) + 1))
-    prob.set_val("mooring_vertical_load", 1.685e6)
+    prob.set_val("still_water_mooring_force_heave", -1.685e6)
     prob.set_val("tower_stations_z", tower.stations_z_m)
     prob.set_val("tower_outer_diameter", tower.outer_diameter_m)
     prob.set_val("tower_wall_thickness", tower.wall_thickness_m)

@@ -1,0 +1,117 @@
+"""Spar and mooring co-design: a small C2 run lowers the cost within every limit; hull totals against differences.
+
+Assertions here without a measurement beside them are identities: their tolerance is
+floating-point round-off (measured 0).
+"""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from fowt_mdao.cli import main
+from fowt_mdao.config import InputError
+from fowt_mdao.optimize.codesign import build_codesign, load_codesign, set_fatigue_limits
+from fowt_mdao.workflows import run_model_named
+
+pytest.importorskip("cyipopt")
+ROOT = Path(__file__).resolve().parents[2]
+CONFIG = ROOT / "cases" / "codesign.yaml"
+
+
+def _config(tmp_path: Path, **changes) -> Path:
+    doc = yaml.safe_load(CONFIG.read_text())
+    doc["design"] = str(ROOT / "inputs" / "oc3_9radii.yaml")
+    doc["cases"] = str(ROOT / "cases" / "design_load_cases.yaml")
+    for key, value in changes.items():
+        section, _, name = key.partition("__")
+        if name:
+            doc[section][name] = value
+        else:
+            doc[section] = value
+    path = tmp_path / "codesign.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return path
+
+
+def test_a_small_codesign_lowers_the_cost_within_every_limit(tmp_path, cache_dir):
+    """Two conditions (rated fatigue F05, ultimate U01), two IPOPT iterations from a feasible start.
+
+    The offset limit is widened to 15 % of the depth so that the reference design starts feasible
+    (its largest offset is 117 % of the 10 % limit in F05).
+    """
+    cfg = _config(
+        tmp_path,
+        case_ids=["F05", "U01"],
+        constraints__max_offset_fraction_of_depth=0.15,
+        driver__max_iter=2,
+        driver__backend="cyipopt",
+    )
+    out = tmp_path / "out"
+    assert main(["--cache-dir", str(cache_dir), "optimize", str(cfg), "--out", str(out)]) == 0
+    r = json.loads((out / "optimization.json").read_text())
+    first, last = r["initial"], r["final"]
+    for point in (first, last):
+        parts = point["cost_usd"]
+        assert parts["hull_steel"] + parts["ballast"] + parts["mooring_lines"] == pytest.approx(
+            parts["total"], rel=1e-15
+        )
+        assert len(point["design_variables"]["radii_m"]) == 9
+    # measured: $3.707M to $3.363M (-9.3 %); held at a 5 % saving
+    assert last["cost_usd"]["total"] < 0.95 * first["cost_usd"]["total"]
+    # every limit state met within IPOPT's acceptable constraint violation (1e-2 of the scaled
+    # constraints); measured largest 0.941 (tower-base fatigue)
+    for name, c in last["constraints"].items():
+        if name.endswith("_utilisation"):
+            assert c["value"] <= 1.0 + 1e-2, name
+    assert last["constraints"]["metacentric_height_m"]["margin"] > 0.0
+    assert r["fatigue_damage_limits"]["tower_base"] == pytest.approx(first["lifetime_damage"]["tower_base"], rel=1e-15)
+    assert r["cases"] == ["F05", "U01"] and r["iterations"] == 2 and r["kind"] == "codesign"
+    assert len(r["history"]["total_cost_usd"]) == r["model_evaluations"]
+
+
+def test_hull_totals_match_central_differences(cache_dir):
+    """Cost, GM, mass properties and the smooth response statistics against 1 % central differences.
+
+    The rainflow damages and the records' peaks are not smooth in the design (cycles and peak
+    samples change discretely) and are left to their components' own partial checks.
+    """
+    cfg, design, dlc = load_codesign(CONFIG)
+    cfg = cfg.model_copy(update={"case_ids": ["F05"]})
+    prob, _ = build_codesign(cfg, design, dlc, "C2", cache_dir=cache_dir)
+    run_model_named(prob)
+    set_fatigue_limits(prob, cfg)
+    run_model_named(prob)
+    of = ["total_cost", "system_metacentric_height", "platform_mass", "platform_cg_z", "platform_pitch_inertia"]
+    of += [f"cases.case_F05.{name}" for name in ("mean_pitch", "mean_heave", "std_surge", "std_heave", "std_pitch")]
+    data = prob.check_totals(
+        of=of,
+        wrt=["draft", "hull_radii"],
+        method="fd",
+        form="central",
+        step=1e-2,
+        step_calc="rel_avg",
+        driver_scaling=True,
+        out_stream=None,
+    )
+    rows: dict[str, float] = {}
+    for (name, _), v in data.items():
+        rows[name] = max(rows.get(name, 0.0), float(np.abs(v["J_fd"]).max()))
+    worst = max(
+        float(np.abs(v.get("J_fwd", v.get("J_rev")) - v["J_fd"]).max()) / rows[name] for (name, _), v in data.items()
+    )
+    # each response's row relative to its largest entry: the differences' truncation over 1 %
+    # steps and the statics' and Borgman iteration's tolerances, measured 1.07e-2 (the surge std
+    # against the draft), held at twice that
+    assert worst < 2.2e-2
+
+
+def test_bad_codesign_files_are_named(tmp_path):
+    with pytest.raises(InputError, match="case_ids"):
+        load_codesign(_config(tmp_path, case_ids=["F05", "X99"]))
+    with pytest.raises(InputError, match="wall_thickness_m"):
+        load_codesign(
+            _config(tmp_path, hull={**yaml.safe_load(CONFIG.read_text())["hull"], "wall_thickness_m": [0.03] * 3})
+        )

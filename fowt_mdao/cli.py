@@ -299,7 +299,7 @@ def build_parser() -> argparse.ArgumentParser:
     m.set_defaults(func=_cmd_mooring_tension)
     add_surrogate_parsers(sub)
     sc = sub.add_parser("schema", help="JSON Schema of an input file (a description and a unit on every field)")
-    sc.add_argument("kind", choices=["design", "cases", "rotor", "dlc", "optimization", "all"])
+    sc.add_argument("kind", choices=["design", "cases", "rotor", "dlc", "optimization", "codesign", "all"])
     sc.add_argument("--markdown", action="store_true", help="the README's reference table instead")
     sc.set_defaults(func=_cmd_schema)
     r = sub.add_parser("import-raft", help="a RAFT design file as our design, rotor and cases YAML")

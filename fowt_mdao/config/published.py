@@ -9,6 +9,7 @@ from typing import Any
 
 from pydantic import BaseModel
 
+from fowt_mdao.config.codesign_schema import CodesignFile
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.optimization_schema import OptimizationFile
 from fowt_mdao.config.rotor_schema import Rotor
@@ -20,8 +21,10 @@ SCHEMAS: dict[str, type[BaseModel]] = {
     "rotor": Rotor,
     "dlc": DesignLoadCases,
     "optimization": OptimizationFile,
+    "codesign": CodesignFile,
 }
 SUFFIX_UNITS = (  # longest first
+    ("_usd_per_t", "USD/t"),
     ("_N_m_s_rad", "N m s/rad"),
     ("_mm_per_year", "mm/year"),
     ("_cycles_per_hour", "1/h"),
@@ -82,6 +85,11 @@ NAMED_UNITS = {
     "max_iter": "1",
     "print_level": "1",
     "fd_step": "1",
+    "value": "the key's",
+    "dff": "1",
+    "limit": "1",
+    "tension_safety_factor": "1",
+    "max_offset_fraction_of_depth": "1",
 }
 _QUANTITY_TYPES = {"number", "integer"}
 

@@ -8,6 +8,7 @@ from fowt_mdao.config import InputError
 from fowt_mdao.registry import MODEL_NAMES
 
 log = logging.getLogger("fowt_mdao")
+DEFAULT_REPORT = "docs/mooring_optimization.md"
 
 
 def is_codesign(path: str) -> bool:
@@ -39,6 +40,20 @@ def _cmd_codesign(args) -> int:
         f"{r['model_evaluations']} evaluations ({r['failed_evaluations']} failed), {r['wall_time_s']:.1f} s"
     )
     log.info(f"written {args.out}/optimization.json")
+    return 0
+
+
+def _codesign_report(args, results: dict[str, Path]) -> int:
+    from fowt_mdao.optimize.codesign_verify import verify_codesign
+
+    if len(results) != 1:
+        raise InputError("--result", "result", list(results), "one LABEL=PATH: the co-design's optimization.json")
+    out = Path(args.out if args.out != DEFAULT_REPORT else "docs/codesign_verification.md")
+    table = verify_codesign(args.config, next(iter(results.values())), out, cache_dir=args.cache_dir)
+    for label, row in table.items():
+        worst = max((v["value"], k) for k, v in row["verified"]["constraints"].items())
+        log.info(f"  {label}: verified largest utilisation {worst[1]} {worst[0]:.3f}")
+    log.info(f"written {out}")
     return 0
 
 
@@ -75,6 +90,8 @@ def _cmd_optimize_report(args) -> int:
         if not sep or not Path(path).is_file():
             raise InputError("--result", "result", item, "must be LABEL=PATH to an existing optimization.json")
         results[label] = Path(path)
+    if is_codesign(args.config):
+        return _codesign_report(args, results)
     table = verify_optima(args.config, results, Path(args.out), cache_dir=args.cache_dir)
     for label, row in table.items():
         log.info(
@@ -95,5 +112,5 @@ def add_optimization_parsers(sub: argparse._SubParsersAction) -> None:
     orp = sub.add_parser("optimize-report", help="verify optima with Capytaine + MoorDyn (like Table 17)")
     orp.add_argument("config")
     orp.add_argument("--result", action="append", required=True, metavar="LABEL=optimization.json")
-    orp.add_argument("--out", default="docs/mooring_optimization.md")
+    orp.add_argument("--out", default=DEFAULT_REPORT, help="(a co-design: docs/codesign_verification.md)")
     orp.set_defaults(func=_cmd_optimize_report)

@@ -36,12 +36,14 @@ def _config(tmp_path: Path, **changes) -> Path:
     return path
 
 
-def test_a_small_codesign_lowers_the_cost_within_every_limit(tmp_path, cache_dir):
+@pytest.fixture(scope="module")
+def small_codesign(tmp_path_factory, cache_dir) -> tuple[Path, Path]:
     """Two conditions (rated fatigue F05, ultimate U01), two IPOPT iterations from a feasible start.
 
     The offset limit is widened to 15 % of the depth so that the reference design starts feasible
-    (its largest offset is 117 % of the 10 % limit in F05).
+    (its largest offset is 117 % of the 10 % limit in F05). Returns the file and the result.
     """
+    tmp_path = tmp_path_factory.mktemp("codesign")
     cfg = _config(
         tmp_path,
         case_ids=["F05", "U01"],
@@ -51,7 +53,11 @@ def test_a_small_codesign_lowers_the_cost_within_every_limit(tmp_path, cache_dir
     )
     out = tmp_path / "out"
     assert main(["--cache-dir", str(cache_dir), "optimize", str(cfg), "--out", str(out)]) == 0
-    r = json.loads((out / "optimization.json").read_text())
+    return cfg, out / "optimization.json"
+
+
+def test_a_small_codesign_lowers_the_cost_within_every_limit(small_codesign):
+    r = json.loads(small_codesign[1].read_text())
     first, last = r["initial"], r["final"]
     for point in (first, last):
         parts = point["cost_usd"]
@@ -70,6 +76,28 @@ def test_a_small_codesign_lowers_the_cost_within_every_limit(tmp_path, cache_dir
     assert r["fatigue_damage_limits"]["tower_base"] == pytest.approx(first["lifetime_damage"]["tower_base"], rel=1e-15)
     assert r["cases"] == ["F05", "U01"] and r["iterations"] == 2 and r["kind"] == "codesign"
     assert len(r["history"]["total_cost_usd"]) == r["model_evaluations"]
+
+
+def test_the_verification_reports_every_limit_state(small_codesign, tmp_path, cache_dir):
+    """C1 with Capytaine on each hull and MoorDyn on each case's loaded line, beside C2's values."""
+    cfg, result = small_codesign
+    out = tmp_path / "verification.md"
+    args = ["--cache-dir", str(cache_dir), "optimize-report", str(cfg), "--result", f"C2={result}", "--out", str(out)]
+    assert main(args) == 0
+    table = json.loads(out.with_suffix(".json").read_text())
+    text = out.read_text()
+    for point in ("initial", "final"):
+        model, verified = table[point]["point"]["constraints"], table[point]["verified"]["constraints"]
+        assert set(verified) == {k for k in model if k.endswith("_utilisation")}
+        for key, v in verified.items():
+            # C2 against C1 + Capytaine + MoorDyn, relative: the fairlead fatigue measured +5.4 % and
+            # +23.6 % (MoorDyn's tension cycles against the surrogate's, cubed by the S-N curve), held
+            # at 30 %; the other limit states at most 1.5 % (the tower-base fatigue), held at 3 %
+            bound = 0.30 if key == "fatigue_fairlead_utilisation" else 0.03
+            assert abs(v["value"] / model[key]["value"] - 1.0) < bound, (point, key)
+            assert v["met"] == (v["value"] <= 1.0) and v["margin"] == pytest.approx(1.0 - v["value"], rel=1e-15)
+            if not v["met"]:
+                assert "violated" in text
 
 
 def test_hull_totals_match_central_differences(cache_dir):

@@ -48,3 +48,38 @@ def plot_optimization_history(
     fig.suptitle(title)
     fig.tight_layout()
     return save_figure(fig, path)
+
+
+def plot_codesign_history(
+    path: Path, history: dict[str, np.ndarray], hulls: dict[str, tuple[np.ndarray, np.ndarray]], title: str
+) -> Path:
+    """Cost, every limit state's largest utilisation, GM and draft per model evaluation; hulls before and after.
+
+    ``history`` holds arrays over evaluations: total_cost_usd, draft_m, metacentric_height_m and one
+    per limit state (its largest utilisation). ``hulls`` maps a label to (station z, radii) [m].
+    """
+    fig, axes = subplots(1, 4, figsize=(16, 4.2))
+    k = np.arange(history["total_cost_usd"].size)
+    axes[0].plot(k, history["total_cost_usd"] / 1e6, "o-", ms=3, lw=1)
+    axes[0].set_ylabel("material cost [M$]")
+    for key, values in history.items():
+        if key not in ("total_cost_usd", "draft_m", "metacentric_height_m"):
+            axes[1].plot(k, values, "o-", ms=2, lw=1, label=key.replace("_", " "))
+    axes[1].axhline(1.0, color="k", ls="--", lw=1, label="limit")
+    axes[1].set_ylabel("largest utilisation [-]")
+    axes[1].legend(fontsize=7)
+    axes[2].plot(k, history["draft_m"], "o-", ms=3, lw=1, label="draft [m]")
+    axes[2].plot(k, history["metacentric_height_m"], "s-", ms=3, lw=1, label="system GM [m]")
+    axes[2].legend(fontsize=8)
+    for ax in axes[:3]:
+        ax.set_xlabel("model evaluation")
+        ax.grid(alpha=0.3)
+    for label, (z, r) in hulls.items():
+        axes[3].plot(np.r_[-r[::-1], r], np.r_[z[::-1], z], label=label)
+    axes[3].set_xlabel("radius [m]")
+    axes[3].set_ylabel("z [m]")
+    axes[3].legend(fontsize=8)
+    axes[3].grid(alpha=0.3)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return save_figure(fig, path)

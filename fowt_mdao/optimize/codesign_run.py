@@ -8,6 +8,7 @@ import numpy as np
 import openmdao.api as om
 
 from fowt_mdao.io.files import write_json
+from fowt_mdao.io.optimization_plots import plot_codesign_history
 from fowt_mdao.optimize.codesign import (
     HULL_VARIABLES,
     UTILISATIONS,
@@ -106,6 +107,11 @@ def optimize_codesign(
     status = driver_status(driver, out_dir)
     prob.cleanup()
     history = codesign_history(recorder)
+    hulls = {}
+    for label, point in (("initial", initial), (f"{name} optimum", final)):
+        dv = point["design_variables"]
+        hulls[label] = (np.linspace(-dv["draft_m"], 0.0, len(dv["radii_m"])), np.asarray(dv["radii_m"]))
+    plot = plot_codesign_history(out_dir / f"history_{name}.png", history, hulls, f"{cfg.name}: model {name}")
     bounds, length = codesign_bounds(cfg, design)
     result = {
         "name": cfg.name,
@@ -129,6 +135,7 @@ def optimize_codesign(
         "bounds": {"design_variables": bounds, "line_length_m": length},
         "history": {k: v.tolist() for k, v in history.items()},
         "recorder": str(recorder),
+        "history_plot": str(plot),
     }
     write_json(out_dir / "optimization.json", result)
     return result

@@ -76,6 +76,7 @@ def test_a_small_codesign_lowers_the_cost_within_every_limit(small_codesign):
     assert r["fatigue_damage_limits"]["tower_base"] == pytest.approx(first["lifetime_damage"]["tower_base"], rel=1e-15)
     assert r["cases"] == ["F05", "U01"] and r["iterations"] == 2 and r["kind"] == "codesign"
     assert len(r["history"]["total_cost_usd"]) == r["model_evaluations"]
+    assert Path(r["history_plot"]).stat().st_size > 10_000  # the Fig. 38-like history figure
 
 
 def test_the_verification_reports_every_limit_state(small_codesign, tmp_path, cache_dir):

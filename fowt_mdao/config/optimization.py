@@ -8,16 +8,22 @@ from fowt_mdao.config.optimization_schema import OptimizationFile
 from fowt_mdao.config.schema import CasesFile, Design
 
 
+def named_files(path: Path, doc) -> dict[str, Path]:
+    """The ``design`` and ``cases`` files an optimisation file names, relative to it (InputError if missing)."""
+    files = {}
+    for key in ("design", "cases"):
+        target = (path.parent / getattr(doc, key)).resolve()
+        if not target.is_file():
+            raise InputError(path, key, getattr(doc, key), f"file not found ({target})")
+        files[key] = target
+    return files
+
+
 def load_optimization(path: str | Path) -> tuple[OptimizationFile, Design, CasesFile]:
     """Read and validate an optimisation file and the design and cases files it names."""
     path = Path(path)
     opt = _parse(path, OptimizationFile)
-    files = {}
-    for key in ("design", "cases"):
-        target = (path.parent / getattr(opt, key)).resolve()
-        if not target.is_file():
-            raise InputError(path, key, getattr(opt, key), f"file not found ({target})")
-        files[key] = target
+    files = named_files(path, opt)
     design, cases = load_design(files["design"]), load_cases(files["cases"])
     if opt.case not in cases.cases:
         raise InputError(path, "case", opt.case, f"not a case of {files['cases']} ({', '.join(cases.cases)})")

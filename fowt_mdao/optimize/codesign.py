@@ -5,20 +5,18 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.config import InputError, load_design, load_dlc
+from fowt_mdao.config import InputError
 from fowt_mdao.config.codesign_schema import CodesignFile
-from fowt_mdao.config.loader import _parse
 from fowt_mdao.config.schema import Design
 from fowt_mdao.groups.codesign import CodesignGroup
 from fowt_mdao.model import load_aero, set_case_environment, set_design_values
 from fowt_mdao.optimize.problem import (
     DESIGN_VARIABLES,
     FailureLog,
+    attach_driver,
     derivative_mode,
-    exact_totals,
     initial_values,
     line_bounds,
-    make_driver,
 )
 from fowt_mdao.options import case_group_name, fatigue_options, mooring_options, statics_bounds
 from fowt_mdao.physics.mooring_design import cost_rate
@@ -35,37 +33,6 @@ class LoggedCodesignGroup(FailureLog, CodesignGroup):
     """The co-design problem's model, keeping each failed evaluation (:class:`FailureLog`)."""
 
     LOGGED = HULL_VARIABLES | DESIGN_VARIABLES
-
-
-def load_codesign(path: str | Path) -> tuple[CodesignFile, Design, object]:
-    """Read and validate a co-design file and the design and load-case files it names."""
-    path = Path(path)
-    cfg = _parse(path, CodesignFile)
-    files = {}
-    for key in ("design", "cases"):
-        target = (path.parent / getattr(cfg, key)).resolve()
-        if not target.is_file():
-            raise InputError(path, key, getattr(cfg, key), f"file not found ({target})")
-        files[key] = target
-    design, dlc = load_design(files["design"]), load_dlc(files["cases"])
-    unknown = [c for c in cfg.case_ids or [] if c not in dlc.cases]
-    if unknown:
-        raise InputError(path, "case_ids", unknown, f"cases of {files['cases']} ({', '.join(dlc.cases)})")
-    hull = design.platform.hull
-    n = len(hull.radii_m)
-    if not np.allclose(hull.stations_z_m, np.linspace(-hull.draft_m, 0.0, n), atol=1e-9):
-        raise InputError(
-            files["design"], "platform.hull.stations_z_m", hull.stations_z_m, "equal spacing keel to waterline"
-        )
-    wall = cfg.hull.wall_thickness_m
-    if isinstance(wall, list) and len(wall) != n + 1:
-        raise InputError(
-            path, "hull.wall_thickness_m", wall, f"one value or {n + 1} (the stations and the freeboard top)"
-        )
-    for name, b in [*cfg.design_variables.mooring, *cfg.design_variables.hull]:
-        if not b.lower < b.upper:
-            raise InputError(path, f"design_variables.{name}", [b.lower, b.upper], "lower must be below upper")
-    return cfg.model_copy(update={"design": str(files["design"]), "cases": str(files["cases"])}), design, dlc
 
 
 def check_codesign_start(cfg: CodesignFile, design: Design) -> dict[str, float | np.ndarray]:
@@ -170,15 +137,8 @@ def build_codesign(
         low, high = MooringPredictor.load(design.mooring_loads.surrogate_model).metadata["domain"]["height_m"]
         z_anchor = design.mooring.anchor_z_m
         prob.model.add_constraint("fairlead_z", lower=z_anchor + low, upper=z_anchor + high, units="m", ref=-z_anchor)
-    if not exact_totals(design, model):
-        d = cfg.driver
-        prob.model.approx_totals(method="fd", step=d.fd_step, form=d.fd_form, step_calc="rel_avg")
-    prob.driver, name = make_driver(cfg.driver, cfg.cases)
-    if work_dir is not None and "output_dir" in prob.driver.options:
-        prob.driver.options["output_dir"] = str(work_dir)
-    prob.driver.recording_options["includes"] = ["total_cost", "*_utilisation", "system_metacentric_height"]
-    if recorder is not None:
-        prob.driver.add_recorder(om.SqliteRecorder(str(recorder)))
+    recorded = ["total_cost", "*_utilisation", "system_metacentric_height"]
+    name = attach_driver(prob, cfg.driver, design, model, cfg.cases, recorded, recorder, work_dir)
     prob.setup(mode=derivative_mode(design, model))
     set_design_values(prob, design, skip=MASS_OUTPUTS | {"fairlead_z", "line_length", "hull_stations_z"})
     for cid, case in chosen.items():

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 
+from fowt_mdao.config.codesign import load_codesign
 from fowt_mdao.io.files import write_json
 from fowt_mdao.io.optimization_plots import plot_codesign_history
 from fowt_mdao.optimize.codesign import (
@@ -14,7 +15,6 @@ from fowt_mdao.optimize.codesign import (
     UTILISATIONS,
     build_codesign,
     codesign_bounds,
-    load_codesign,
     set_fatigue_limits,
 )
 from fowt_mdao.optimize.problem import DESIGN_VARIABLES

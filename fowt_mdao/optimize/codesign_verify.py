@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 
 from fowt_mdao.adapters.rainflow import rainflow_cycles
+from fowt_mdao.config.codesign import load_codesign
 from fowt_mdao.io.files import atomic_write, write_json
-from fowt_mdao.optimize.codesign import load_codesign
 from fowt_mdao.optimize.verify import with_mooring
 from fowt_mdao.options import case_group_name, fatigue_options, mooring_layout
 from fowt_mdao.physics.fatigue import lifetime_damage, miner_damage

@@ -149,6 +149,25 @@ def make_driver(settings: DriverSettings, path: str = "<optimization>") -> tuple
     return IpoptDriver(**opts), "IpoptDriver(cyipopt IPOPT)"
 
 
+def attach_driver(
+    prob: om.Problem, settings: DriverSettings, design: Design, model: str, path: str, recorded: list[str],
+    recorder: Path | None, work_dir: Path | None,
+) -> str:  # fmt: skip
+    """IPOPT (:func:`make_driver`), its recorder and output folder on a problem not yet set up; returns its name.
+
+    Finite-difference totals only for a registered mooring-loads component without partials.
+    """
+    if not exact_totals(design, model):
+        prob.model.approx_totals(method="fd", step=settings.fd_step, form=settings.fd_form, step_calc="rel_avg")
+    prob.driver, name = make_driver(settings, path)
+    if work_dir is not None and "output_dir" in prob.driver.options:
+        prob.driver.options["output_dir"] = str(work_dir)  # pyOptSparse's IPOPT.out
+    prob.driver.recording_options["includes"] = recorded
+    if recorder is not None:
+        prob.driver.add_recorder(om.SqliteRecorder(str(recorder)))
+    return name
+
+
 def build_optimization(
     opt: OptimizationFile,
     design: Design,
@@ -195,16 +214,7 @@ def build_optimization(
     prob.model.add_constraint("tension_std_ratio", upper=1.0)
     if length is not None:
         prob.model.add_constraint("line_length", lower=length[0], upper=length[1], units="m", ref=length[1])
-    d = opt.driver
-    if not exact_totals(design, model):
-        # a registered mooring-loads component without partials: finite differences
-        prob.model.approx_totals(method="fd", step=d.fd_step, form=d.fd_form, step_calc="rel_avg")
-    prob.driver, name = make_driver(d, opt.cases)
-    if work_dir is not None and "output_dir" in prob.driver.options:
-        prob.driver.options["output_dir"] = str(work_dir)  # pyOptSparse's IPOPT.out
-    prob.driver.recording_options["includes"] = RECORDED
-    if recorder is not None:
-        prob.driver.add_recorder(om.SqliteRecorder(str(recorder)))
+    name = attach_driver(prob, opt.driver, design, model, opt.cases, RECORDED, recorder, work_dir)
     prob.setup(mode=derivative_mode(design, model))
     set_design_values(prob, design, skip=frozenset({"fairlead_z", "line_length"}))
     set_case_environment(prob, opt.case, case)

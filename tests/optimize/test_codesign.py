@@ -13,7 +13,8 @@ import yaml
 
 from fowt_mdao.cli import main
 from fowt_mdao.config import InputError
-from fowt_mdao.optimize.codesign import build_codesign, load_codesign, set_fatigue_limits
+from fowt_mdao.config.codesign import load_codesign
+from fowt_mdao.optimize.codesign import build_codesign, set_fatigue_limits
 from fowt_mdao.workflows import run_model_named
 
 pytest.importorskip("cyipopt")

@@ -90,7 +90,8 @@ class LimitStates(om.ExplicitComponent):
     """Utilisations (<= 1 is met) of the fatigue, ultimate and serviceability limits over the cases.
 
     Fatigue: DFF x lifetime damage / limit at the tower base and the fairlead (the limits are
-    inputs: 1, or an initial design's DFF x damage). Per case: the
+    inputs: 1, or an initial design's DFF x damage). With ``period_limit``: the heave and pitch
+    natural periods no shorter than it (above the wave band). Per case: the
     largest fairlead tension x gamma / MBL(d) (R3 studless by default), the largest offset over
     its limit, the largest nacelle acceleration and pitch over theirs.
     """
@@ -103,6 +104,9 @@ class LimitStates(om.ExplicitComponent):
         self.options.declare("offset_limit", types=float, desc="largest offset allowed [m]")
         self.options.declare("acc_limit", types=float, desc="largest nacelle acceleration allowed [m/s^2]")
         self.options.declare("pitch_limit", types=float, desc="largest pitch allowed [rad]")
+        self.options.declare(
+            "period_limit", default=None, allow_none=True, desc="shortest heave and pitch natural period [s]"
+        )
 
     def setup(self):
         n = self.options["n_cases"]
@@ -118,6 +122,12 @@ class LimitStates(om.ExplicitComponent):
                 self.add_input(f"peak_{name}__{k}", 0.0, units=units, desc=f"largest {name} of case {k}")
                 self.declare_partials(f"{name}_utilisation", f"peak_{name}__{k}", rows=[k], cols=[0])
         self.declare_partials("tension_utilisation", "chain_diameter")
+        if self.options["period_limit"] is not None:
+            for dof in ("heave", "pitch"):
+                self.add_input(f"natural_frequency_{dof}", 0.03, units="Hz", desc=f"{dof} natural frequency")
+                self.add_output(f"{dof}_period_utilisation", 0.0, desc=f"period limit / {dof} natural period")
+                partial = self.options["period_limit"]
+                self.declare_partials(f"{dof}_period_utilisation", f"natural_frequency_{dof}", val=partial)
 
     def _limits(self, d: float) -> tuple[dict[str, float], float]:
         o = self.options
@@ -132,6 +142,9 @@ class LimitStates(om.ExplicitComponent):
         limits, _ = self._limits(inputs["chain_diameter"].item())
         for name, limit in limits.items():
             outputs[f"{name}_utilisation"] = self._peaks(inputs, name) / limit
+        if self.options["period_limit"] is not None:
+            for dof in ("heave", "pitch"):  # T_limit / T_n = T_limit f_n <= 1
+                outputs[f"{dof}_period_utilisation"] = self.options["period_limit"] * inputs[f"natural_frequency_{dof}"]
 
     def _peaks(self, inputs, name: str) -> np.ndarray:
         return np.array([inputs[f"peak_{name}__{k}"].item() for k in range(self.options["n_cases"])])

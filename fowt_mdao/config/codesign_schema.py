@@ -85,6 +85,9 @@ class CodesignConstraints(StrictModel):
     max_pitch_deg: float = Field(gt=0, lt=90)
     """Largest platform pitch."""
     line_length_m: Bounds | None = Field(None, description="range of the unstretched length")
+    min_natural_period_s: float | None = Field(
+        None, gt=0, description="heave and pitch natural periods at least this, above the wave band (unset: free)"
+    )
 
 
 class CodesignFile(StrictModel):

@@ -2,9 +2,11 @@
 
 import openmdao.api as om
 
+from fowt_mdao.components._dof import ALL_PAIRS, entry_name
 from fowt_mdao.components.codesign import HullStations, LimitStates, SeriesPeak, SystemCost
 from fowt_mdao.components.line_design import MooringLineCost, MooringShape
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY, MooringStatics
+from fowt_mdao.components.natural_frequencies import NaturalFrequencies
 from fowt_mdao.components.spar_mass import SparMass
 
 #: limit-state quantity -> (record of a case, absolute peak, units)
@@ -36,6 +38,7 @@ class CodesignGroup(om.Group):
         self.options.declare("mass_per_d2", types=float, desc="chain mass coefficient [kg/m/m^2]")
         self.options.declare("cost", types=dict, desc="SystemCost options")
         self.options.declare("limits", types=dict, desc="LimitStates options except n_cases")
+        self.options.declare("n_bem", types=int, desc="BEM frequencies (natural periods, if limited)")
 
     def setup(self):
         o = self.options
@@ -61,5 +64,14 @@ class CodesignGroup(om.Group):
                 self.add_subsystem(name, SeriesPeak(n_time=o["n_time"], absolute=absolute, units=units))
                 self.connect(f"{path}.{record}", f"{name}.series")
                 self.connect(f"{name}.peak", f"limits.peak_{quantity}__{k}")
+        if o["limits"].get("period_limit") is not None:
+            # still water: the system's mass, A(omega), restoring and the zero-offset mooring stiffness
+            stiffness = [entry_name("k_moor", i, j) for i, j in ALL_PAIRS]
+            bem = ["bem_omega", "A*", "B*", "X*", "m11", "m15", "m33", "m55", "c33", "c55_total"]
+            eigen = NaturalFrequencies(n_bem=o["n_bem"])
+            self.add_subsystem("eigen", eigen, promotes_inputs=bem, promotes_outputs=["*"])
+            for name in stiffness:
+                self.connect(f"still_water.{name}", f"eigen.{name}")
         self.add_subsystem("limits", LimitStates(n_cases=len(o["case_paths"]), **o["limits"]))
-        self.promotes("limits", any=["chain_diameter", "lifetime_damage_*", "damage_limit_*", "*_utilisation"])
+        promoted = ["chain_diameter", "lifetime_damage_*", "damage_limit_*", "*_utilisation", "natural_frequency_*"]
+        self.promotes("limits", any=promoted)

@@ -27,6 +27,12 @@ from fowt_mdao.registry import model_group
 HULL_VARIABLES = {"draft_m": ("draft", "m"), "radii_m": ("hull_radii", "m")}
 MASS_OUTPUTS = frozenset({"platform_mass", "platform_cg_z", "platform_pitch_inertia"})
 UTILISATIONS = ("fatigue_tower_base", "fatigue_fairlead", "tension", "offset", "acc", "pitch")
+PERIODS = ("heave_period", "pitch_period")
+
+
+def utilisations(cfg: CodesignFile) -> tuple[str, ...]:
+    """The limit states a co-design constrains (the natural periods when a minimum is set)."""
+    return UTILISATIONS + (PERIODS if cfg.constraints.min_natural_period_s is not None else ())
 
 
 class LoggedCodesignGroup(FailureLog, CodesignGroup):
@@ -64,6 +70,14 @@ def build_codesign(
 ) -> tuple[om.Problem, str]:
     """A set-up co-design problem at the initial design; fatigue limits still to be set (:func:`set_fatigue_limits`)."""
     start = check_codesign_start(cfg, design)
+    # a surrogate queried outside its domain is a failed evaluation here, never a silent switch of
+    # model (a Capytaine fallback would make the hull's derivatives jump at the domain's edge)
+    design = design.model_copy(
+        update={
+            "hydro": design.hydro.model_copy(update={"fallback": "none"}),
+            "mooring_loads": design.mooring_loads.model_copy(update={"fallback": "none"}),
+        }
+    )
     ids = cfg.case_ids or list(dlc.cases)
     chosen = {cid: dlc.cases[cid] for cid in ids}
     windy = {cid: c for cid, c in chosen.items() if c.has_wind}
@@ -116,7 +130,9 @@ def build_codesign(
             offset_limit=c.max_offset_fraction_of_depth * env.water_depth_m,
             acc_limit=c.max_nacelle_acc_m_s2,
             pitch_limit=float(np.deg2rad(c.max_pitch_deg)),
+            period_limit=c.min_natural_period_s,
         ),
+        n_bem=len(design.hydro.omega_rad_s),
     )
     prob = om.Problem(group, reports=False)
     bounds, length = codesign_bounds(cfg, design)
@@ -124,7 +140,7 @@ def build_codesign(
         lo, hi = bounds[key]
         prob.model.add_design_var(name, lower=lo, upper=hi, ref0=lo, ref=hi, units=units)
     prob.model.add_objective("total_cost", ref=1e7)
-    for name in UTILISATIONS:
+    for name in utilisations(cfg):
         prob.model.add_constraint(f"{name}_utilisation", upper=1.0)
     prob.model.add_constraint("system_metacentric_height", lower=cfg.hull.gm_min_m, units="m", ref=cfg.hull.gm_min_m)
     if length is not None:

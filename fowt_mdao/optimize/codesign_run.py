@@ -12,10 +12,10 @@ from fowt_mdao.io.files import write_json
 from fowt_mdao.io.optimization_plots import plot_codesign_history
 from fowt_mdao.optimize.codesign import (
     HULL_VARIABLES,
-    UTILISATIONS,
     build_codesign,
     codesign_bounds,
     set_fatigue_limits,
+    utilisations,
 )
 from fowt_mdao.optimize.problem import DESIGN_VARIABLES
 from fowt_mdao.optimize.run import driver_status
@@ -35,7 +35,7 @@ _MASS = {
 _COST = {"hull_steel": "hull_cost", "ballast": "ballast_cost", "mooring_lines": "mooring_cost", "total": "total_cost"}
 
 
-def codesign_snapshot(prob: om.Problem, case_ids: list[str], gm_min: float) -> dict:
+def codesign_snapshot(prob: om.Problem, case_ids: list[str], gm_min: float, names: tuple[str, ...]) -> dict:
     """Design variables, masses, costs per part and every limit state's utilisation at the current point."""
     get = lambda name, units=None: np.asarray(prob.get_val(name, units=units), float)  # noqa: E731
     variables = {}
@@ -43,7 +43,7 @@ def codesign_snapshot(prob: om.Problem, case_ids: list[str], gm_min: float) -> d
         value = get(name, units)
         variables[key] = float(value.item()) if value.size == 1 else value.tolist()
     limits = {}
-    for name in UTILISATIONS:
+    for name in names:
         u = get(f"{name}_utilisation")
         entry = {"value": float(u.max()), "limit": 1.0, "margin": float(1.0 - u.max())}
         if name in _PER_CASE:
@@ -63,15 +63,15 @@ def codesign_snapshot(prob: om.Problem, case_ids: list[str], gm_min: float) -> d
     }
 
 
-def codesign_history(recorder: Path) -> dict[str, np.ndarray]:
+def codesign_history(recorder: Path, names: tuple[str, ...]) -> dict[str, np.ndarray]:
     """Per recorded evaluation: total cost, the largest utilisation of each limit state, GM, and the draft."""
     cases = om.CaseReader(str(recorder)).get_cases("driver", recurse=False)
-    rows = {"total_cost_usd": [], "draft_m": [], "metacentric_height_m": []} | {u: [] for u in UTILISATIONS}
+    rows = {"total_cost_usd": [], "draft_m": [], "metacentric_height_m": []} | {u: [] for u in names}
     for case in cases:
         rows["total_cost_usd"].append(case.get_val("total_cost").item())
         rows["draft_m"].append(case.get_val("draft", units="m").item())
         rows["metacentric_height_m"].append(case.get_val("system_metacentric_height", units="m").item())
-        for u in UTILISATIONS:
+        for u in names:
             rows[u].append(float(np.max(case.get_val(f"{u}_utilisation"))))
     return {k: np.array(v) for k, v in rows.items()}
 
@@ -93,7 +93,8 @@ def optimize_codesign(
     run_model_named(prob)  # a failing initial design is a named physics error (exit 3)
     damage_limits = set_fatigue_limits(prob, cfg)
     run_model_named(prob)
-    initial = codesign_snapshot(prob, ids, cfg.hull.gm_min_m)
+    names = utilisations(cfg)
+    initial = codesign_snapshot(prob, ids, cfg.hull.gm_min_m, names)
     worst = max(initial["constraints"].items(), key=lambda kv: kv[1]["value"] if "utilisation" in kv[0] else 0.0)
     echo(
         f"  initial: cost ${initial['cost_usd']['total']:,.0f}; largest utilisation {worst[0]} {worst[1]['value']:.3f}"
@@ -102,11 +103,11 @@ def optimize_codesign(
     prob.model.failures.clear()
     prob.run_driver()
     wall = time.perf_counter() - t0
-    final = codesign_snapshot(prob, ids, cfg.hull.gm_min_m)
+    final = codesign_snapshot(prob, ids, cfg.hull.gm_min_m, names)
     driver = prob.driver
     status = driver_status(driver, out_dir)
     prob.cleanup()
-    history = codesign_history(recorder)
+    history = codesign_history(recorder, names)
     hulls = {}
     for label, point in (("initial", initial), (f"{name} optimum", final)):
         dv = point["design_variables"]

@@ -69,8 +69,11 @@ def test_limit_states_and_their_partials():
         offset_limit=32.0,
         acc_limit=3.2667,
         pitch_limit=np.deg2rad(10.0),
+        period_limit=25.0,
     )
     values = {
+        "natural_frequency_heave": 0.0325,
+        "natural_frequency_pitch": 0.0334,
         "lifetime_damage_tower_base": 1.1,
         "lifetime_damage_fairlead": 0.12,
         "damage_limit_tower_base": 1.13,
@@ -90,4 +93,5 @@ def test_limit_states_and_their_partials():
     mbl = minimum_breaking_load(0.07)[0]
     assert_near_equal(prob.get_val("tension_utilisation"), np.array([1.2e6, 1.4e6]) * 1.67 / mbl, 1e-15)
     assert_near_equal(prob.get_val("offset_utilisation"), [30.0 / 32.0, 25.0 / 32.0], 1e-15)
+    assert_near_equal(prob.get_val("heave_period_utilisation").item(), 25.0 * 0.0325, 1e-15)
     assert_check_partials(prob.check_partials(method="cs", out_stream=None), atol=1e-12, rtol=1e-10)

@@ -103,18 +103,21 @@ def test_the_verification_reports_every_limit_state(small_codesign, tmp_path, ca
 
 
 def test_hull_totals_match_central_differences(cache_dir):
-    """Cost, GM, mass properties and the smooth response statistics against 1 % central differences.
+    """Cost, GM, mass properties, natural periods and the smooth response statistics against 1 % differences.
 
     The rainflow damages and the records' peaks are not smooth in the design (cycles and peak
     samples change discretely) and are left to their components' own partial checks.
     """
     cfg, design, dlc = load_codesign(CONFIG)
-    cfg = cfg.model_copy(update={"case_ids": ["F05"]})
+    periods = cfg.constraints.model_copy(update={"min_natural_period_s": 25.0})
+    cfg = cfg.model_copy(update={"case_ids": ["F05"], "constraints": periods})
     prob, _ = build_codesign(cfg, design, dlc, "C2", cache_dir=cache_dir)
+    prob.set_val("draft", 110.0, units="m")  # inside the BEM surrogate's 75-120 m, for both steps
     run_model_named(prob)
     set_fatigue_limits(prob, cfg)
     run_model_named(prob)
     of = ["total_cost", "system_metacentric_height", "platform_mass", "platform_cg_z", "platform_pitch_inertia"]
+    of += ["heave_period_utilisation", "pitch_period_utilisation"]
     of += [f"cases.case_F05.{name}" for name in ("mean_pitch", "mean_heave", "std_surge", "std_heave", "std_pitch")]
     data = prob.check_totals(
         of=of,
@@ -133,9 +136,10 @@ def test_hull_totals_match_central_differences(cache_dir):
         float(np.abs(v.get("J_fwd", v.get("J_rev")) - v["J_fd"]).max()) / rows[name] for (name, _), v in data.items()
     )
     # each response's row relative to its largest entry: the differences' truncation over 1 %
-    # steps and the statics' and Borgman iteration's tolerances, measured 1.07e-2 (the surge std
-    # against the draft), held at twice that
-    assert worst < 2.2e-2
+    # steps and the statics' and Borgman iteration's tolerances, measured 1.87e-3 (the heave std
+    # against the radii), held at twice that. At the 120 m bound one step left the surrogate's
+    # domain (and, with the design's Capytaine fallback, switched model): 1.1e-2 there.
+    assert worst < 3.8e-3
 
 
 def test_bad_codesign_files_are_named(tmp_path):

@@ -101,8 +101,8 @@ def render(result: dict) -> str:
     status = "solved" if result["success"] else "stopped"
     rows.append(
         f"| IPOPT | | {status}: {result['message'].split('(')[0].strip().rstrip('.,')}; {result['iterations']} "
-        f"iterations (cap {result['max_iter']}), {result['model_evaluations']} evaluations "
-        f"({result['failed_evaluations']} failed) |"
+        f"iterations{f' (cap {result[cap]})' if (cap := 'max_iter') in result else ''}, "
+        f"{result['model_evaluations']} evaluations ({result['failed_evaluations']} failed) |"
     )
     rows.append(f"| whole process, one core | | {result['process_time_s'] / 60:.1f} min |")
     return "\n".join(rows)

@@ -27,3 +27,8 @@ def test_mpi_table_is_rendered_from_the_mpi_results():
 def test_optimisation_runs_table_is_rendered_from_results_optimize_json():
     result = json.loads((ROOT / "benchmarks" / "results_optimize.json").read_text())
     assert _module("bench_optimize").render(result) in (ROOT / "README.md").read_text()
+
+
+def test_codesign_table_is_rendered_from_results_codesign_json():
+    result = json.loads((ROOT / "benchmarks" / "results_codesign.json").read_text())
+    assert _module("bench_codesign").render(result) in (ROOT / "README.md").read_text()

@@ -146,6 +146,20 @@ def build_design_problem(design: Design, model: str | None = None, cache_dir=Non
     return prob
 
 
+def model_for_cases(
+    model: str, design: Design, chosen: dict, analysis, cases_path: str, cache_dir=None, **options
+) -> om.Group:
+    """The C1 or C2 group for chosen cases, with the rotor and aero table their wind cases need.
+
+    ``options`` are the group's others (``progress``, ``fatigue``, ``bounds``).
+    """
+    windy = {cid: c for cid, c in chosen.items() if c.has_wind}
+    rotor, table = load_aero(design, windy, analysis, cases_path) if windy else (None, None)
+    return model_group(model)(
+        design=design, cases=chosen, analysis=analysis, rotor=rotor, aero_table=table, cache_dir=cache_dir, **options
+    )
+
+
 def build_problem(
     design: Design,
     cases: CasesFile | DesignLoadCases,
@@ -168,17 +182,8 @@ def build_problem(
     ok, _ = supported_cases(cases)
     chosen = {cid: ok[cid] for cid in (case_ids or list(ok))}
     check_sea_states(design, chosen, cases_path)
-    windy = {cid: c for cid, c in chosen.items() if c.has_wind}
-    rotor, table = load_aero(design, windy, cases.analysis, cases_path) if windy else (None, None)
-    group = model_group(name)(
-        design=design,
-        cases=chosen,
-        analysis=cases.analysis,
-        rotor=rotor,
-        aero_table=table,
-        cache_dir=cache_dir,
-        progress=progress,
-        fatigue=fatigue,
+    group = model_for_cases(
+        name, design, chosen, cases.analysis, cases_path, cache_dir, progress=progress, fatigue=fatigue
     )
     prob = om.Problem(group, comm=comm, reports=False)
     prob.setup()

@@ -73,5 +73,7 @@ class CodesignGroup(om.Group):
             for name in stiffness:
                 self.connect(f"still_water.{name}", f"eigen.{name}")
         self.add_subsystem("limits", LimitStates(n_cases=len(o["case_paths"]), **o["limits"]))
-        promoted = ["chain_diameter", "lifetime_damage_*", "damage_limit_*", "*_utilisation", "natural_frequency_*"]
+        promoted = ["chain_diameter", "lifetime_damage_*", "damage_limit_*", "*_utilisation"]
+        if o["limits"].get("period_limit") is not None:
+            promoted.append("natural_frequency_*")
         self.promotes("limits", any=promoted)

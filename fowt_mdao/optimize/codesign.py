@@ -9,7 +9,7 @@ from fowt_mdao.config import InputError
 from fowt_mdao.config.codesign_schema import CodesignFile
 from fowt_mdao.config.schema import Design
 from fowt_mdao.groups.codesign import CodesignGroup
-from fowt_mdao.model import load_aero, set_case_environment, set_design_values
+from fowt_mdao.model import model_for_cases, set_case_environment, set_design_values
 from fowt_mdao.optimize.problem import (
     DESIGN_VARIABLES,
     FailureLog,
@@ -21,7 +21,6 @@ from fowt_mdao.optimize.problem import (
 from fowt_mdao.options import case_group_name, fatigue_options, mooring_options, statics_bounds
 from fowt_mdao.physics.mooring_design import cost_rate
 from fowt_mdao.physics.time_series import fft_grid
-from fowt_mdao.registry import model_group
 
 #: hull design variable -> (promoted name, units)
 HULL_VARIABLES = {"draft_m": ("draft", "m"), "radii_m": ("hull_radii", "m")}
@@ -80,21 +79,10 @@ def build_codesign(
     )
     ids = cfg.case_ids or list(dlc.cases)
     chosen = {cid: dlc.cases[cid] for cid in ids}
-    windy = {cid: c for cid, c in chosen.items() if c.has_wind}
-    rotor, table = load_aero(design, windy, dlc.analysis, cfg.cases) if windy else (None, None)
     fat = fatigue_options(design, dlc)
     fat = fat | {"probabilities": {cid: p for cid, p in fat["probabilities"].items() if cid in chosen}}
     bounds = statics_bounds(design) | {"surge": (-cfg.statics_surge_bound_m, cfg.statics_surge_bound_m)}
-    inner = model_group(model)(
-        design=design,
-        cases=chosen,
-        analysis=dlc.analysis,
-        rotor=rotor,
-        aero_table=table,
-        cache_dir=cache_dir,
-        fatigue=fat,
-        bounds=bounds,
-    )
+    inner = model_for_cases(model, design, chosen, dlc.analysis, cfg.cases, cache_dir, fatigue=fat, bounds=bounds)
     a, env, chain, c = dlc.analysis, design.environment, design.mooring.chain, cfg.constraints
     hull = design.platform.hull
     group = LoggedCodesignGroup(

@@ -11,11 +11,11 @@ from fowt_mdao.config import InputError
 from fowt_mdao.config.optimization_schema import DriverSettings, OptimizationFile
 from fowt_mdao.config.schema import CasesFile, Design
 from fowt_mdao.groups.mooring_optimization import MooringOptimizationGroup
-from fowt_mdao.model import load_aero, set_case_environment, set_design_values
+from fowt_mdao.model import model_for_cases, set_case_environment, set_design_values
 from fowt_mdao.options import case_group_name, statics_bounds
 from fowt_mdao.physics.mooring_design import cost_rate, shape_parameter
 from fowt_mdao.physics.time_series import fft_grid
-from fowt_mdao.registry import disciplines, model_group, mooring_loads_component
+from fowt_mdao.registry import disciplines, mooring_loads_component
 
 #: design variable -> (promoted name, units, Table 12 key in the optimisation file)
 DESIGN_VARIABLES = {
@@ -180,18 +180,8 @@ def build_optimization(
     """A set-up problem at the initial design; constraint limits still to be set (:func:`set_limits`)."""
     start = check_start(opt, design)
     case = cases.cases[opt.case]
-    chosen = {opt.case: case}
-    rotor, table = load_aero(design, chosen, cases.analysis, opt.cases) if case.has_wind else (None, None)
     bounds = statics_bounds(design) | {"surge": (-opt.statics_surge_bound_m, opt.statics_surge_bound_m)}
-    inner = model_group(model)(
-        design=design,
-        cases=chosen,
-        analysis=cases.analysis,
-        rotor=rotor,
-        aero_table=table,
-        cache_dir=cache_dir,
-        bounds=bounds,
-    )
+    inner = model_for_cases(model, design, {opt.case: case}, cases.analysis, opt.cases, cache_dir, bounds=bounds)
     a, chain = cases.analysis, design.mooring.chain
     c = opt.cost
     group = LoggedOptimizationGroup(

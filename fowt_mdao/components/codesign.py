@@ -37,6 +37,7 @@ class SeriesPeak(om.ExplicitComponent):
         self.declare_partials("peak", "series")
 
     def _argmax(self, x: np.ndarray) -> tuple[int, float]:
+        x = np.real(x)  # a complex step leaves the peak at its sample
         values = np.abs(x) if self.options["absolute"] else x
         k = int(np.argmax(values))
         return k, float(np.sign(x[k])) if self.options["absolute"] else 1.0

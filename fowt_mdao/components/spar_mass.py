@@ -97,7 +97,7 @@ class SparMass(om.ExplicitComponent):
                 np.array(inputs["shell_wall_thickness"]),
                 o["shell_density"],
                 inputs["ballast_density"][0],
-                [MassItem(tower.mass, tower.cg_z, tower.inertia_cg), rna],
+                [tower, rna],
                 -inputs["still_water_mooring_force_heave"][0],
                 o["rho"],
                 o["g"],

@@ -63,6 +63,7 @@ def verify_point(design, dlc, case_ids: list[str], cfg, damage_limits: dict, cac
     env, m, c = design.environment, design.mooring, cfg.constraints
     case_fat = fat["case"]
     d_corroded = corroded_chain_diameter(m.chain.nominal_diameter_m, case_fat["corrosion_allowance"], 1.0)
+    layout = mooring_layout(design)
     peaks = {name: [] for name in ("tension", "offset", "acc", "pitch")}
     damage = {"tower_base": [], "fairlead": []}
     for cid, prob, slot in runner.run_all(case_ids):
@@ -70,7 +71,7 @@ def verify_point(design, dlc, case_ids: list[str], cfg, damage_limits: dict, cac
         surge, heave, pitch = get("surge_ts"), get("heave_ts"), get("pitch_ts")
         line = most_loaded_line(get("fairlead_tension"), tuple(m.line_headings_deg))
         md = simulate_fairlead_loads(
-            mooring_layout(design), env.water_depth_m, env.rho_water_kg_m3, env.gravity_m_s2,
+            layout, env.water_depth_m, env.rho_water_kg_m3, env.gravity_m_s2,
             get("time"), surge, heave, pitch, chain=m.chain.model_dump(), line=line,
         )  # fmt: skip
         peaks["tension"].append(float(md.tension.max()))

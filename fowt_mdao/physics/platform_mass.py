@@ -93,6 +93,4 @@ def floating_spar(
         raise UnstableDesignError(
             f"the system's metacentric height is {np.real(gm):.3f} m (must exceed {max(gm_margin, 0.0):g} m)"
         )
-    z = np.asarray(member.z)
-    height = sum(member.fill_length[k] for k in range(z.size - 1))
-    return FloatingSpar(platform, parts["shell"], parts["ballast"], height, gm)
+    return FloatingSpar(platform, parts["shell"], parts["ballast"], sum(member.fill_length), gm)

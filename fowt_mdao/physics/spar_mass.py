@@ -88,11 +88,11 @@ def _moments(pieces, density) -> MassProperties:
     return MassProperties(mass, cg, radial + second - mass * cg**2)
 
 
-def _pieces(m: VerticalMember, z0, z1, r_in_of_hole=None) -> list:
+def _pieces(m: VerticalMember, z0, z1, hole_radius=None) -> list:
     """The interval [z0, z1] split at the member's stations, with the outer and inner radius of each piece.
 
-    With ``r_in_of_hole`` (a radius) the piece's outer radius is the member's inner radius and its
-    inner radius that constant (a cap, a fill with 0): the shell otherwise.
+    With ``hole_radius`` the piece's outer radius is the member's inner radius and its inner radius
+    that constant (a cap; a fill has 0): the shell otherwise.
     """
     z = m.z
     out = []
@@ -102,10 +102,10 @@ def _pieces(m: VerticalMember, z0, z1, r_in_of_hole=None) -> list:
             continue
         outer = lambda s, k=k: _linear(s, z, m.outer_diameter, k) / 2.0  # noqa: E731
         inner = lambda s, k=k, outer=outer: outer(s) - _linear(s, z, m.wall_thickness, k)  # noqa: E731
-        if r_in_of_hole is None:
+        if hole_radius is None:
             out.append((lo, hi, outer, inner))
         else:
-            out.append((lo, hi, inner, lambda s, r=r_in_of_hole: np.zeros_like(s) + r))
+            out.append((lo, hi, inner, lambda s, r=hole_radius: np.zeros_like(s) + r))
     return out
 
 

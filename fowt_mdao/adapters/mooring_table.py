@@ -20,6 +20,7 @@ anchor (positive: the line pulls the fairlead towards its anchor), ``fz`` the ve
 positive downward (a hanging catenary pulls the fairlead down), and ``tension`` = hypot(fx, fz).
 """
 
+import collections
 import dataclasses
 import math
 import time
@@ -100,6 +101,28 @@ class NodeMemo:
 
     def __len__(self) -> int:
         return len(self.nodes)
+
+
+#: layouts whose solved nodes a process keeps (a co-design's linearisation perturbs four per point)
+SHARED_MEMOS = 32
+_SHARED: "collections.OrderedDict[tuple, NodeMemo]" = collections.OrderedDict()
+
+
+def shared_memo(
+    layout: MooringLayout, environment: tuple[float, float, float], spacing: tuple[float, float]
+) -> NodeMemo:
+    """The process's :class:`NodeMemo` for one layout, environment and spacing, shared by every table on it.
+
+    The load cases of an evaluation move one line over overlapping boxes, so their tables share
+    most nodes; a node is solved from MoorPy's cold start, so sharing changes no value. The
+    :data:`SHARED_MEMOS` most recently used layouts are kept.
+    """
+    key = (layout, tuple(environment), tuple(spacing))
+    memo = _SHARED.pop(key, None)
+    _SHARED[key] = memo = NodeMemo(layout, environment, spacing) if memo is None else memo
+    while len(_SHARED) > SHARED_MEMOS:
+        _SHARED.popitem(last=False)
+    return memo
 
 
 def _lattice_indices(bounds: tuple[float, float], h: float) -> np.ndarray | None:
@@ -239,6 +262,11 @@ class MooringTable:
             )
         tension, fx, fz = np.moveaxis(self._spline(np.stack([span, z], axis=-1)), -1, 0)
         return FairleadLoads(tension=tension, fx=fx, fz=fz)
+
+    def coordinate_slopes(self, span: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """D(tension, fx, fz)/d span and d/d fairlead z (3, n) [N/m] of the interpolant, inside the box."""
+        xi = np.stack([np.asarray(span, float), np.asarray(z, float)], axis=-1)
+        return tuple(np.moveaxis(self._spline(xi, nu=nu), -1, 0) for nu in ((1, 0), (0, 1)))
 
     def __call__(self, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray) -> FairleadLoads:
         """Loads for platform motions: surge, heave [m], pitch [rad] (same shapes).

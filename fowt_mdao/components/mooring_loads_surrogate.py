@@ -15,7 +15,20 @@ from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.registry import MOORING_FALLBACKS
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, surrogate_fairlead_loads
-from fowt_mdao.surrogates.mooring_windows import layout_scalars
+from fowt_mdao.surrogates.mooring_windows import SCALAR_NAMES, layout_scalars
+
+#: geometry input -> d(d, l, z, R)/d input of the network's line scalars (Table 13)
+_SCALAR_SLOPES = {
+    "chain_diameter": (1.0, 0.0, 0.0, 0.0),
+    "fairlead_radius": (0.0, 0.0, 0.0, -1.0),
+    "fairlead_z": (0.0, 0.0, 1.0, 0.0),
+    "anchor_radius": (0.0, 0.0, 0.0, 1.0),
+    "line_length": (0.0, 1.0, 0.0, 0.0),
+}
+
+
+def _inputs_key(inputs) -> bytes:
+    return b"".join(np.asarray(inputs[name], float).tobytes() for name in LOAD_INPUTS)
 
 
 class MooringTensionSurrogate(MooringTensionQuasiStatic):
@@ -43,69 +56,96 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
     def declare_load_partials(self) -> None:
         """None: the component is matrix-free (:meth:`compute_jacvec_product`)."""
         self._linear: dict | None = None
+        self._computed: tuple[bytes, dict] | None = None  # the last compute's inputs and loads
 
     def compute_partials(self, inputs, partials):
         """None: see :meth:`compute_jacvec_product`."""
 
     def compute_jacvec_product(self, inputs, d_inputs, d_outputs, mode):
-        """Products with the motion records (exact through the network) and the geometry (central differences).
+        """Products with the motion records and the geometry, exact through the network.
 
         The motions reach the network through the fairlead's path x_F, z_F (sample by sample), the
-        resampling, the windows and the network (:meth:`MooringPredictor.network_product`); a
-        residual model adds the quasi-static table's slopes, and T = hypot(F_x, F_z). Outside the
-        domain with the quasi-static fallback the products are the table's. The five geometry
-        columns are central differences of the whole component, computed once per linearisation.
+        resampling, the windows and the network (:meth:`MooringPredictor.tangent`,
+        :meth:`MooringPredictor.adjoint`); a residual model adds the quasi-static table's slopes,
+        and T = hypot(F_x, F_z). The geometry reaches the network through its line scalars (d, l,
+        z, R: linear in the inputs) and through x_F = span - (R - r_F), z_F, which the position
+        inputs move (:meth:`position_slopes`); a residual model adds the table's own geometry
+        slopes (:meth:`geometry_slopes`). So each product is one pass through the network, whatever
+        it seeds. Outside the domain with the quasi-static fallback the products are the table's.
         """
         lin = self._linearise(inputs)
+        geometry = [g for g in MOORING_GEOMETRY if g in d_inputs]
         if mode == "fwd":
             dm = [d_inputs[m] if m in d_inputs else 0.0 for m in MOTIONS]
-            d = self._motion_tangent(lin, dm)
-            for g in MOORING_GEOMETRY:
-                if g in d_inputs:
-                    for k in range(3):
-                        d[k] = d[k] + lin["geometry"][g][k] * d_inputs[g].item()
+            d = self._tangent(lin, dm, {g: d_inputs[g].item() for g in geometry})
             for k, key in enumerate(LOAD_OUTPUTS):
                 if key in d_outputs:
                     d_outputs[key] += d[k]
             return
         n = self.options["n_time"]
         bar = [d_outputs[k] if k in d_outputs else np.zeros(n) for k in LOAD_OUTPUTS]
-        for m, value in zip(MOTIONS, self._motion_adjoint(lin, bar), strict=True):
+        motions, weight = self._adjoint(lin, bar)
+        for m, value in zip(MOTIONS, motions, strict=True):
             if m in d_inputs:
                 d_inputs[m] += value
-        for g in MOORING_GEOMETRY:
-            if g in d_inputs:
-                d_inputs[g] += sum(np.dot(lin["geometry"][g][k], bar[k]) for k in range(3))
+        for g in geometry:
+            d_inputs[g] += weight(g)
 
-    def _motion_tangent(self, lin: dict, dm: list) -> list[np.ndarray]:
-        qs = lin["table"]
+    def _tangent(self, lin: dict, dm: list, dg: dict[str, float]) -> list[np.ndarray]:
+        """D(tension, fx, fz) for motion changes ``dm`` and geometry changes ``dg``."""
+        qs, geo, n = lin["table"], lin["table_geometry"], self.options["n_time"]
         if lin["network"] is None:  # the quasi-static fallback
-            return [sum(qs[k, m] * v for m, v in zip(MOTIONS, dm, strict=True)) for k in LOAD_OUTPUTS]
-        dx = sum(lin["path"][0][m] * v for m, v in zip(MOTIONS, dm, strict=True))
-        dz = sum(lin["path"][1][m] * v for m, v in zip(MOTIONS, dm, strict=True))
-        n = self.options["n_time"]
-        dfx, dfz = self._surrogate.network_product(*lin["network"], tangent=(dx + np.zeros(n), dz + np.zeros(n)))
+            return [
+                sum(qs[key, m] * v for m, v in zip(MOTIONS, dm, strict=True))
+                + sum(geo[g][k] * v for g, v in dg.items())
+                + np.zeros(n)
+                for k, key in enumerate(LOAD_OUTPUTS)
+            ]
+        d_scalars = sum((np.array(_SCALAR_SLOPES[g], float) * v for g, v in dg.items()), np.zeros(len(SCALAR_NAMES)))
+        dx = sum(lin["path"][0][m] * v for m, v in zip(MOTIONS, dm, strict=True)) + np.zeros(n) - d_scalars[3]
+        dz = sum(lin["path"][1][m] * v for m, v in zip(MOTIONS, dm, strict=True)) + np.zeros(n)
+        for g, v in dg.items():
+            if g in lin["positions"]:
+                dx = dx + lin["positions"][g][0] * v
+                dz = dz + lin["positions"][g][1] * v
+        dfx, dfz = self._surrogate.tangent(lin["network"], d_scalars, dx, dz)
         if qs is not None:  # residual model: the quasi-static baseline's slopes
             dfx = dfx + sum(qs["fairlead_fx_ts", m] * v for m, v in zip(MOTIONS, dm, strict=True))
             dfz = dfz + sum(qs["fairlead_fz_ts", m] * v for m, v in zip(MOTIONS, dm, strict=True))
+            for g, v in dg.items():
+                dfx, dfz = dfx + geo[g][1] * v, dfz + geo[g][2] * v
         fx, fz, t = lin["loads"]
         return [(fx * dfx + fz * dfz) / t, dfx, dfz]
 
-    def _motion_adjoint(self, lin: dict, bar: list[np.ndarray]) -> list[np.ndarray]:
-        qs = lin["table"]
+    def _adjoint(self, lin: dict, bar: list[np.ndarray]):
+        """Weights on the motions, and a function giving a geometry input's weight (:meth:`_tangent` transposed)."""
+        qs, geo = lin["table"], lin["table_geometry"]
         if lin["network"] is None:
-            return [sum(qs[k, m] * b for k, b in zip(LOAD_OUTPUTS, bar, strict=True)) for m in MOTIONS]
+            motions = [sum(qs[k, m] * b for k, b in zip(LOAD_OUTPUTS, bar, strict=True)) for m in MOTIONS]
+            return motions, lambda g: sum(np.dot(geo[g][k], bar[k]) for k in range(3))
         fx, fz, t = lin["loads"]
         bfx, bfz = bar[1] + bar[0] * fx / t, bar[2] + bar[0] * fz / t
-        bx, bz = self._surrogate.network_product(*lin["network"], adjoint=(bfx, bfz))
-        out = [lin["path"][0][m] * bx + lin["path"][1][m] * bz for m in MOTIONS]
+        bar_s, bx, bz = self._surrogate.adjoint(lin["network"], bfx, bfz)
+        motions = [lin["path"][0][m] * bx + lin["path"][1][m] * bz for m in MOTIONS]
         if qs is not None:
-            out = [o + qs["fairlead_fx_ts", m] * bfx + qs["fairlead_fz_ts", m] * bfz for o, m in zip(out, MOTIONS)]
-        return out
+            motions = [
+                o + qs["fairlead_fx_ts", m] * bfx + qs["fairlead_fz_ts", m] * bfz for o, m in zip(motions, MOTIONS)
+            ]
+
+        def weight(g: str) -> float:
+            d_scalars = np.array(_SCALAR_SLOPES[g], float)
+            w = float(bar_s @ d_scalars) - d_scalars[3] * bx.sum()
+            if g in lin["positions"]:
+                w += np.dot(lin["positions"][g][0], bx) + np.dot(lin["positions"][g][1], bz)
+            if geo is not None:
+                w += np.dot(geo[g][1], bfx) + np.dot(geo[g][2], bfz)
+            return w
+
+        return motions, weight
 
     def _linearise(self, inputs) -> dict:
         """What the products need at the current inputs, computed once per point."""
-        key = tuple(np.asarray(inputs[name]).tobytes() for name in LOAD_INPUTS)
+        key = _inputs_key(inputs)
         if self._linear is not None and self._linear["key"] == key:
             return self._linear
         layout = self.layout(inputs)
@@ -118,17 +158,23 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         except SurrogateDomainError:
             inside = False
         values = {name: np.array(inputs[name], copy=True) for name in LOAD_INPUTS}
-        out = {k: np.zeros(self.options["n_time"]) for k in LOAD_OUTPUTS}
-        self.compute(values, out)  # the current table (the baseline or fallback) and loads
-        table = self.table_slopes(values) if (not inside or self._surrogate.target == "residual") else None
-        lin = {"key": key, "table": table, "network": None, "geometry": {}}
+        if self._computed is None or self._computed[0] != key:
+            self.compute(values, {k: np.zeros(self.options["n_time"]) for k in LOAD_OUTPUTS})
+        out = self._computed[1]  # and the current table (the baseline or fallback)
+        with_table = not inside or self._surrogate.target == "residual"
+        lin = {
+            "key": key,
+            "table": self.table_slopes(values) if with_table else None,
+            "table_geometry": self.geometry_slopes(values) if with_table else None,
+            "network": None,
+        }
         if inside:
             x_f, z_f = line_fairlead_motion(layout, *motions, line)
-            lin["network"] = (scalars, x_f, z_f, self.options["dt"])
+            lin["network"] = self._surrogate.linearise(scalars, x_f, z_f, self.options["dt"])
             slopes = motion_slopes(lambda *m: line_fairlead_motion(layout, *m, line), motions)
             lin["path"] = tuple({m: per[j] for m, per in slopes.items()} for j in range(2))
             lin["loads"] = (out["fairlead_fx_ts"], out["fairlead_fz_ts"], out["fairlead_tension_ts"])
-        lin["geometry"] = {name: list(columns) for name, columns in self.geometry_slopes(values).items()}
+            lin["positions"] = self.position_slopes(values)
         self._linear = lin
         return lin
 
@@ -152,3 +198,4 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             raise om.AnalysisError(f"{self.msginfo}: {exc}") from exc
         for key, value in zip(LOAD_OUTPUTS, loads, strict=True):
             outputs[key] = value
+        self._computed = (_inputs_key(inputs), {k: np.array(outputs[k], copy=True) for k in LOAD_OUTPUTS})

@@ -82,6 +82,12 @@ class MooringTensionMoorDyn(MooringTensionQuasiStatic):
 
         return difference(moved, step, lambda: self._loads(values), om.AnalysisError, "the MoorDyn loads")
 
+    def _loads(self, values: dict) -> np.ndarray:
+        """(tension, fx, fz) of a MoorDyn run at ``values`` (scratch outputs)."""
+        res = {out: np.zeros(self.options["n_time"]) for out in LOAD_OUTPUTS}
+        self.compute(values, res)
+        return np.stack([res[out] for out in LOAD_OUTPUTS])
+
     def _full_jacobian(self, inputs) -> dict[str, np.ndarray]:
         """Input -> d(tension, fx, fz)/d input, shape (3, n_time, size), column by column (cached per point)."""
         key = b"".join(np.asarray(inputs[name], float).tobytes() for name in LOAD_INPUTS)

@@ -3,10 +3,10 @@
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.adapters.mooring_table import MooringTable, NodeMemo
+from fowt_mdao.adapters.mooring_table import MooringTable, NodeMemo, shared_memo
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components.mooring_statics import GEOMETRY_STEPS, MOORING_GEOMETRY, layout_from_inputs
-from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, most_loaded_line
+from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, fairlead_span_height, most_loaded_line
 from fowt_mdao.physics.physics_errors import MooringError
 
 MOTIONS = {"surge_ts": "m", "heave_ts": "m", "pitch_ts": "rad"}
@@ -14,6 +14,10 @@ _MOTION_STEPS = (1e-4, 1e-4, 1e-6)  # inside the table's spline, far below its n
 LOAD_OUTPUTS = ("fairlead_tension_ts", "fairlead_fx_ts", "fairlead_fz_ts")
 #: every input the loads depend on, as the differences copy them
 LOAD_INPUTS = (*MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
+#: geometry that moves the fairlead relative to its anchor, and the line's own properties with their steps
+POSITIONS = ("fairlead_radius", "fairlead_z", "anchor_radius")
+LINE_PROPERTIES = {n: step for n, step in zip(MOORING_GEOMETRY, GEOMETRY_STEPS, strict=True) if n not in POSITIONS}
+_POSITION_STEP = 1e-4  # m, for the kinematics' central differences
 
 
 def motion_slopes(fn, motions: list[np.ndarray]) -> dict[str, tuple[np.ndarray, ...]]:
@@ -45,8 +49,8 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
     current record, so results do not depend on the order of evaluations.
 
     Partials: the loads at a time step depend on the motion at that step alone (diagonal), by
-    central differences through the same table; the geometry by central differences that rebuild
-    the table; the mean tensions only pick the line (none).
+    central differences through the same table; the geometry as :meth:`geometry_slopes`; the mean
+    tensions only pick the line (none).
     """
 
     DECLARES_PARTIALS = True  # exact totals through this component (optimize/problem.exact_totals)
@@ -112,34 +116,57 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
             for out, column in zip(LOAD_OUTPUTS, columns, strict=True):
                 partials[out, name] = column
 
-    def _loads(self, values: dict) -> np.ndarray:
-        """(tension, fx, fz) of this component's own compute at ``values`` (scratch outputs)."""
+    def _table_loads(self, values: dict) -> np.ndarray:
+        """(tension, fx, fz) of the quasi-static table at ``values`` (scratch outputs)."""
         res = {out: np.zeros(self.options["n_time"]) for out in LOAD_OUTPUTS}
-        self.compute(values, res)
+        MooringTensionQuasiStatic.compute(self, values, res)
         return np.stack([res[out] for out in LOAD_OUTPUTS])
 
-    def geometry_slopes(self, inputs) -> dict[str, np.ndarray]:
-        """Geometry input -> d(tension, fx, fz)/d input (3, n_time): central differences of the whole compute.
+    def position_slopes(self, inputs) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        """Fairlead or anchor position input -> (d span, d z)/d input of the line's fairlead, per sample.
 
-        Steps above MoorPy's ~1e-4 m catenary tolerance (0.1 mm of diameter, 1 cm otherwise), one
-        side where the other leaves the domain; the component's own table and node memo are left as they were.
+        Central differences of the rigid-body kinematics alone (no solves: smooth at any step).
         """
         values = {name: np.array(inputs[name], copy=True) for name in LOAD_INPUTS}
-        saved, out = (self._table, self._memo), {}
+        motions = [values[m] for m in MOTIONS]
+        line = most_loaded_line(values["fairlead_tension"], self.options["headings_deg"])
+        out = {}
+        for name in POSITIONS:
+            ends = []
+            for sign in (1.0, -1.0):
+                moved = values | {name: values[name] + sign * _POSITION_STEP}
+                ends.append(fairlead_span_height(self.layout(moved), *motions, line))
+            out[name] = tuple((a - b) / (2.0 * _POSITION_STEP) for a, b in zip(*ends, strict=True))
+        return out
+
+    def geometry_slopes(self, inputs) -> dict[str, np.ndarray]:
+        """Geometry input -> d(tension, fx, fz)/d input (3, n_time) of the table's loads.
+
+        A catenary on a flat seabed feels the fairlead and anchor positions only through the
+        fairlead's span and height: those columns are the table's spline gradient times the
+        kinematics' slopes (:meth:`position_slopes`). The diameter and length change the catenary
+        itself: central differences that rebuild the table, with steps above MoorPy's ~1e-4 m
+        tolerance (0.1 mm of diameter, 1 cm of length), one side where the other leaves the
+        domain; the component's own table and node memo are left as they were.
+        """
+        values = {name: np.array(inputs[name], copy=True) for name in LOAD_INPUTS}
+        table = self._current_table(values)
+        span, z = fairlead_span_height(self.layout(values), *(values[m] for m in MOTIONS), table.line)
+        d_span, d_z = table.coordinate_slopes(span, z)
+        out = {name: d_span * ds + d_z * dz for name, (ds, dz) in self.position_slopes(values).items()}
+        saved = (self._table, self._memo)
 
         def at(name: str, offset: float) -> np.ndarray:
-            moved = dict(values)
-            moved[name] = values[name] + offset
-            return self._loads(moved)
+            return self._table_loads(values | {name: values[name] + offset})
 
         try:
-            for name, step in zip(MOORING_GEOMETRY, GEOMETRY_STEPS, strict=True):
+            for name, step in LINE_PROPERTIES.items():
                 out[name] = difference(
-                    lambda h, n=name: at(n, h), step, lambda: self._loads(values), om.AnalysisError, name
+                    lambda h, n=name: at(n, h), step, lambda: self._table_loads(values), om.AnalysisError, name
                 )
         finally:
             self._table, self._memo = saved
-        return out
+        return {name: out[name] for name in MOORING_GEOMETRY}
 
     def table_slopes(self, inputs) -> dict[tuple[str, str], np.ndarray]:
         """(output, motion) -> the table's slope at every sample, by central differences through it."""
@@ -166,7 +193,7 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         if table is None or table.layout != layout or table.line != line or table.box != candidate:
             environment = (o["water_depth"], o["rho"], o["g"])
             if self._memo is None or self._memo.key != (layout, environment, tuple(o["spacing"])):
-                self._memo = NodeMemo(layout, environment, o["spacing"])  # one layout's nodes at a time
+                self._memo = shared_memo(layout, environment, o["spacing"])  # with the other cases' tables
             table = MooringTable(layout, *environment, candidate, o["spacing"], line, self._memo)
             self._table = table
         return table

@@ -36,9 +36,9 @@ class Scaler:
 
 
 _ACTIVATIONS = {"relu": lambda z: np.maximum(z, 0.0), "sigmoid": lambda z: 1.0 / (1.0 + np.exp(-z))}
-#: their derivatives at the pre-activation z (ReLU's at 0 taken as 0, as torch does)
+#: their derivatives at the pre-activation z (ReLU's at 0 taken as 0, as torch does; a boolean mask)
 _SLOPES = {
-    "relu": lambda z: (z > 0.0).astype(float),
+    "relu": lambda z: z > 0.0,
     "sigmoid": lambda z: np.exp(-z) / (1.0 + np.exp(-z)) ** 2,
 }
 
@@ -82,27 +82,30 @@ class Mlp:
                 tangent = slope[:, :, None] * tangent
         return tangent
 
-    def tangent(self, z: np.ndarray, dz: np.ndarray) -> np.ndarray:
-        """Forward product: the change of the outputs (n, n_out) for input changes dz (n, n_in) at z."""
-        for k, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
-            z, dz = z @ w.T + b, dz @ w.T
-            if k < len(self.weights) - 1:
-                dz = _SLOPES[self.activation](z) * dz
-                z = _ACTIVATIONS[self.activation](z)
-        return dz
+    def hidden_slopes(self, pre: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Each hidden activation's slope (n, n_hidden) from the first layer's pre-activations ``pre``.
 
-    def adjoint(self, z: np.ndarray, bar: np.ndarray) -> np.ndarray:
-        """Reverse product: d(bar . outputs)/d inputs (n, n_in) at inputs z for output weights bar (n, n_out)."""
-        slopes = []
-        for k, (w, b) in enumerate(zip(self.weights, self.biases, strict=True)):
-            z = z @ w.T + b
+        What the products (:meth:`tangent_after_first`, :meth:`adjoint_to_first`) reuse at one point;
+        ReLU's slopes are kept as boolean masks.
+        """
+        act, slope = _ACTIVATIONS[self.activation], _SLOPES[self.activation]
+        slopes, z = [], pre
+        for k in range(1, len(self.weights)):
+            slopes.append(slope(z))
             if k < len(self.weights) - 1:
-                slopes.append(_SLOPES[self.activation](z))
-                z = _ACTIVATIONS[self.activation](z)
-        for k in range(len(self.weights) - 1, -1, -1):
-            if k < len(self.weights) - 1:
-                bar = bar * slopes[k]
-            bar = bar @ self.weights[k]
+                z = act(z) @ self.weights[k].T + self.biases[k]
+        return tuple(slopes)
+
+    def tangent_after_first(self, slopes: tuple[np.ndarray, ...], dpre: np.ndarray) -> np.ndarray:
+        """Forward product: output changes (n, n_out) for first-layer pre-activation changes ``dpre``."""
+        for k, s in enumerate(slopes, start=1):
+            dpre = (s * dpre) @ self.weights[k].T
+        return dpre
+
+    def adjoint_to_first(self, slopes: tuple[np.ndarray, ...], bar: np.ndarray) -> np.ndarray:
+        """Reverse product: weights on the first layer's pre-activations (n, n_hidden) for output weights ``bar``."""
+        for k in range(len(slopes), 0, -1):
+            bar = (bar @ self.weights[k]) * slopes[k - 1]
         return bar
 
     def with_input_scaling(self, scaler: Scaler) -> "Mlp":

@@ -17,11 +17,7 @@ from fowt_mdao.surrogates.mooring_windows import (
     SCALAR_NAMES,
     WindowLayer,
     layout_scalars,
-    window_adjoint,
-    window_features,
 )
-
-ROWS_PER_BLOCK = 8192  # time steps whose window features are built and evaluated at once (~21 MB)
 
 
 def scalar_domain(levels: dict[str, tuple[float, float]]) -> dict[str, list[float]]:
@@ -177,48 +173,39 @@ class MooringPredictor:
             baseline = quasi_static_loads(layout, x_f, z_f, physics.rho, physics.g)
         return fx + baseline[0], fz + baseline[1]
 
-    def network_product(
-        self,
-        scalars: np.ndarray,
-        x_f: np.ndarray,
-        z_f: np.ndarray,
-        dt: float,
-        tangent: tuple[np.ndarray, np.ndarray] | None = None,
-        adjoint: tuple[np.ndarray, np.ndarray] | None = None,
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Products of :meth:`network_loads` with its motion derivatives at fixed line scalars.
-
-        ``tangent`` (dx_F, dz_F) gives (dF_x, dF_z); ``adjoint`` weights on (F_x, F_z) give the
-        weights on (x_F, z_F). Resampling, windows and output scaling are linear; the network's own
-        products are exact (:meth:`Mlp.tangent`, :meth:`Mlp.adjoint`).
-        """
+    def linearise(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, dt: float) -> "NetworkPoint":
+        """The network along one record (motion sampled at ``dt``): what its products reuse."""
         step = self.metadata["sample_dt_s"]
         t = np.arange(x_f.size) * dt
         grid = np.arange(0.0, t[-1] + 1e-9, step)
         down, back = _interp_weights(grid, t), _interp_weights(t, grid)
-        xs, zs = _interp_apply(*down, x_f), _interp_apply(*down, z_f)
-        form = self.metadata.get("window_form", "absolute")
-        scalars, half = np.asarray(scalars, float), int(self.metadata["half_width"])
-        model = self.unscaled_model
-        scale = self.y_scaler.std * 1e3  # network output -> N
-        if tangent is not None:
-            dxs, dzs = _interp_apply(*down, tangent[0]), _interp_apply(*down, tangent[1])
-            dy = np.empty((grid.size, 2))
-            for start in range(0, grid.size, ROWS_PER_BLOCK):
-                rows = slice(start, min(start + ROWS_PER_BLOCK, grid.size))
-                feats = window_features(scalars, xs, zs, half, rows=rows, form=form)
-                dfeats = window_features(np.zeros_like(scalars), dxs, dzs, half, rows=rows, form=form)
-                dy[rows] = model.tangent(feats, dfeats) * scale
-            return _interp_apply(*back, dy[:, 0]), _interp_apply(*back, dy[:, 1])
-        bar_y = np.column_stack([_interp_transpose(*back, b, grid.size) for b in adjoint]) * scale
-        bar_xs, bar_zs = np.zeros(grid.size), np.zeros(grid.size)
-        for start in range(0, grid.size, ROWS_PER_BLOCK):
-            rows = slice(start, min(start + ROWS_PER_BLOCK, grid.size))
-            feats = window_features(scalars, xs, zs, half, rows=rows, form=form)
-            bx, bz = window_adjoint(model.adjoint(feats, bar_y[rows]), grid.size, scalars.size, half, rows, form)
-            bar_xs += bx
-            bar_zs += bz
-        return _interp_transpose(*down, bar_xs, t.size), _interp_transpose(*down, bar_zs, t.size)
+        pre = self.window_layer(np.asarray(scalars, float), _interp_apply(*down, x_f), _interp_apply(*down, z_f))
+        return NetworkPoint(x_f.size, down, back, self.unscaled_model.hidden_slopes(pre))
+
+    def tangent(
+        self, point: "NetworkPoint", d_scalars: np.ndarray, dx_f: np.ndarray, dz_f: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Changes (dF_x, dF_z) [N] of :meth:`network_loads` at ``point`` for changes of the scalars and motion.
+
+        Resampling, windows and output scaling are linear; the first layer is applied by FFT
+        (:meth:`WindowLayer.linear`) and the hidden layers through their slopes at the point.
+        """
+        dpre = self.window_layer.linear(
+            np.asarray(d_scalars, float), _interp_apply(*point.down, dx_f), _interp_apply(*point.down, dz_f)
+        )
+        dy = self.unscaled_model.tangent_after_first(point.slopes, dpre) * (self.y_scaler.std * 1e3)
+        return _interp_apply(*point.back, dy[:, 0]), _interp_apply(*point.back, dy[:, 1])
+
+    def adjoint(
+        self, point: "NetworkPoint", bar_fx: np.ndarray, bar_fz: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Weights on (scalars, x_F, z_F) for weights (bar F_x, bar F_z) on the loads (:meth:`tangent` transposed)."""
+        n_grid = point.slopes[0].shape[0]
+        bar_y = np.column_stack([_interp_transpose(*point.back, b, n_grid) for b in (bar_fx, bar_fz)])
+        bar_pre = self.unscaled_model.adjoint_to_first(point.slopes, bar_y * (self.y_scaler.std * 1e3))
+        bar_s, bar_xs, bar_zs = self.window_layer.transpose(bar_pre)
+        n = point.n_samples
+        return bar_s, _interp_transpose(*point.down, bar_xs, n), _interp_transpose(*point.down, bar_zs, n)
 
     def network_loads(
         self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, dt: float
@@ -236,6 +223,16 @@ class MooringPredictor:
         return np.interp(t, grid, y[:, 0]), np.interp(t, grid, y[:, 1])
 
 
+@dataclass(frozen=True)
+class NetworkPoint:
+    """The mooring network linearised along one record (:meth:`MooringPredictor.linearise`)."""
+
+    n_samples: int  # samples of the record
+    down: tuple[np.ndarray, np.ndarray]  # interpolation from the record to the training step
+    back: tuple[np.ndarray, np.ndarray]  # and back
+    slopes: tuple[np.ndarray, ...]  # each hidden layer's activation slopes (n_grid, n_hidden)
+
+
 def _interp_weights(x_new: np.ndarray, x_old: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Left indices and weights of ``np.interp(x_new, x_old, .)`` inside the grid (linear in the values)."""
     i = np.clip(np.searchsorted(x_old, x_new, side="right") - 1, 0, x_old.size - 2)
@@ -248,10 +245,7 @@ def _interp_apply(i: np.ndarray, w: np.ndarray, values: np.ndarray) -> np.ndarra
 
 
 def _interp_transpose(i: np.ndarray, w: np.ndarray, bar: np.ndarray, n_old: int) -> np.ndarray:
-    out = np.zeros(n_old)
-    np.add.at(out, i, (1.0 - w) * bar)
-    np.add.at(out, i + 1, w * bar)
-    return out
+    return np.bincount(i, (1.0 - w) * bar, n_old) + np.bincount(i + 1, w * bar, n_old)
 
 
 def surrogate_fairlead_loads(

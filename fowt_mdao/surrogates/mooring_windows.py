@@ -50,35 +50,6 @@ def window_features(
     return out
 
 
-def window_adjoint(
-    bar: np.ndarray, n_samples: int, n_scalars: int, half_width: int, rows: slice, form: str = "absolute"
-) -> tuple[np.ndarray, np.ndarray]:
-    """Transpose of :func:`window_features` in the motions: weights (rows, features) -> per sample of x_F, z_F.
-
-    The features are linear in the motions (the edge padding repeats the end samples), so this is
-    the adjoint of that map; the scalars' columns are left out.
-    """
-    rows = range(*rows.indices(n_samples))
-    width = 2 * half_width + 1
-    order = list(range(width))
-    if form == "relative":
-        order = [half_width, *(j for j in order if j != half_width)]
-    out = []
-    for k in range(2):
-        padded = np.zeros(n_samples + 2 * half_width)
-        first = n_scalars + k * width
-        for c, j in enumerate(order):
-            col = bar[:, first + c]
-            padded[rows.start + j : rows.stop + j] += col
-            if form == "relative" and c > 0:
-                padded[rows.start + half_width : rows.stop + half_width] -= col
-        series = padded[half_width : half_width + n_samples].copy()
-        series[0] += padded[:half_width].sum()
-        series[-1] += padded[half_width + n_samples :].sum()
-        out.append(series)
-    return out[0], out[1]
-
-
 def _shifted(padded: np.ndarray, j: int, n: int, rows: np.ndarray | range | None) -> np.ndarray:
     """Window column ``j`` (sample t - half_width + j) of every row (a view for all rows or a range)."""
     if rows is None:
@@ -141,16 +112,44 @@ class WindowLayer:
             window_taps(weights[:, n_scalars + k * width : n_scalars + (k + 1) * width], half_width, form)
             for k in range(2)
         ]
-        self._spectra: dict[int, list[np.ndarray]] = {}
+        self._spectra: dict[int, list[np.ndarray]] = {}  # reversed taps (correlation), per FFT length
+        self._taps_spectra: dict[int, list[np.ndarray]] = {}  # taps (convolution), per FFT length
 
     def __call__(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray) -> np.ndarray:
         """Pre-activations (n, n_out) of every time step of the record."""
+        return self._apply(scalars, x_f, z_f, self.bias)
+
+    def linear(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray) -> np.ndarray:
+        """The layer without its bias (n, n_out): the pre-activations' change for changes of scalars and motions."""
+        return self._apply(scalars, x_f, z_f, 0.0)
+
+    def transpose(self, bar: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Adjoint of :meth:`linear`: weights (n, n_out) on the pre-activations -> on the scalars, x_F and z_F.
+
+        Each motion's weights are the convolution of every unit's weights with its taps (one FFT
+        per unit), summed over the units and folded back from the edge padding.
+        """
+        n, h = bar.shape[0], self.half_width
+        size = next_fast_len(n + 2 * h, real=True)  # the full convolution, unwrapped
+        if size not in self._taps_spectra:
+            self._taps_spectra[size] = [np.fft.rfft(t, size, axis=1) for t in self.taps]
+        spectrum = np.fft.rfft(np.ascontiguousarray(bar.T), size, axis=1)  # contiguous rows: 3x faster
+        out = []
+        for taps_spectrum in self._taps_spectra[size]:
+            padded = np.fft.irfft(np.einsum("uf,uf->f", spectrum, taps_spectrum), size)[: n + 2 * h]
+            series = padded[h : h + n].copy()
+            series[0] += padded[:h].sum()
+            series[-1] += padded[h + n :].sum()
+            out.append(series)
+        return self.weights[:, : self.n_scalars].T @ bar.sum(axis=0), out[0], out[1]
+
+    def _apply(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, bias) -> np.ndarray:
         n, h = x_f.size, self.half_width
         width = 2 * h + 1
         size = next_fast_len(n + 2 * h + width - 1, real=True)
         if size not in self._spectra:
             self._spectra[size] = [np.fft.rfft(t[:, ::-1], size, axis=1) for t in self.taps]
-        constant = self.bias + self.weights[:, : self.n_scalars] @ scalars
+        constant = bias + self.weights[:, : self.n_scalars] @ scalars
         spectrum = 0.0
         for series, taps, taps_spectrum in zip((x_f, z_f), self.taps, self._spectra[size], strict=True):
             mean = float(np.mean(series))

@@ -147,9 +147,9 @@ def test_matrix_free_products(design, fallback):
     # per block relative to its largest entry. The motions against 1e-8 steps (few ReLU kinks
     # crossed): measured at most 4.6e-6 inside, 5.9e-6 on the fallback (round-off), held at 1.3e-5.
     # The geometry against 1 mm steps: on the fallback 3.3e-8 (the table alone), held at 7e-8;
-    # inside 1.7e-2, held at 3.5e-2: the network's kinks in the line scalars and MoorPy's ~1e-4 m
-    # tolerance in the rebuilt baseline tables make these columns good to about 2 %
+    # inside 8.0e-3 (exact through the network; the differences cross its ReLU kinks in the line
+    # scalars, and MoorPy's ~1e-4 m tolerance enters the rebuilt baseline tables), held at 1.6e-2
     motions = {"c": {k: v for k, v in fine["c"].items() if k[1].endswith("_ts")}}
     shape = {"c": {k: v for k, v in wide["c"].items() if k[1] in MOORING_GEOMETRY}}
     assert_check_partials(scaled(motions), atol=1.3e-5, rtol=0.0)
-    assert_check_partials(scaled(shape), atol=7e-8 if fallback else 3.5e-2, rtol=0.0)
+    assert_check_partials(scaled(shape), atol=7e-8 if fallback else 1.6e-2, rtol=0.0)

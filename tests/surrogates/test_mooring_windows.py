@@ -32,6 +32,31 @@ def test_window_layer_equals_the_feature_matrix_times_the_layer(form):
     assert np.abs(fast - dense).max() < 7e-15 * np.abs(dense).max()
 
 
+@pytest.mark.parametrize("form", ["absolute", "relative"])
+def test_window_layer_transpose_is_the_feature_matrix_transposed(form):
+    """The FFT convolutions give the dense layer's transpose: weights on the pre-activations -> on the inputs."""
+    rng = np.random.default_rng(11)
+    n, half = 2001, 30
+    w, b = rng.normal(size=(12, 4 + 2 * (2 * half + 1))), rng.normal(size=12)
+    bar = rng.normal(size=(n, 12))
+    layer = WindowLayer(w, b, 4, half, form)
+    bar_s, bar_x, bar_z = layer.transpose(bar)
+    # FFT round-off, measured: 6.0e-18 of sum |bar| on the motions, 1.3e-15 of the largest on the scalars, 7.5e-16
+    # of the largest pre-activation for the linear part; held at about three times that
+    # the dense transpose: column j of the features is the linear map of unit motions at sample j
+    for k, got in ((0, bar_x), (1, bar_z)):
+        for j in (0, 1, half, n // 2, n - 2, n - 1):  # the padded ends fold onto the first and last samples
+            unit = np.zeros((2, n))
+            unit[k, j] = 1.0
+            expected = np.sum(bar * (window_features(np.zeros(4), *unit, half, form=form) @ w.T))
+            assert abs(got[j] - expected) < 2e-17 * np.abs(bar).sum()
+    np.testing.assert_allclose(bar_s, (bar @ w)[:, :4].sum(axis=0), rtol=0, atol=4e-15 * np.abs(bar_s).max())
+    # and the linear part without bias
+    x, z = rng.normal(size=n), rng.normal(size=n)
+    dense = window_features(np.ones(4), x, z, half, form=form) @ w.T
+    np.testing.assert_allclose(layer.linear(np.ones(4), x, z), dense, rtol=0, atol=2e-15 * np.abs(dense).max())
+
+
 def test_line_scalars():
     assert np.allclose(line_scalars(0.07, 902.2, -70.0, -320.0, 5.2, 845.2), [0.07, 902.2, 250.0, 840.0])
 

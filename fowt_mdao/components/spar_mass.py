@@ -80,7 +80,7 @@ class SparMass(om.ExplicitComponent):
         for of, wrt in _DEPENDS.items():
             self.declare_partials(of, wrt)
 
-    def compute(self, inputs, outputs):
+    def compute(self, inputs, outputs, bracketed: float | None = None):
         o = self.options
         profile = SparProfile(z=np.array(inputs["hull_stations_z"]), r=np.array(inputs["hull_radii"]))
         tower = tower_mass_item(
@@ -102,6 +102,7 @@ class SparMass(om.ExplicitComponent):
                 o["rho"],
                 o["g"],
                 o["gm_margin"],
+                bracketed,
             )
         except PhysicsError as exc:
             raise om.AnalysisError(f"{type(exc).__name__}: {exc}") from exc
@@ -114,6 +115,12 @@ class SparMass(om.ExplicitComponent):
         outputs["system_metacentric_height"] = spar.metacentric_height
 
     def compute_partials(self, inputs, partials):
-        for (of, wrt), value in complex_step(self.compute, inputs, _INPUTS).items():
+        real: dict = {}
+        self.compute(inputs, real)  # the ballast height once; each complex step only polishes it
+
+        def stepped(values, outputs):
+            self.compute(values, outputs, bracketed=float(np.real(real["ballast_height"])))
+
+        for (of, wrt), value in complex_step(stepped, inputs, _INPUTS).items():
             if wrt in _DEPENDS[of]:
                 partials[of, wrt] = value

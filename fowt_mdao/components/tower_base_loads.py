@@ -5,13 +5,17 @@ import openmdao.api as om
 
 from fowt_mdao.components._differences import complex_step
 from fowt_mdao.physics.tower_loads import (
-    tower_base_moment,
+    MomentCoefficients,
+    moment_coefficients,
+    moment_from_coefficients,
+    moment_records,
     tower_base_moment_slopes,
     tower_drag_moment,
     tower_strips,
 )
 
 _SERIES = {"thrust": "thrust_ts", "surge_acc": "surge_acc_ts", "pitch_acc": "pitch_acc_ts", "pitch": "pitch_ts"}
+_SERIES_ORDER = ("pitch_ts", "surge_acc_ts", "pitch_acc_ts", "thrust_ts")  # moment_records' arguments
 _TOWER = ["tower_stations_z", "tower_outer_diameter", "tower_wall_thickness", "tower_density"]
 _RNA = ["rna_mass", "rna_cg_x", "rna_cg_z", "rna_pitch_inertia"]
 _SCALARS = ["aero_hub_moment", "wind_speed", *_TOWER, *_RNA]
@@ -64,28 +68,8 @@ class TowerBaseLoads(om.ExplicitComponent):
             z, inputs["tower_outer_diameter"], inputs["tower_wall_thickness"], inputs["tower_density"].item()
         )
 
-    def compute_partials(self, inputs, partials):
-        o = self.options
-        slopes = tower_base_moment_slopes(
-            inputs["pitch_ts"],
-            self._strips(inputs),
-            inputs["rna_mass"].item(),
-            inputs["rna_cg_x"].item(),
-            inputs["rna_cg_z"].item(),
-            inputs["rna_pitch_inertia"].item(),
-            inputs["tower_stations_z"][0],
-            o["hub_height"],
-            o["overhang"],
-            np.deg2rad(o["shaft_tilt_deg"]),
-            o["g"],
-        )
-        for key, name in _SERIES.items():
-            partials["tower_base_my_ts", name] = slopes[key]
-        for (of, wrt), value in complex_step(self.compute, inputs, _SCALARS).items():
-            if of == "tower_base_my_ts" or wrt in _DRAG:
-                partials[of, wrt] = value
-
-    def compute(self, inputs, outputs):
+    def _coefficients(self, inputs, outputs) -> None:
+        """The mean tower drag and the moment's coefficients (complex-step safe: plain dictionaries)."""
         o = self.options
         z = inputs["tower_stations_z"]
         strips = self._strips(inputs)
@@ -93,11 +77,7 @@ class TowerBaseLoads(om.ExplicitComponent):
             strips, z[0], inputs["wind_speed"].item(), o["hub_height"], o["shear_exponent"], o["rho_air"]
         )
         outputs["tower_drag_moment"] = drag
-        outputs["tower_base_my_ts"] = tower_base_moment(
-            inputs["pitch_ts"],
-            inputs["surge_acc_ts"],
-            inputs["pitch_acc_ts"],
-            inputs["thrust_ts"],
+        outputs["coefficients"] = moment_coefficients(
             inputs["aero_hub_moment"].item(),
             strips,
             inputs["rna_mass"].item(),
@@ -110,4 +90,26 @@ class TowerBaseLoads(om.ExplicitComponent):
             np.deg2rad(o["shaft_tilt_deg"]),
             drag,
             o["g"],
-        )
+        ).as_array()
+
+    def compute_partials(self, inputs, partials):
+        scratch: dict = {}
+        self._coefficients(inputs, scratch)
+        c = MomentCoefficients(*scratch["coefficients"])
+        slopes = tower_base_moment_slopes(inputs["pitch_ts"], c)
+        for key, name in _SERIES.items():
+            partials["tower_base_my_ts", name] = slopes[key]
+        # My is linear in the coefficients: the scalars' columns are the records times their slopes
+        records = moment_records(*(inputs[name] for name in _SERIES_ORDER))
+        for (of, wrt), value in complex_step(self._coefficients, inputs, _SCALARS).items():
+            if of == "coefficients":
+                partials["tower_base_my_ts", wrt] = records @ value
+            elif wrt in _DRAG:
+                partials[of, wrt] = value
+
+    def compute(self, inputs, outputs):
+        scratch: dict = {}
+        self._coefficients(inputs, scratch)
+        outputs["tower_drag_moment"] = scratch["tower_drag_moment"]
+        c = MomentCoefficients(*scratch["coefficients"])
+        outputs["tower_base_my_ts"] = moment_from_coefficients(c, *(inputs[name] for name in _SERIES_ORDER))

@@ -65,12 +65,14 @@ def floating_spar(
     rho: float,
     g: float,
     gm_margin: float = 0.0,
+    bracketed: float | None = None,
 ) -> FloatingSpar:
     """Fill the hull with keel ballast until the system floats at its draft; mass properties and GM.
 
     ``turbine`` are the tower and RNA as mass items on the axis; ``mooring_vertical_load`` is the
     lines' downward force on the platform at zero offset [N]; ``gm_margin`` the smallest system
-    metacentric height accepted [m].
+    metacentric height accepted [m]; ``bracketed`` the real inputs' ballast height, for complex
+    steps (:func:`~fowt_mdao.physics.spar_mass.float_with_ballast`).
 
     Raises
     ------
@@ -83,7 +85,7 @@ def floating_spar(
     hs = hydrostatics(profile, rho, g)
     target = rho * hs.volume - sum(item.mass for item in turbine) - mooring_vertical_load / g
     member, parts = float_with_ballast(
-        hull_member(profile, freeboard, wall_thickness, shell_density), ballast_density, target
+        hull_member(profile, freeboard, wall_thickness, shell_density), ballast_density, target, bracketed
     )
     platform = total(parts)
     mass = platform.mass + sum(item.mass for item in turbine)

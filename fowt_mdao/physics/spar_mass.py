@@ -181,7 +181,7 @@ def _inner_area(member: VerticalMember, z_top) -> complex:
 
 
 def float_with_ballast(
-    member: VerticalMember, ballast_density: float, platform_mass: float
+    member: VerticalMember, ballast_density: float, platform_mass: float, bracketed: float | None = None
 ) -> tuple[VerticalMember, dict[str, MassProperties]]:
     """The member filled from the keel with ballast of one density until it weighs ``platform_mass`` [kg].
 
@@ -189,7 +189,9 @@ def float_with_ballast(
     the turbine's mass and the mooring's vertical load over g). The member's own fill is replaced.
     The fill height is bracketed by bisection (to 1e-9 m) on the monotonic ballast mass and then
     polished by two Newton steps (slope: density x the inner area at the fill's top), which also
-    carry complex-step perturbations of the inputs into the height.
+    carry complex-step perturbations of the inputs into the height. ``bracketed`` is a fill
+    height [m] already bisected for the real parts of these inputs (the columns of a complex step
+    share it): only the Newton steps are taken.
 
     Raises
     ------
@@ -215,11 +217,14 @@ def float_with_ballast(
             f"ballast above the waterline: filled to the waterline at {np.real(ballast_density):g} kg/m^3 the spar "
             f"weighs {np.real(excess(top) + platform_mass):.4g} kg of the {np.real(platform_mass):.4g} kg it must"
         )
-    lo, hi = 0.0, float(np.real(top))
-    while hi - lo > 1e-9:
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if np.real(excess(mid)) < 0.0 else (lo, mid)
-    height = 0.5 * (lo + hi)
+    if bracketed is None:
+        lo, hi = 0.0, float(np.real(top))
+        while hi - lo > 1e-9:
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if np.real(excess(mid)) < 0.0 else (lo, mid)
+        height = 0.5 * (lo + hi)
+    else:
+        height = bracketed
     for _ in range(2):
         height = height - excess(height) / (ballast_density * _inner_area(member, z[0] + height))
     out = keel_filled(member, height, ballast_density)

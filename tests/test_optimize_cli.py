@@ -116,8 +116,8 @@ def test_both_drivers_give_the_same_failure_record(tmp_path_factory, cache_dir):
     ]
     for a, b in zip(ours["failures"], theirs["failures"], strict=True):
         # the two interfaces hand IPOPT the same numbers, to round-off in its iterates: measured
-        # 1.3e-10 to 1.5e-9 over runs, held at 3e-9
-        assert_near_equal(list(a["design_variables"].values()), list(b["design_variables"].values()), 3e-9)
+        # 1.9e-9 to 4.1e-9 over runs, held at twice the largest
+        assert_near_equal(list(a["design_variables"].values()), list(b["design_variables"].values()), 8e-9)
     assert ours["model_evaluations"] == theirs["model_evaluations"]
 
 

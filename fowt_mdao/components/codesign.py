@@ -92,9 +92,12 @@ class LimitStates(om.ExplicitComponent):
 
     Fatigue: DFF x lifetime damage / limit at the tower base and the fairlead (the limits are
     inputs: 1, or an initial design's DFF x damage). With ``period_limit``: the heave and pitch
-    natural periods no shorter than it (above the wave band). Per case: the
-    largest fairlead tension x gamma / MBL(d) (R3 studless by default), the largest offset over
-    its limit, the largest nacelle acceleration and pitch over theirs.
+    natural periods no shorter than it (above the wave band). Per case (``*_utilisation_per_case``)
+    and over all the cases (``*_utilisation``, their maximum): the largest fairlead tension x gamma
+    / MBL(d) (R3 studless by default), the largest offset over its limit, the largest nacelle
+    acceleration and pitch over theirs. The maximum's slope is the largest case's (one-hot, as a
+    record's peak is its largest sample's), so a constraint on it is one reverse derivative seed
+    however many cases there are.
     """
 
     def initialize(self):
@@ -118,11 +121,15 @@ class LimitStates(om.ExplicitComponent):
             self.declare_partials(f"fatigue_{loc}_utilisation", [f"lifetime_damage_{loc}", f"damage_limit_{loc}"])
         self.add_input("chain_diameter", 0.07, units="m", desc="nominal chain diameter")
         for name, units in (("tension", "N"), ("offset", "m"), ("acc", "m/s**2"), ("pitch", "rad")):
-            self.add_output(f"{name}_utilisation", np.zeros(n), desc=f"largest {name} of each case over its limit")
+            self.add_output(f"{name}_utilisation", 0.0, desc=f"largest {name} of all the cases over its limit")
+            self.add_output(
+                f"{name}_utilisation_per_case", np.zeros(n), desc=f"each case's largest {name} over its limit"
+            )
             for k in range(n):
                 self.add_input(f"peak_{name}__{k}", 0.0, units=units, desc=f"largest {name} of case {k}")
-                self.declare_partials(f"{name}_utilisation", f"peak_{name}__{k}", rows=[k], cols=[0])
-        self.declare_partials("tension_utilisation", "chain_diameter")
+                self.declare_partials(f"{name}_utilisation", f"peak_{name}__{k}")
+                self.declare_partials(f"{name}_utilisation_per_case", f"peak_{name}__{k}", rows=[k], cols=[0])
+        self.declare_partials(["tension_utilisation", "tension_utilisation_per_case"], "chain_diameter")
         if self.options["period_limit"] is not None:
             for dof in ("heave", "pitch"):
                 self.add_input(f"natural_frequency_{dof}", 0.03, units="Hz", desc=f"{dof} natural frequency")
@@ -142,7 +149,9 @@ class LimitStates(om.ExplicitComponent):
             outputs[f"fatigue_{loc}_utilisation"] = dff * inputs[f"lifetime_damage_{loc}"] / limit
         limits, _ = self._limits(inputs["chain_diameter"].item())
         for name, limit in limits.items():
-            outputs[f"{name}_utilisation"] = self._peaks(inputs, name) / limit
+            per_case = self._peaks(inputs, name) / limit
+            outputs[f"{name}_utilisation_per_case"] = per_case
+            outputs[f"{name}_utilisation"] = per_case.max()
         if self.options["period_limit"] is not None:
             for dof in ("heave", "pitch"):  # T_limit / T_n = T_limit f_n <= 1
                 outputs[f"{dof}_period_utilisation"] = self.options["period_limit"] * inputs[f"natural_frequency_{dof}"]
@@ -158,7 +167,10 @@ class LimitStates(om.ExplicitComponent):
             partials[f"fatigue_{loc}_utilisation", f"damage_limit_{loc}"] = -dff * damage / limit**2
         limits, slope = self._limits(inputs["chain_diameter"].item())
         for name, limit in limits.items():
+            largest = int(np.argmax(np.real(self._peaks(inputs, name))))  # the maximum's slope: one-hot
             for k in range(self.options["n_cases"]):
-                partials[f"{name}_utilisation", f"peak_{name}__{k}"] = 1.0 / limit
+                partials[f"{name}_utilisation_per_case", f"peak_{name}__{k}"] = 1.0 / limit
+                partials[f"{name}_utilisation", f"peak_{name}__{k}"] = 1.0 / limit if k == largest else 0.0
         peaks = self._peaks(inputs, "tension")
-        partials["tension_utilisation", "chain_diameter"] = -peaks * slope / limits["tension"] ** 2
+        partials["tension_utilisation_per_case", "chain_diameter"] = -peaks * slope / limits["tension"] ** 2
+        partials["tension_utilisation", "chain_diameter"] = -np.max(peaks) * slope / limits["tension"] ** 2

@@ -73,7 +73,7 @@ class CodesignGroup(om.Group):
             for name in stiffness:
                 self.connect(f"still_water.{name}", f"eigen.{name}")
         self.add_subsystem("limits", LimitStates(n_cases=len(o["case_paths"]), **o["limits"]))
-        promoted = ["chain_diameter", "lifetime_damage_*", "damage_limit_*", "*_utilisation"]
+        promoted = ["chain_diameter", "lifetime_damage_*", "damage_limit_*", "*_utilisation", "*_utilisation_per_case"]
         if o["limits"].get("period_limit") is not None:
             promoted.append("natural_frequency_*")
         self.promotes("limits", any=promoted)

@@ -143,7 +143,9 @@ def build_codesign(
         prob.model.add_constraint("fairlead_z", lower=z_anchor + low, upper=z_anchor + high, units="m", ref=-z_anchor)
     recorded = ["total_cost", "*_utilisation", "system_metacentric_height"]
     name = attach_driver(prob, cfg.driver, design, model, cfg.cases, recorded, recorder, work_dir)
-    prob.setup(mode=derivative_mode(design, model))
+    # reverse: each limit state is one response over all the cases (forward would seed all 14
+    # design variables through every case); MoorDyn's loads differentiate forward only
+    prob.setup(mode="fwd" if derivative_mode(design, model) == "fwd" else "rev")
     set_design_values(prob, design, skip=MASS_OUTPUTS | {"fairlead_z", "line_length", "hull_stations_z"})
     for cid, case in chosen.items():
         set_case_environment(prob, cid, case)

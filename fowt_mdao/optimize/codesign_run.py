@@ -44,7 +44,7 @@ def codesign_snapshot(prob: om.Problem, case_ids: list[str], gm_min: float, name
         variables[key] = float(value.item()) if value.size == 1 else value.tolist()
     limits = {}
     for name in names:
-        u = get(f"{name}_utilisation")
+        u = get(f"{name}_utilisation_per_case" if name in _PER_CASE else f"{name}_utilisation")
         entry = {"value": float(u.max()), "limit": 1.0, "margin": float(1.0 - u.max())}
         if name in _PER_CASE:
             entry["case"] = case_ids[int(np.argmax(u))]

@@ -91,7 +91,11 @@ def test_limit_states_and_their_partials():
     assert_near_equal(prob.get_val("fatigue_tower_base_utilisation").item(), 1.1 / 1.13, 1e-15)
     assert_near_equal(prob.get_val("fatigue_fairlead_utilisation").item(), 5.0 * 0.12, 1e-15)
     mbl = minimum_breaking_load(0.07)[0]
-    assert_near_equal(prob.get_val("tension_utilisation"), np.array([1.2e6, 1.4e6]) * 1.67 / mbl, 1e-15)
-    assert_near_equal(prob.get_val("offset_utilisation"), [30.0 / 32.0, 25.0 / 32.0], 1e-15)
+    assert_near_equal(prob.get_val("tension_utilisation_per_case"), np.array([1.2e6, 1.4e6]) * 1.67 / mbl, 1e-15)
+    assert_near_equal(prob.get_val("offset_utilisation_per_case"), [30.0 / 32.0, 25.0 / 32.0], 1e-15)
+    # over all the cases: the largest case's
+    assert_near_equal(prob.get_val("tension_utilisation").item(), 1.4e6 * 1.67 / mbl, 1e-15)
+    assert_near_equal(prob.get_val("offset_utilisation").item(), 30.0 / 32.0, 1e-15)
+    assert_near_equal(prob.get_val("acc_utilisation").item(), 2.7 / 3.2667, 1e-15)
     assert_near_equal(prob.get_val("heave_period_utilisation").item(), 25.0 * 0.0325, 1e-15)
     assert_check_partials(prob.check_partials(method="cs", out_stream=None), atol=1e-12, rtol=1e-10)

@@ -169,15 +169,17 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         return {name: out[name] for name in MOORING_GEOMETRY}
 
     def table_slopes(self, inputs) -> dict[tuple[str, str], np.ndarray]:
-        """(output, motion) -> the table's slope at every sample, by central differences through it."""
+        """(output, motion) -> the table's slope at every sample: its spline gradient times the kinematics' slopes."""
         table = self._current_table(inputs)  # the inputs' own table, whatever ran last
-
-        def loads(*motions):
-            at = table(*motions)
-            return at.tension, at.fx, at.fz
-
-        slopes = motion_slopes(loads, [inputs[name] for name in MOTIONS])
-        return {(out, m): s for m, per in slopes.items() for out, s in zip(LOAD_OUTPUTS, per, strict=True)}
+        motions = [inputs[name] for name in MOTIONS]
+        layout = self.layout(inputs)
+        d_span, d_z = table.coordinate_slopes(*fairlead_span_height(layout, *motions, table.line))
+        kinematics = motion_slopes(lambda *m: fairlead_span_height(layout, *m, table.line), motions)
+        return {
+            (out, m): d_span[k] * ds + d_z[k] * dz
+            for m, (ds, dz) in kinematics.items()
+            for k, out in enumerate(LOAD_OUTPUTS)
+        }
 
     def layout(self, inputs) -> MooringLayout:
         """The mooring layout for the current geometry inputs."""

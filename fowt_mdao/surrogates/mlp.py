@@ -83,9 +83,10 @@ class Mlp:
         return tangent
 
     def hidden_slopes(self, pre: np.ndarray) -> tuple[np.ndarray, ...]:
-        """Each hidden activation's slope (n, n_hidden) from the first layer's pre-activations ``pre``.
+        """Each hidden activation's slope (n_hidden, n) from the first layer's pre-activations (n_hidden, n).
 
-        What the products (:meth:`tangent_after_first`, :meth:`adjoint_to_first`) reuse at one point;
+        Unit by unit (the transpose of the forward pass's layout, each unit contiguous), as the
+        products (:meth:`tangent_after_first`, :meth:`adjoint_to_first`) reuse them at one point;
         ReLU's slopes are kept as boolean masks.
         """
         act, slope = _ACTIVATIONS[self.activation], _SLOPES[self.activation]
@@ -93,19 +94,19 @@ class Mlp:
         for k in range(1, len(self.weights)):
             slopes.append(slope(z))
             if k < len(self.weights) - 1:
-                z = act(z) @ self.weights[k].T + self.biases[k]
+                z = self.weights[k] @ act(z) + self.biases[k][:, None]
         return tuple(slopes)
 
     def tangent_after_first(self, slopes: tuple[np.ndarray, ...], dpre: np.ndarray) -> np.ndarray:
-        """Forward product: output changes (n, n_out) for first-layer pre-activation changes ``dpre``."""
+        """Forward product: output changes (n_out, n) for first-layer pre-activation changes (n_hidden, n)."""
         for k, s in enumerate(slopes, start=1):
-            dpre = (s * dpre) @ self.weights[k].T
+            dpre = self.weights[k] @ (s * dpre)
         return dpre
 
     def adjoint_to_first(self, slopes: tuple[np.ndarray, ...], bar: np.ndarray) -> np.ndarray:
-        """Reverse product: weights on the first layer's pre-activations (n, n_hidden) for output weights ``bar``."""
+        """Reverse product: weights (n_hidden, n) on the first layer's pre-activations for output weights (n_out, n)."""
         for k in range(len(slopes), 0, -1):
-            bar = (bar @ self.weights[k]) * slopes[k - 1]
+            bar = (self.weights[k].T @ bar) * slopes[k - 1]
         return bar
 
     def with_input_scaling(self, scaler: Scaler) -> "Mlp":

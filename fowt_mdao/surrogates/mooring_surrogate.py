@@ -179,7 +179,8 @@ class MooringPredictor:
         t = np.arange(x_f.size) * dt
         grid = np.arange(0.0, t[-1] + 1e-9, step)
         down, back = _interp_weights(grid, t), _interp_weights(t, grid)
-        pre = self.window_layer(np.asarray(scalars, float), _interp_apply(*down, x_f), _interp_apply(*down, z_f))
+        xs, zs = _interp_apply(*down, x_f), _interp_apply(*down, z_f)
+        pre = self.window_layer.pre_activations(np.asarray(scalars, float), xs, zs)
         return NetworkPoint(x_f.size, down, back, self.unscaled_model.hidden_slopes(pre))
 
     def tangent(
@@ -193,16 +194,16 @@ class MooringPredictor:
         dpre = self.window_layer.linear(
             np.asarray(d_scalars, float), _interp_apply(*point.down, dx_f), _interp_apply(*point.down, dz_f)
         )
-        dy = self.unscaled_model.tangent_after_first(point.slopes, dpre) * (self.y_scaler.std * 1e3)
-        return _interp_apply(*point.back, dy[:, 0]), _interp_apply(*point.back, dy[:, 1])
+        dy = self.unscaled_model.tangent_after_first(point.slopes, dpre) * (self.y_scaler.std * 1e3)[:, None]
+        return _interp_apply(*point.back, dy[0]), _interp_apply(*point.back, dy[1])
 
     def adjoint(
         self, point: "NetworkPoint", bar_fx: np.ndarray, bar_fz: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Weights on (scalars, x_F, z_F) for weights (bar F_x, bar F_z) on the loads (:meth:`tangent` transposed)."""
-        n_grid = point.slopes[0].shape[0]
-        bar_y = np.column_stack([_interp_transpose(*point.back, b, n_grid) for b in (bar_fx, bar_fz)])
-        bar_pre = self.unscaled_model.adjoint_to_first(point.slopes, bar_y * (self.y_scaler.std * 1e3))
+        n_grid = point.slopes[0].shape[1]
+        bar_y = np.vstack([_interp_transpose(*point.back, b, n_grid) for b in (bar_fx, bar_fz)])
+        bar_pre = self.unscaled_model.adjoint_to_first(point.slopes, bar_y * (self.y_scaler.std * 1e3)[:, None])
         bar_s, bar_xs, bar_zs = self.window_layer.transpose(bar_pre)
         n = point.n_samples
         return bar_s, _interp_transpose(*point.down, bar_xs, n), _interp_transpose(*point.down, bar_zs, n)
@@ -230,7 +231,7 @@ class NetworkPoint:
     n_samples: int  # samples of the record
     down: tuple[np.ndarray, np.ndarray]  # interpolation from the record to the training step
     back: tuple[np.ndarray, np.ndarray]  # and back
-    slopes: tuple[np.ndarray, ...]  # each hidden layer's activation slopes (n_grid, n_hidden)
+    slopes: tuple[np.ndarray, ...]  # each hidden layer's activation slopes (n_hidden, n_grid)
 
 
 def _interp_weights(x_new: np.ndarray, x_old: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -117,23 +117,27 @@ class WindowLayer:
 
     def __call__(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray) -> np.ndarray:
         """Pre-activations (n, n_out) of every time step of the record."""
+        return self.pre_activations(scalars, x_f, z_f).T
+
+    def pre_activations(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray) -> np.ndarray:
+        """The same, unit by unit: (n_out, n), contiguous per unit."""
         return self._apply(scalars, x_f, z_f, self.bias)
 
     def linear(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray) -> np.ndarray:
-        """The layer without its bias (n, n_out): the pre-activations' change for changes of scalars and motions."""
+        """The layer without its bias (n_out, n): the pre-activations' change for changes of scalars and motions."""
         return self._apply(scalars, x_f, z_f, 0.0)
 
     def transpose(self, bar: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Adjoint of :meth:`linear`: weights (n, n_out) on the pre-activations -> on the scalars, x_F and z_F.
+        """Adjoint of :meth:`linear`: weights (n_out, n) on the pre-activations -> on the scalars, x_F and z_F.
 
         Each motion's weights are the convolution of every unit's weights with its taps (one FFT
         per unit), summed over the units and folded back from the edge padding.
         """
-        n, h = bar.shape[0], self.half_width
+        n, h = bar.shape[1], self.half_width
         size = next_fast_len(n + 2 * h, real=True)  # the full convolution, unwrapped
         if size not in self._taps_spectra:
             self._taps_spectra[size] = [np.fft.rfft(t, size, axis=1) for t in self.taps]
-        spectrum = np.fft.rfft(np.ascontiguousarray(bar.T), size, axis=1)  # contiguous rows: 3x faster
+        spectrum = np.fft.rfft(bar, size, axis=1)
         out = []
         for taps_spectrum in self._taps_spectra[size]:
             padded = np.fft.irfft(np.einsum("uf,uf->f", spectrum, taps_spectrum), size)[: n + 2 * h]
@@ -141,7 +145,7 @@ class WindowLayer:
             series[0] += padded[:h].sum()
             series[-1] += padded[h + n :].sum()
             out.append(series)
-        return self.weights[:, : self.n_scalars].T @ bar.sum(axis=0), out[0], out[1]
+        return self.weights[:, : self.n_scalars].T @ bar.sum(axis=1), out[0], out[1]
 
     def _apply(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, bias) -> np.ndarray:
         n, h = x_f.size, self.half_width
@@ -157,4 +161,4 @@ class WindowLayer:
             padded = np.pad(np.asarray(series, float) - mean, h, mode="edge")
             spectrum = spectrum + np.fft.rfft(padded, size) * taps_spectrum
         out = np.fft.irfft(spectrum, size, axis=1)[:, width - 1 : width - 1 + n]
-        return (out + constant[:, None]).T
+        return out + constant[:, None]

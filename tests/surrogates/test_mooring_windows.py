@@ -40,7 +40,7 @@ def test_window_layer_transpose_is_the_feature_matrix_transposed(form):
     w, b = rng.normal(size=(12, 4 + 2 * (2 * half + 1))), rng.normal(size=12)
     bar = rng.normal(size=(n, 12))
     layer = WindowLayer(w, b, 4, half, form)
-    bar_s, bar_x, bar_z = layer.transpose(bar)
+    bar_s, bar_x, bar_z = layer.transpose(np.ascontiguousarray(bar.T))  # unit by unit
     # FFT round-off, measured: 6.0e-18 of sum |bar| on the motions, 1.3e-15 of the largest on the scalars, 7.5e-16
     # of the largest pre-activation for the linear part; held at about three times that
     # the dense transpose: column j of the features is the linear map of unit motions at sample j
@@ -54,7 +54,7 @@ def test_window_layer_transpose_is_the_feature_matrix_transposed(form):
     # and the linear part without bias
     x, z = rng.normal(size=n), rng.normal(size=n)
     dense = window_features(np.ones(4), x, z, half, form=form) @ w.T
-    np.testing.assert_allclose(layer.linear(np.ones(4), x, z), dense, rtol=0, atol=2e-15 * np.abs(dense).max())
+    np.testing.assert_allclose(layer.linear(np.ones(4), x, z).T, dense, rtol=0, atol=2e-15 * np.abs(dense).max())
 
 
 def test_line_scalars():

@@ -4,8 +4,9 @@ Run ``.venv/bin/python benchmarks/bench_codesign.py``: it runs ``fowt-mdao optim
 cases/codesign.yaml`` with C2 (results in ``results/codesign/C2``) and writes
 ``benchmarks/results_codesign.json``: the whole process's time, IPOPT's iterations and status,
 the cost of each part and every limit state's utilisation at the initial design and the optimum.
-``--max-iter N`` caps IPOPT's iterations below the file's (recorded in the JSON); ``--render``
-prints the README's table from the JSON. Not a test.
+``--model C1`` runs C1 instead (Capytaine on every hull change; ``results_codesign_C1.json``);
+both record the driver's time per IPOPT iteration. ``--max-iter N`` caps IPOPT's iterations below
+the file's (recorded in the JSON); ``--render`` prints the README's table from the JSON. Not a test.
 """
 
 import os
@@ -21,7 +22,7 @@ from pathlib import Path  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIG = ROOT / "cases" / "codesign.yaml"
-RESULTS = ROOT / "benchmarks" / "results_codesign.json"
+RESULTS = {"C2": ROOT / "benchmarks" / "results_codesign.json", "C1": ROOT / "benchmarks" / "results_codesign_C1.json"}
 TARGET_S = 900.0
 _LABELS = {
     "fatigue_tower_base_utilisation": "tower-base fatigue, DFF x D / limit",
@@ -30,6 +31,8 @@ _LABELS = {
     "offset_utilisation": "largest offset / (10 % of the depth)",
     "acc_utilisation": "largest nacelle acceleration / limit",
     "pitch_utilisation": "largest pitch / limit",
+    "heave_period_utilisation": "period limit / heave natural period",
+    "pitch_period_utilisation": "period limit / pitch natural period",
 }
 
 
@@ -61,6 +64,7 @@ def main(model: str = "C2", max_iter: int | None = None) -> None:
         "process_time_s": whole,
         "driver_time_s": r["wall_time_s"],
         "iterations": r["iterations"],
+        "driver_time_per_iteration_s": r["wall_time_s"] / max(r["iterations"] or 1, 1),
         "model_evaluations": r["model_evaluations"],
         "failed_evaluations": r["failed_evaluations"],
         "success": r["success"],
@@ -71,7 +75,7 @@ def main(model: str = "C2", max_iter: int | None = None) -> None:
         "initial": {k: r["initial"][k] for k in keep},
         "final": {k: r["final"][k] for k in keep},
     }
-    RESULTS.write_text(json.dumps(out, indent=2) + "\n")
+    RESULTS[model].write_text(json.dumps(out, indent=2) + "\n")
     print(f"{model}: {whole:.0f} s whole process, {r['iterations']} iterations, {r['model_evaluations']} evaluations")
 
 
@@ -93,6 +97,8 @@ def render(result: dict) -> str:
         rows.append(f"| cost: {label} | ${a['cost_usd'][key]:,.0f} | ${b['cost_usd'][key]:,.0f} |")
     rows.append(f"| **cost: total** | **${a['cost_usd']['total']:,.0f}** | **${b['cost_usd']['total']:,.0f}** |")
     for key, label in _LABELS.items():
+        if key not in a["constraints"]:
+            continue  # no period limit set
         ca, cb = a["constraints"][key], b["constraints"][key]
         where = lambda c: f" ({c['case']})" if "case" in c else ""  # noqa: E731
         rows.append(f"| {label} | {ca['value']:.3f}{where(ca)} | {cb['value']:.3f}{where(cb)} |")
@@ -109,8 +115,9 @@ def render(result: dict) -> str:
 
 
 if __name__ == "__main__":
+    chosen = sys.argv[sys.argv.index("--model") + 1] if "--model" in sys.argv else "C2"
     if "--render" in sys.argv:
-        print(render(json.loads(RESULTS.read_text())))
+        print(render(json.loads(RESULTS[chosen].read_text())))
     else:
         cap = sys.argv[sys.argv.index("--max-iter") + 1] if "--max-iter" in sys.argv else None
-        main(max_iter=None if cap is None else int(cap))
+        main(chosen, max_iter=None if cap is None else int(cap))

@@ -56,6 +56,9 @@ constraints:
   max_nacelle_acc_m_s2: 3.2667       # WEIS analysis-options schema default (constraints.control.nacelle_acceleration)
   max_pitch_deg: 10.0               # the initial design reaches 6.5 deg (F05); WEIS's default 6 deg would start infeasible
   line_length_m: {lower: 721.76, upper: 1082.64}
+  # still-water heave and pitch natural periods above the wave band: the largest sea here (U01,
+  # Tp 12.5 s) carries almost none of its energy beyond 25 s, the usual spar design rule
+  min_natural_period_s: 25.0
 
 restrict_to_surrogate_domain: true
 

@@ -11,7 +11,7 @@ class AeroLookup(om.ExplicitComponent):
     """Mean rotor loads, dT/dU and fluctuating-thrust amplitudes for (U, TI, tilt + mean pitch)."""
 
     def initialize(self):
-        self.options.declare("table", types=AeroTable, desc="precomputed aero table")
+        self.options.declare("table", types=AeroTable, recordable=False, desc="precomputed aero table (12 MB)")
         self.options.declare("grid", types=FftGrid, desc="FFT band of the response record")
         self.options.declare("hub_height", types=float, desc="hub height above the waterline [m]")
         self.options.declare("overhang", types=float, desc="hub distance upwind of the tower axis [m]")

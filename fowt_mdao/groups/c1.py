@@ -96,7 +96,9 @@ class C1Group(om.Group):
         self.options.declare("cases", types=dict, desc="case id -> validated Case")
         self.options.declare("analysis", desc="validated Analysis settings")
         self.options.declare("rotor", default=None, allow_none=True, desc="validated Rotor (wind cases)")
-        self.options.declare("aero_table", default=None, allow_none=True, desc="AeroTable (wind cases)")
+        self.options.declare(
+            "aero_table", default=None, allow_none=True, recordable=False, desc="AeroTable (wind cases)"
+        )
         self.options.declare("cache_dir", default=None, allow_none=True, desc="BEM cache folder")
         self.options.declare("progress", default=None, allow_none=True, desc="callback(label) per finished step")
         self.options.declare(

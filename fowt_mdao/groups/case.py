@@ -15,7 +15,9 @@ class CaseGroup(om.Group):
 
     def initialize(self):
         self.options.declare("mooring", types=dict, desc="MooringStatics options")
-        self.options.declare("aero", default=None, allow_none=True, desc="AeroLookup options (wind cases)")
+        self.options.declare(
+            "aero", default=None, allow_none=True, recordable=False, desc="AeroLookup options (wind cases)"
+        )
         self.options.declare("dynamics", types=dict, desc="ViscousDamping and FrequencyDomainDynamics options")
         self.options.declare("time_series", types=dict, desc="TimeSeries options")
         self.options.declare("tower", types=dict, desc="TowerBaseLoads options")

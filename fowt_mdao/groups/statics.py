@@ -15,7 +15,9 @@ class StaticsGroup(om.Group):
 
     def initialize(self):
         self.options.declare("mooring", types=dict, desc="MooringStatics options")
-        self.options.declare("aero", default=None, allow_none=True, desc="AeroLookup options (wind cases)")
+        self.options.declare(
+            "aero", default=None, allow_none=True, recordable=False, desc="AeroLookup options (wind cases)"
+        )
         self.options.declare("bounds", types=dict, default={}, desc="dof -> (lower, upper) for the Broyden line search")
 
     def setup(self):

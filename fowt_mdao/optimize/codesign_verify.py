@@ -4,7 +4,8 @@ The initial design and the optimum of a co-design ``optimization.json`` are rebu
 (hull, mass properties from the spar mass model, mooring), every load case runs in C1 with a
 Capytaine BEM of that hull, and each case's most loaded line is replayed through MoorDyn for its
 tension record: the largest tension and the fairlead fatigue come from MoorDyn, the offset,
-acceleration, pitch and tower-base fatigue from C1. Every limit state's utilisation is reported
+acceleration, pitch and tower-base fatigue from C1, and with a period limit the still-water heave
+and pitch natural periods from Capytaine's added mass. Every limit state's utilisation is reported
 beside the optimising model's, with its margin; a limit the verification violates is reported
 as violated.
 """
@@ -17,12 +18,14 @@ import numpy as np
 from fowt_mdao.adapters.rainflow import rainflow_cycles
 from fowt_mdao.config.codesign import load_codesign
 from fowt_mdao.io.files import atomic_write, write_json
+from fowt_mdao.model import build_hydro_problem
 from fowt_mdao.optimize.verify import with_mooring
 from fowt_mdao.options import case_group_name, fatigue_options, mooring_layout
 from fowt_mdao.physics.fatigue import lifetime_damage, miner_damage
 from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.physics.mooring_design import minimum_breaking_load
 from fowt_mdao.physics.stresses import chain_stress, corroded_chain_diameter
+from fowt_mdao.workflows import run_model_named
 from fowt_mdao.workflows.case_runner import CaseRunner
 
 _UTILISATIONS = {
@@ -32,6 +35,8 @@ _UTILISATIONS = {
     "offset_utilisation": "largest offset / limit",
     "acc_utilisation": "largest nacelle acceleration / limit",
     "pitch_utilisation": "largest pitch / limit",
+    "heave_period_utilisation": "period limit / heave natural period (Capytaine)",
+    "pitch_period_utilisation": "period limit / pitch natural period (Capytaine)",
 }
 
 
@@ -100,10 +105,21 @@ def verify_point(design, dlc, case_ids: list[str], cfg, damage_limits: dict, cac
     for name, values in peaks.items():
         u = np.array(values) / limits[name]
         out[f"{name}_utilisation"] = {"value": float(u.max()), "case": case_ids[int(np.argmax(u))]}
+    if c.min_natural_period_s is not None:
+        for dof, f in still_water_frequencies(design, cache_dir).items():
+            out[f"{dof}_period_utilisation"] = {"value": c.min_natural_period_s * f, "natural_period_s": 1.0 / f}
     for entry in out.values():
         entry["margin"] = 1.0 - entry["value"]
         entry["met"] = bool(entry["value"] <= 1.0)
     return {"lifetime_damage": life, "constraints": out}
+
+
+def still_water_frequencies(design, cache_dir=None) -> dict[str, float]:
+    """Heave and pitch natural frequencies [Hz] in still water: Capytaine's A(omega), the mooring at equilibrium."""
+    hydro = design.hydro.model_copy(update={"solver": "capytaine"})
+    prob = build_hydro_problem(design.model_copy(update={"hydro": hydro}), cache_dir=cache_dir)
+    run_model_named(prob)
+    return {dof: float(prob.get_val(f"natural_frequency_{dof}").item()) for dof in ("heave", "pitch")}
 
 
 def verify_codesign(config: str, result: Path, out_md: Path, cache_dir=None) -> dict:
@@ -136,6 +152,8 @@ def _markdown(cfg, run: dict, table: dict) -> str:
         "|---|---|---|---|---|---|",
     ]
     for key, label in _UTILISATIONS.items():
+        if key not in table["final"]["verified"]["constraints"]:
+            continue  # no period limit set
         cells = []
         for point in ("initial", "final"):
             m = table[point]["point"]["constraints"][key]

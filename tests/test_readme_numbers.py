@@ -32,3 +32,8 @@ def test_optimisation_runs_table_is_rendered_from_results_optimize_json():
 def test_codesign_table_is_rendered_from_results_codesign_json():
     result = json.loads((ROOT / "benchmarks" / "results_codesign.json").read_text())
     assert _module("bench_codesign").render(result) in (ROOT / "README.md").read_text()
+
+
+def test_bem_learning_curve_table_is_rendered_from_its_json():
+    result = json.loads((ROOT / "benchmarks" / "results_bem_learning_curve.json").read_text())
+    assert _module("bem_learning_curve").render(result) in (ROOT / "README.md").read_text()

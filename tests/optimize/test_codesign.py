@@ -66,10 +66,10 @@ def test_a_small_codesign_lowers_the_cost_within_every_limit(small_codesign):
             parts["total"], rel=1e-15
         )
         assert len(point["design_variables"]["radii_m"]) == 9
-    # measured: $3.707M to $3.321M (-10.4 %); held at a 5 % saving
+    # measured: $3.707M to $3.328M (-10.2 %); held at a 5 % saving
     assert last["cost_usd"]["total"] < 0.95 * first["cost_usd"]["total"]
     # every limit state met within IPOPT's acceptable constraint violation (1e-2 of the scaled
-    # constraints); measured largest 0.948 (tower-base fatigue)
+    # constraints); measured largest 0.942 (tower-base fatigue)
     for name, c in last["constraints"].items():
         if name.endswith("_utilisation"):
             assert c["value"] <= 1.0 + 1e-2, name
@@ -93,9 +93,10 @@ def test_the_verification_reports_every_limit_state(small_codesign, tmp_path, ca
         assert set(verified) == {k for k in model if k.endswith("_utilisation")}
         for key, v in verified.items():
             # C2 against C1 + Capytaine + MoorDyn, relative: the fairlead fatigue measured +5.4 % and
-            # +29.7 % (MoorDyn's tension cycles against the surrogate's, cubed by the S-N curve), held
-            # at 36 %; the other limit states at most 1.4 % (the tower-base fatigue), held at 3 %
-            bound = 0.36 if key == "fatigue_fairlead_utilisation" else 0.03
+            # +23.6 % (MoorDyn's tension cycles against the surrogate's, cubed by the S-N curve), held
+            # at 30 %; the other limit states at most 1.2 % (the tower-base fatigue; the natural
+            # periods 0.21 %), held at 3 %
+            bound = 0.30 if key == "fatigue_fairlead_utilisation" else 0.03
             assert abs(v["value"] / model[key]["value"] - 1.0) < bound, (point, key)
             assert v["met"] == (v["value"] <= 1.0) and v["margin"] == pytest.approx(1.0 - v["value"], rel=1e-15)
             if not v["met"]:

@@ -61,11 +61,11 @@ class Mlp:
         return z
 
     def after_first_layer(self, pre: np.ndarray) -> np.ndarray:
-        """The outputs (n, n_out) from the first layer's pre-activations (n, n_hidden)."""
+        """The outputs (n_out, n) from the first layer's pre-activations (n_hidden, n), unit by unit."""
         act = _ACTIVATIONS[self.activation]
         z = act(pre)
         for k, (w, b) in enumerate(zip(self.weights[1:], self.biases[1:], strict=True)):
-            z = z @ w.T + b
+            z = w @ z + b[:, None]
             if k < len(self.weights) - 2:
                 z = act(z)
         return z

@@ -34,7 +34,7 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results_bem_learning_curve.json"
 FIGURE = ROOT / "docs" / "figures" / "bem_learning_curve.png"
 SIZES = (150, 300, 600)  # then every training design
-GRID = ((1, 128, "sigmoid"), (2, 128, "sigmoid"))  # the shipped network, and one layer deeper
+GRID = ((1, 128, "sigmoid"), (2, 128, "sigmoid"), (2, 256, "sigmoid"))  # the shipped network, deeper, wider
 SEED = 1
 
 

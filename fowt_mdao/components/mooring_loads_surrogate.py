@@ -9,6 +9,7 @@ from fowt_mdao.components.mooring_tension import (
     LOAD_OUTPUTS,
     MOTIONS,
     MooringTensionQuasiStatic,
+    inputs_key,
     motion_slopes,
 )
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
@@ -25,10 +26,6 @@ _SCALAR_SLOPES = {
     "anchor_radius": (0.0, 0.0, 0.0, 1.0),
     "line_length": (0.0, 1.0, 0.0, 0.0),
 }
-
-
-def _inputs_key(inputs) -> bytes:
-    return b"".join(np.asarray(inputs[name], float).tobytes() for name in LOAD_INPUTS)
 
 
 class MooringTensionSurrogate(MooringTensionQuasiStatic):
@@ -69,8 +66,8 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
         :meth:`MooringPredictor.adjoint`); a residual model adds the quasi-static table's slopes,
         and T = hypot(F_x, F_z). The geometry reaches the network through its line scalars (d, l,
         z, R: linear in the inputs) and through x_F = span - (R - r_F), z_F, which the position
-        inputs move (:meth:`position_slopes`); a residual model adds the table's own geometry
-        slopes (:meth:`geometry_slopes`). So each product is one pass through the network, whatever
+        inputs move (:meth:`position_slopes`); a residual model adds the table's own slopes
+        (:meth:`table_slopes`). So each product is one pass through the network, whatever
         it seeds. Outside the domain with the quasi-static fallback the products are the table's.
         """
         lin = self._linearise(inputs)
@@ -145,7 +142,7 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
 
     def _linearise(self, inputs) -> dict:
         """What the products need at the current inputs, computed once per point."""
-        key = _inputs_key(inputs)
+        key = inputs_key(inputs)
         if self._linear is not None and self._linear["key"] == key:
             return self._linear
         layout = self.layout(inputs)
@@ -162,12 +159,8 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             self.compute(values, {k: np.zeros(self.options["n_time"]) for k in LOAD_OUTPUTS})
         out = self._computed[1]  # and the current table (the baseline or fallback)
         with_table = not inside or self._surrogate.target == "residual"
-        lin = {
-            "key": key,
-            "table": self.table_slopes(values) if with_table else None,
-            "table_geometry": self.geometry_slopes(values) if with_table else None,
-            "network": None,
-        }
+        table, table_geometry = self.table_slopes(values) if with_table else (None, None)
+        lin = {"key": key, "table": table, "table_geometry": table_geometry, "network": None}
         if inside:
             x_f, z_f = line_fairlead_motion(layout, *motions, line)
             lin["network"] = self._surrogate.linearise(scalars, x_f, z_f, self.options["dt"])
@@ -198,4 +191,4 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
             raise om.AnalysisError(f"{self.msginfo}: {exc}") from exc
         for key, value in zip(LOAD_OUTPUTS, loads, strict=True):
             outputs[key] = value
-        self._computed = (_inputs_key(inputs), {k: np.array(outputs[k], copy=True) for k in LOAD_OUTPUTS})
+        self._computed = (inputs_key(inputs), {k: np.array(outputs[k], copy=True) for k in LOAD_OUTPUTS})

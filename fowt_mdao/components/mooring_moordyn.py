@@ -12,6 +12,7 @@ from fowt_mdao.components.mooring_tension import (
     LOAD_OUTPUTS,
     MOTIONS,
     MooringTensionQuasiStatic,
+    inputs_key,
 )
 from fowt_mdao.physics.mooring import most_loaded_line
 from fowt_mdao.physics.physics_errors import MooringError
@@ -90,7 +91,7 @@ class MooringTensionMoorDyn(MooringTensionQuasiStatic):
 
     def _full_jacobian(self, inputs) -> dict[str, np.ndarray]:
         """Input -> d(tension, fx, fz)/d input, shape (3, n_time, size), column by column (cached per point)."""
-        key = b"".join(np.asarray(inputs[name], float).tobytes() for name in LOAD_INPUTS)
+        key = inputs_key(inputs)
         if self._full_jacobian_at is not None and self._full_jacobian_at[0] == key:
             return self._full_jacobian_at[1]
         runs = 2 * sum(np.size(inputs[name]) for name in _STEPS)

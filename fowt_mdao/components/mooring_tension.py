@@ -3,7 +3,7 @@
 import numpy as np
 import openmdao.api as om
 
-from fowt_mdao.adapters.mooring_table import MooringTable, NodeMemo, shared_memo
+from fowt_mdao.adapters.mooring_table import MooringTable, shared_memo
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components.mooring_statics import GEOMETRY_STEPS, MOORING_GEOMETRY, layout_from_inputs
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, fairlead_span_height, most_loaded_line
@@ -18,6 +18,11 @@ LOAD_INPUTS = (*MOTIONS, *MOORING_GEOMETRY, "fairlead_tension")
 POSITIONS = ("fairlead_radius", "fairlead_z", "anchor_radius")
 LINE_PROPERTIES = {n: step for n, step in zip(MOORING_GEOMETRY, GEOMETRY_STEPS, strict=True) if n not in POSITIONS}
 _POSITION_STEP = 1e-4  # m, for the kinematics' central differences
+
+
+def inputs_key(inputs) -> bytes:
+    """The loads' inputs as one key: a point linearised or run before is recognised by it."""
+    return b"".join(np.asarray(inputs[name], float).tobytes() for name in LOAD_INPUTS)
 
 
 def motion_slopes(fn, motions: list[np.ndarray]) -> dict[str, tuple[np.ndarray, ...]]:
@@ -48,9 +53,8 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
     is rebuilt when the geometry changes or the record leaves it; its box depends only on the
     current record, so results do not depend on the order of evaluations.
 
-    Partials: the loads at a time step depend on the motion at that step alone (diagonal), by
-    central differences through the same table; the geometry as :meth:`geometry_slopes`; the mean
-    tensions only pick the line (none).
+    Partials: the loads at a time step depend on the motion at that step alone (diagonal); those
+    and the geometry's are :meth:`table_slopes`; the mean tensions only pick the line (none).
     """
 
     DECLARES_PARTIALS = True  # exact totals through this component (optimize/problem.exact_totals)
@@ -97,7 +101,6 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
             desc="most loaded line's force on the fairlead, vertical, positive down",
         )
         self._table: MooringTable | None = None
-        self._memo: NodeMemo | None = None
         self.declare_load_partials()
 
     def declare_load_partials(self) -> None:
@@ -110,9 +113,10 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
     def compute_partials(self, inputs, partials):
         if self._table is None:
             return  # compute failed: nothing to differentiate
-        for key, slope in self.table_slopes(inputs).items():
+        motion, geometry = self.table_slopes(inputs)
+        for key, slope in motion.items():
             partials[key] = slope
-        for name, columns in self.geometry_slopes(inputs).items():
+        for name, columns in geometry.items():
             for out, column in zip(LOAD_OUTPUTS, columns, strict=True):
                 partials[out, name] = column
 
@@ -139,47 +143,41 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
             out[name] = tuple((a - b) / (2.0 * _POSITION_STEP) for a, b in zip(*ends, strict=True))
         return out
 
-    def geometry_slopes(self, inputs) -> dict[str, np.ndarray]:
-        """Geometry input -> d(tension, fx, fz)/d input (3, n_time) of the table's loads.
+    def table_slopes(self, inputs) -> tuple[dict[tuple[str, str], np.ndarray], dict[str, np.ndarray]]:
+        """The table's slopes: (output, motion) -> per sample, and geometry input -> (3, n_time).
 
-        A catenary on a flat seabed feels the fairlead and anchor positions only through the
-        fairlead's span and height: those columns are the table's spline gradient times the
-        kinematics' slopes (:meth:`position_slopes`). The diameter and length change the catenary
-        itself: central differences that rebuild the table, with steps above MoorPy's ~1e-4 m
-        tolerance (0.1 mm of diameter, 1 cm of length), one side where the other leaves the
-        domain; the component's own table and node memo are left as they were.
+        Both come from the table's spline gradient in (span, fairlead z) at the record's samples,
+        evaluated once: the motions move span and z by the rigid-body kinematics, and a catenary
+        on a flat seabed feels the fairlead and anchor positions only through them too
+        (:meth:`position_slopes`). The diameter and length change the catenary itself: central
+        differences that rebuild the table, with steps above MoorPy's ~1e-4 m tolerance (0.1 mm of
+        diameter, 1 cm of length), one side where the other leaves the domain; the component's own
+        table is left as it was.
         """
         values = {name: np.array(inputs[name], copy=True) for name in LOAD_INPUTS}
-        table = self._current_table(values)
-        span, z = fairlead_span_height(self.layout(values), *(values[m] for m in MOTIONS), table.line)
-        d_span, d_z = table.coordinate_slopes(span, z)
-        out = {name: d_span * ds + d_z * dz for name, (ds, dz) in self.position_slopes(values).items()}
-        saved = (self._table, self._memo)
+        table = self._current_table(values)  # the inputs' own table, whatever ran last
+        motions = [values[m] for m in MOTIONS]
+        layout = self.layout(values)
+        d_span, d_z = table.coordinate_slopes(*fairlead_span_height(layout, *motions, table.line))
+        kinematics = motion_slopes(lambda *m: fairlead_span_height(layout, *m, table.line), motions)
+        motion = {
+            (out, m): d_span[k] * ds + d_z[k] * dz
+            for m, (ds, dz) in kinematics.items()
+            for k, out in enumerate(LOAD_OUTPUTS)
+        }
+        geometry = {name: d_span * ds + d_z * dz for name, (ds, dz) in self.position_slopes(values).items()}
 
         def at(name: str, offset: float) -> np.ndarray:
             return self._table_loads(values | {name: values[name] + offset})
 
         try:
             for name, step in LINE_PROPERTIES.items():
-                out[name] = difference(
+                geometry[name] = difference(
                     lambda h, n=name: at(n, h), step, lambda: self._table_loads(values), om.AnalysisError, name
                 )
         finally:
-            self._table, self._memo = saved
-        return {name: out[name] for name in MOORING_GEOMETRY}
-
-    def table_slopes(self, inputs) -> dict[tuple[str, str], np.ndarray]:
-        """(output, motion) -> the table's slope at every sample: its spline gradient times the kinematics' slopes."""
-        table = self._current_table(inputs)  # the inputs' own table, whatever ran last
-        motions = [inputs[name] for name in MOTIONS]
-        layout = self.layout(inputs)
-        d_span, d_z = table.coordinate_slopes(*fairlead_span_height(layout, *motions, table.line))
-        kinematics = motion_slopes(lambda *m: fairlead_span_height(layout, *m, table.line), motions)
-        return {
-            (out, m): d_span[k] * ds + d_z[k] * dz
-            for m, (ds, dz) in kinematics.items()
-            for k, out in enumerate(LOAD_OUTPUTS)
-        }
+            self._table = table
+        return motion, {name: geometry[name] for name in MOORING_GEOMETRY}
 
     def layout(self, inputs) -> MooringLayout:
         """The mooring layout for the current geometry inputs."""
@@ -194,9 +192,8 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         table = self._table
         if table is None or table.layout != layout or table.line != line or table.box != candidate:
             environment = (o["water_depth"], o["rho"], o["g"])
-            if self._memo is None or self._memo.key != (layout, environment, tuple(o["spacing"])):
-                self._memo = shared_memo(layout, environment, o["spacing"])  # with the other cases' tables
-            table = MooringTable(layout, *environment, candidate, o["spacing"], line, self._memo)
+            memo = shared_memo(layout, environment, o["spacing"])  # with every other table on this layout
+            table = MooringTable(layout, *environment, candidate, o["spacing"], line, memo)
             self._table = table
         return table
 

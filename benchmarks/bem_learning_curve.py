@@ -23,12 +23,11 @@ from pathlib import Path
 
 import numpy as np
 
-from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
-from fowt_mdao.surrogates.bem_dataset import TARGETS, feature_table, load_dataset
+from fowt_mdao.surrogates.bem_dataset import TARGETS, feature_table, load_dataset, target_columns
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
-from fowt_mdao.surrogates.bem_train import load_training_config
+from fowt_mdao.surrogates.bem_train import grid_from, load_training_config
 from fowt_mdao.surrogates.mlp import Scaler
-from fowt_mdao.surrogates.training import Hyper, train
+from fowt_mdao.surrogates.training import train
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results_bem_learning_curve.json"
@@ -38,19 +37,11 @@ GRID = ((1, 128, "sigmoid"), (2, 128, "sigmoid"), (2, 256, "sigmoid"))  # the sh
 SEED = 1
 
 
-def coefficients(h) -> np.ndarray:
-    """The 14 targets (n_omega, 14) of a prediction, in the dataset's column order."""
-    cols = [h.added_mass[:, i, j] for i, j in RADIATION_PAIRS] + [h.damping[:, i, j] for i, j in RADIATION_PAIRS]
-    for m in range(3):
-        cols += [h.excitation[:, m].real, h.excitation[:, m].imag]
-    return np.column_stack(cols)
-
-
 def nrmse(predictor: BemPredictor, drafts, radii, omega, targets) -> np.ndarray:
     """(designs, 14): RMS error over frequency over the peak |value| of Capytaine's coefficient."""
     out = np.empty((len(drafts), len(TARGETS)))
     for k, (draft, r) in enumerate(zip(drafts, radii, strict=True)):
-        pred, true = coefficients(predictor.predict(float(draft), r, omega)), targets[k]
+        pred, true = target_columns(predictor.predict(float(draft), r, omega)), targets[k]
         out[k] = np.sqrt(np.mean((pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
     return out
 
@@ -82,17 +73,8 @@ def main() -> None:
         in_tr, in_va = np.isin(groups, tr), np.isin(groups, val)
         xs, ys = Scaler.fit(x[in_tr]), Scaler.fit(y[in_tr])
         for depth, width, activation in GRID:
-            hyper = Hyper(
-                depth,
-                width,
-                activation,
-                0.005,
-                max_epochs=cfg["max_epochs"],
-                batch_size=cfg["batch_size"],
-                patience=cfg["patience"],
-                lr_patience=cfg.get("lr_patience"),
-                min_lr=cfg.get("min_lr", 1e-5),
-            )
+            one = {"depth": [depth], "width": [width], "activation": [activation], "learning_rate": [0.005]}
+            (hyper,) = grid_from(cfg | one)
             start = time.perf_counter()
             trial = train(
                 xs.transform(x[in_tr]), ys.transform(y[in_tr]), xs.transform(x[in_va]), ys.transform(y[in_va]), hyper

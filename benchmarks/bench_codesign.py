@@ -4,8 +4,8 @@ Run ``.venv/bin/python benchmarks/bench_codesign.py``: it runs ``fowt-mdao optim
 cases/codesign.yaml`` with C2 (results in ``results/codesign/C2``) and writes
 ``benchmarks/results_codesign.json``: the whole process's time, IPOPT's iterations and status,
 the cost of each part and every limit state's utilisation at the initial design and the optimum.
-``--model C1`` runs C1 instead (Capytaine on every hull change; ``results_codesign_C1.json``);
-both record the driver's time per IPOPT iteration. ``--max-iter N`` caps IPOPT's iterations below
+``--model C1`` runs C1 instead (Capytaine on every hull change; ``results_codesign_C1.json``).
+``--max-iter N`` caps IPOPT's iterations below
 the file's (recorded in the JSON); ``--render`` prints the README's table from the JSON. Not a test.
 """
 
@@ -64,7 +64,6 @@ def main(model: str = "C2", max_iter: int | None = None) -> None:
         "process_time_s": whole,
         "driver_time_s": r["wall_time_s"],
         "iterations": r["iterations"],
-        "driver_time_per_iteration_s": r["wall_time_s"] / max(r["iterations"] or 1, 1),
         "model_evaluations": r["model_evaluations"],
         "failed_evaluations": r["failed_evaluations"],
         "success": r["success"],

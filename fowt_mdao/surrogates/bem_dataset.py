@@ -97,11 +97,16 @@ def solve_design(
     t0 = time.perf_counter()
     h = solve_bem(profile, omega, cfg.water_depth_m, cfg.rho_water_kg_m3, cfg.gravity_m_s2, panel, cfg.n_azimuth)
     seconds = time.perf_counter() - t0
+    a_inf = np.array([h.added_mass_inf[i, j] for i, j in RADIATION_PAIRS])
+    return target_columns(h), a_inf, seconds
+
+
+def target_columns(h) -> np.ndarray:
+    """The 14 targets (n_omega, 14) of a BEM solution or prediction, in :data:`TARGETS` order."""
     cols = [h.added_mass[:, i, j] for i, j in RADIATION_PAIRS] + [h.damping[:, i, j] for i, j in RADIATION_PAIRS]
     for k in range(3):
         cols += [h.excitation[:, k].real, h.excitation[:, k].imag]
-    a_inf = np.array([h.added_mass_inf[i, j] for i, j in RADIATION_PAIRS])
-    return np.column_stack(cols), a_inf, seconds
+    return np.column_stack(cols)
 
 
 def n_panels(cfg: BemDatasetConfig, draft: float, radii: np.ndarray, omega: np.ndarray) -> int:

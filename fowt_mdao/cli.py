@@ -340,6 +340,7 @@ def main(argv: list[str] | None = None) -> int:
     log.addHandler(handler)
     log.setLevel(logging.DEBUG if args.verbose else logging.WARNING if args.quiet else logging.INFO)
     log.propagate = False
+    _skip_report_plugins()
     try:
         return args.func(args)
     except InputError as exc:
@@ -353,6 +354,18 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     finally:
         log.removeHandler(handler)
+
+
+def _skip_report_plugins() -> None:
+    """Mark OpenMDAO's report plugins as loaded: every problem a command builds has ``reports=False``.
+
+    ``Problem()`` otherwise imports each plugin once per process, and the optimisation report's
+    import of matplotlib costs about 0.36 s of a command's start-up. The flag is OpenMDAO's own
+    once-per-process guard; a library user's problems are left alone.
+    """
+    from openmdao.utils import reports_system
+
+    reports_system._plugins_loaded = True
 
 
 _PARALLEL_COMMANDS = {_cmd_run, _cmd_evaluate, *PARALLEL_SURROGATE_COMMANDS}

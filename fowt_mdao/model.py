@@ -4,8 +4,8 @@ import warnings
 from pathlib import Path
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.config import InputError, load_rotor
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.rotor_schema import Rotor

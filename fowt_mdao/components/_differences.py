@@ -8,7 +8,8 @@ gradient fails only where both sides do (an ``AnalysisError``, from which the op
 from collections.abc import Callable
 
 import numpy as np
-import openmdao.api as om
+
+from fowt_mdao import om
 
 
 def slope(evaluate: Callable[[float], np.ndarray], step: float, base: Callable[[], np.ndarray], errors, what: str):

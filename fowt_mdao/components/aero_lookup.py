@@ -1,8 +1,8 @@
 """AeroLookup: rotor loads from the precomputed aero table at the current mean pitch."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.physics.aero import AeroTable, AeroTableRangeError, lookup, rotor_force_on_platform
 from fowt_mdao.physics.time_series import FftGrid
 

@@ -3,8 +3,8 @@
 import importlib.metadata
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.adapters.bem_cache import cache_key, cached
 from fowt_mdao.adapters.capytaine_bem import mesh_spec, panel_size_for, solve_bem
 from fowt_mdao.components._dof import DOFS

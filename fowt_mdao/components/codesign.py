@@ -1,8 +1,8 @@
 """Components of the spar and mooring co-design: hull stations, record peaks, system cost, limit states."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.physics.mooring_design import minimum_breaking_load
 
 

@@ -9,8 +9,8 @@ are local in frequency (a response frequency depends on the BEM frequencies arou
 from dataclasses import dataclass
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.components._dof import add_mass_stiffness_inputs, mass_and_stiffness
 from fowt_mdao.components._dynamics_families import Family, families
 from fowt_mdao.components.bem import add_bem_inputs, read_bem_inputs

@@ -1,6 +1,6 @@
 """StaticEquilibrium: the force balance of Eq. (2), driven to zero by a Broyden-solved balance."""
 
-import openmdao.api as om
+from fowt_mdao import om
 
 _DOFS = (("surge", "m", "N"), ("heave", "m", "N"), ("pitch", "rad", "N*m"))
 

@@ -3,8 +3,8 @@
 import warnings
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.components.bem import CapytaineBEM, bem_variables, write_bem_outputs
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
 from fowt_mdao.registry import HYDRO_FALLBACKS

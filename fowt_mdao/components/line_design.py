@@ -1,8 +1,8 @@
 """Components of the mooring optimisation (Sec. 5): line shape, line cost, rated-case response."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.physics.mooring_design import chain_mass, line_length, line_length_gradient
 
 

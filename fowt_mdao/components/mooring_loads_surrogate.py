@@ -1,8 +1,8 @@
 """MooringTensionSurrogate: the C2 time-domain fairlead loads from the windowed network (Sec. 4.2)."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
 from fowt_mdao.components.mooring_tension import (
     LOAD_INPUTS,

@@ -3,8 +3,8 @@
 import logging
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components.mooring_statics import GEOMETRY_STEPS, MOORING_GEOMETRY
 from fowt_mdao.components.mooring_tension import (

@@ -4,8 +4,8 @@ from dataclasses import replace
 from functools import lru_cache
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components._dof import ALL_PAIRS, add_stiffness_vars, entry_name

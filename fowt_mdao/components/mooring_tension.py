@@ -1,8 +1,8 @@
 """MooringTensionQuasiStatic: most-loaded-line fairlead tension and force time series from tabulated MoorPy."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.adapters.mooring_table import MooringTable, shared_memo
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components.mooring_statics import GEOMETRY_STEPS, MOORING_GEOMETRY, layout_from_inputs

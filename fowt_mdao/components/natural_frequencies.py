@@ -1,8 +1,8 @@
 """NaturalFrequencies: undamped surge, heave and pitch natural frequencies of the moored system."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.components._dof import add_mass_stiffness_inputs, mass_and_stiffness
 from fowt_mdao.components.bem import add_bem_inputs, read_bem_inputs
 from fowt_mdao.physics.frequency_domain import natural_frequencies

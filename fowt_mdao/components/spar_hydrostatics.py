@@ -1,8 +1,8 @@
 """SparHydrostatics: hydrostatic restoring and the system mass matrix."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.components._differences import complex_step
 from fowt_mdao.physics.hydrostatics import (
     MassItem,

@@ -1,8 +1,8 @@
 """SparMass: the platform's mass, CG and pitch inertia from its hull, shell and ballast (floating at its draft)."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.components._differences import complex_step
 from fowt_mdao.physics.hydrostatics import MassItem, tower_mass_item
 from fowt_mdao.physics.physics_errors import PhysicsError

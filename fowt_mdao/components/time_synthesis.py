@@ -4,8 +4,8 @@ Waves get seeded random phases; the turbulent thrust keeps the phases of its pre
 """
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.physics.time_series import FftGrid, complex_amplitudes, random_phases, synthesize
 
 _UNITS = {"surge": "m", "heave": "m", "pitch": "rad"}

@@ -1,8 +1,8 @@
 """TowerBaseLoads: tower-base fore-aft bending moment time series (Eqs 13-15)."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.components._differences import complex_step
 from fowt_mdao.physics.tower_loads import (
     MomentCoefficients,

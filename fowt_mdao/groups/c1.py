@@ -1,7 +1,6 @@
 """C1Group and C2Group: design-level hydrostatics and BEM, then one CaseGroup per load case."""
 
-import openmdao.api as om
-
+from fowt_mdao import om
 from fowt_mdao.components.bem import bem_variables
 from fowt_mdao.components.fatigue_damage import LOCATIONS, SPECTRAL, LifetimeFatigue
 from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY

@@ -1,7 +1,6 @@
 """CaseGroup: one environmental condition from statics to time-domain loads."""
 
-import openmdao.api as om
-
+from fowt_mdao import om
 from fowt_mdao.components.dynamics import FrequencyDomainDynamics, ViscousDamping
 from fowt_mdao.components.fatigue_damage import FatigueDamage
 from fowt_mdao.components.time_synthesis import TimeSeries

@@ -1,7 +1,6 @@
 """CodesignGroup: hull and line geometry -> floating mass -> C1/C2 over the load cases -> cost and limit states."""
 
-import openmdao.api as om
-
+from fowt_mdao import om
 from fowt_mdao.components._dof import ALL_PAIRS, entry_name
 from fowt_mdao.components.codesign import HullStations, LimitStates, SeriesPeak, SystemCost
 from fowt_mdao.components.line_design import MooringLineCost, MooringShape

@@ -1,7 +1,6 @@
 """MooringOptimizationGroup: line shape -> C1/C2 model of the rated case -> line cost and constraint quantities."""
 
-import openmdao.api as om
-
+from fowt_mdao import om
 from fowt_mdao.components.line_design import MooringLineCost, MooringShape, RatedResponse
 
 

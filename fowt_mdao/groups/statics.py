@@ -1,8 +1,8 @@
 """StaticsGroup: Eq. (2) as a cycle of mooring (and rotor) loads with the mean offsets, Broyden-solved."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.components.aero_lookup import AeroLookup
 from fowt_mdao.components.equilibrium import StaticEquilibrium
 from fowt_mdao.components.mooring_statics import MooringStatics

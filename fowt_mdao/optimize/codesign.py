@@ -3,8 +3,8 @@
 from pathlib import Path
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.config import InputError
 from fowt_mdao.config.codesign_schema import CodesignFile
 from fowt_mdao.config.schema import Design

@@ -5,8 +5,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.config.codesign import load_codesign
 from fowt_mdao.io.files import write_json
 from fowt_mdao.io.optimization_plots import plot_codesign_history

@@ -13,9 +13,9 @@ the gradients that failed.
 import time
 
 import numpy as np
-import openmdao.api as om
 from openmdao.core.driver import Driver, RecordingDebugging
 
+from fowt_mdao import om
 from fowt_mdao.adapters import require
 
 

@@ -4,9 +4,9 @@ import importlib.util
 from pathlib import Path
 
 import numpy as np
-import openmdao.api as om
 from openmdao.core.driver import Driver
 
+from fowt_mdao import om
 from fowt_mdao.config import InputError
 from fowt_mdao.config.optimization_schema import DriverSettings, OptimizationFile
 from fowt_mdao.config.schema import CasesFile, Design

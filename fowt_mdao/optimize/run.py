@@ -5,8 +5,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.config.optimization import load_optimization
 from fowt_mdao.io.files import write_json

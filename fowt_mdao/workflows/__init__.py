@@ -5,9 +5,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import openmdao.api as om
 
-from fowt_mdao import parallel
+from fowt_mdao import om, parallel
 from fowt_mdao.config import load_cases, load_design
 from fowt_mdao.io.files import remove_stale_temporaries, write_csv, write_json
 from fowt_mdao.io.netcdf import responses_dataset, write_netcdf

@@ -2,8 +2,7 @@
 
 from collections.abc import Iterator
 
-import openmdao.api as om
-
+from fowt_mdao import om
 from fowt_mdao.config.dlc_schema import DesignLoadCases
 from fowt_mdao.config.schema import CasesFile, Design
 from fowt_mdao.model import build_problem, set_case_environment

@@ -1,12 +1,12 @@
 """FatigueDamage (per case) and LifetimeFatigue (per design): Eqs (17)-(24) with rainflow and spectral methods."""
 
 import numpy as np
-import openmdao.api as om
 
+from fowt_mdao import om
 from fowt_mdao.adapters.rainflow import rainflow_cycle_points, rainflow_cycles
-from fowt_mdao.adapters.spectral_fatigue import spectral_damage, spectral_damage_slopes
 from fowt_mdao.physics.fatigue import SNCurve, cycle_sum_gradient, damage_equivalent_load, miner_damage
 from fowt_mdao.physics.periodogram import periodogram, periodogram_gradient
+from fowt_mdao.physics.spectral_fatigue import spectral_damage, spectral_damage_slopes
 from fowt_mdao.physics.stresses import TubeSection, chain_stress, corroded_chain_diameter, tower_base_stress
 
 LOCATIONS = ("tower_base", "fairlead")
@@ -49,7 +49,7 @@ class FatigueDamage(om.ExplicitComponent):
         self.add_output("del_fairlead_tension", 0.0, units="N", desc="damage-equivalent fairlead tension range")
         # Analytic: the stresses are linear in the series; a rainflow count's damage moves with each
         # cycle's two end samples (physics/fatigue.cycle_sum_gradient); a spectral damage with the
-        # periodogram's moments (adapters/spectral_fatigue.spectral_damage_slopes). A constant
+        # periodogram's moments (physics/spectral_fatigue.spectral_damage_slopes). A constant
         # offset (the weight above the tower base) moves no range and no PSD bin.
         diagonal, first = np.arange(nt), np.zeros(nt, int)
         self.declare_partials("tower_base_stress_ts", "tower_base_my_ts", rows=diagonal, cols=diagonal)

@@ -9,9 +9,9 @@ The 1 h damage of one sea state is Eq. (17) without the directionality factor,
 from :func:`directionality_factor` and multiplies it. The lifetime damage is Eq. (18),
 ``D = T_d sum D_ss p_ss`` (:func:`lifetime_damage`).
 
-Rainflow counting of time series lives in :mod:`fowt_mdao.adapters.rainflow` (fatpack) and spectral
-damage in :mod:`fowt_mdao.adapters.spectral_fatigue` (FLife); this module takes cycle ranges and
-counts from either.
+Rainflow counting of time series lives in :mod:`fowt_mdao.adapters.rainflow` (fatpack) and the
+spectral damages in :mod:`fowt_mdao.physics.spectral_fatigue`; this module takes cycle ranges and
+counts.
 """
 
 from dataclasses import dataclass

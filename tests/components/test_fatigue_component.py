@@ -73,12 +73,12 @@ def test_partials():
     # small mean pitch: the differences' round-off), held at 5e-6
     rainflow = checked_blocks(prob, 1e-7, spectral=False)
     assert_check_partials(rainflow, atol=5e-6, rtol=0.0)
-    # FLife's spectral damages through the periodogram's moments, against 10x larger steps (no
-    # reversal to cross; at 1e-7 the differences' round-off is 1e-5): measured at most 1.77e-6
-    # (tower-base Dirlik against the moment record), held at 3.6e-6
+    # the spectral damages through the periodogram's moments, against 10x larger steps (no
+    # reversal to cross; at 1e-7 the differences' round-off is 1e-5): measured at most 9.7e-7
+    # (tower-base Dirlik against the moment record), held at 2e-6
     spectral = checked_blocks(prob, 1e-6, spectral=True)
     assert len(spectral["f"]) == 15
-    assert_check_partials(spectral, atol=3.6e-6, rtol=0.0)
+    assert_check_partials(spectral, atol=2e-6, rtol=0.0)
 
 
 def checked_blocks(prob: om.Problem, step: float, spectral: bool) -> dict:

@@ -33,7 +33,7 @@ def test_periodogram_matches_scipy(n):
 @pytest.mark.parametrize("n", [400, 401])
 @pytest.mark.parametrize("order", [0, 1, 2, 4])
 def test_moment_gradient_against_differences(n, order):
-    """Even and odd records (the Nyquist bin), each moment FLife uses."""
+    """Even and odd records (the Nyquist bin), each moment the spectral damages use."""
     x = 3.0 + np.random.default_rng(1).normal(size=n)
     f = periodogram(x, fs=1.0 / DT)[0]
     w = trapezoid_moment_weights(f, order)

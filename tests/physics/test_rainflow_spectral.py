@@ -1,4 +1,4 @@
-"""Rainflow counting (fatpack) and spectral fatigue (FLife) against closed forms and each other.
+"""Rainflow counting (fatpack) and spectral fatigue against closed forms, FLife and each other.
 
 Assertions here without a measurement beside them are exact identities and closed forms: their
 tolerance is floating-point round-off (measured at most 3.5e-16).
@@ -10,6 +10,7 @@ from openmdao.utils.assert_utils import assert_near_equal
 from scipy.special import gamma
 
 from fowt_mdao.physics.fatigue import SN_CURVES, damage_equivalent_load, miner_damage
+from fowt_mdao.physics.spectral_fatigue import amplitude_sn_parameters, spectral_damage, spectral_damage_slopes
 
 pytest.importorskip("fatpack")
 from fowt_mdao.adapters.rainflow import rainflow_cycles, turning_points  # noqa: E402
@@ -74,7 +75,7 @@ def test_del_of_sine_is_its_range():
     assert_near_equal(damage_equivalent_load(r, n, 4.0, 20.0), 6.0e3, 1e-12)
 
 
-# ---------------------------------------------------------------- spectral (FLife)
+# ---------------------------------------------------------------- spectral
 
 
 def _gaussian_psd(f, f0, bandwidth, sigma):
@@ -89,16 +90,8 @@ def _synthesize(f, psd, seed):
     return np.fft.irfft(amp * n / 2.0, n)
 
 
-def _spectral():
-    pytest.importorskip("FLife")
-    from fowt_mdao.adapters.spectral_fatigue import flife_sn_parameters, spectral_damage
-
-    return flife_sn_parameters, spectral_damage
-
-
-def test_flife_sn_mapping_narrow_band_closed_form():
-    flife_sn_parameters, spectral_damage = _spectral()
-    assert flife_sn_parameters(C1) == (2.8119e12 / 8.0, 3.0)
+def test_amplitude_sn_mapping_narrow_band_closed_form():
+    assert amplitude_sn_parameters(C1) == (2.8119e12 / 8.0, 3.0)
     f = np.linspace(0.0, 0.5, 2001)
     psd = _gaussian_psd(f, 0.1, 0.01, 12.0)
     m0, m2 = np.trapezoid(psd, f), np.trapezoid(f**2 * psd, f)
@@ -113,6 +106,33 @@ def test_flife_sn_mapping_narrow_band_closed_form():
     }
 
 
+SPECTRA = {  # (centre Hz, bandwidth Hz, sigma MPa) per band: narrow, two wave bands, wind + wave
+    "narrow": ((0.1, 0.005, 10.0),),
+    "two bands": ((0.1, 0.03, 12.0), (0.3, 0.02, 4.0)),
+    "wind and wave": ((0.01, 0.005, 20.0), (0.1, 0.02, 5.0)),
+}
+
+
+@pytest.mark.parametrize("spectrum", SPECTRA)
+def test_spectral_damage_against_flife(spectrum):
+    """The three closed forms against FLife 2.3's Dirlik, TovoBenasciutti (method 2) and Narrowband."""
+    import FLife
+
+    f = np.linspace(0.0, 0.5, 2001)
+    psd = sum(_gaussian_psd(f, *band) for band in SPECTRA[spectrum])
+    data = FLife.SpectralData(input={"PSD": psd, "f": f})
+    for curve in SN_CURVES.values():
+        c, k = amplitude_sn_parameters(curve)
+        lives = {
+            "dirlik": FLife.Dirlik(data).get_life(C=c, k=k),
+            "tovo_benasciutti": FLife.TovoBenasciutti(data).get_life(C=c, k=k, method="method 2"),
+            "narrow_band": FLife.Narrowband(data).get_life(C=c, k=k),
+        }
+        ours = spectral_damage(f, psd, curve, 3600.0)
+        for method, life in lives.items():
+            assert_near_equal(ours[method], 3600.0 / life, 5e-15)  # measured at most 1.8e-15
+
+
 # Measured spectral / rainflow - 1 (seeds 0-7, periodic 1e5 s records at 0.2 s, sigma 10 MPa, f0 0.1 Hz,
 # dnv_c1_air, rainflow "repeat"):
 #   narrow (bandwidth 0.005 Hz, alpha2 0.995): NB -1.1..+1.5 %, Dirlik -1.3..+1.2 %, TB -1.5..+1.0 %
@@ -122,7 +142,6 @@ def test_flife_sn_mapping_narrow_band_closed_form():
 # Asserted with a margin of about 1.5 % around these ranges.
 @pytest.mark.parametrize("seed", [0, 1])
 def test_spectral_methods_against_rainflow(seed):
-    _, spectral_damage = _spectral()
     duration, dt = 1.0e5, 0.2
     f = np.arange(int(duration / dt) // 2 + 1) / duration
     cases = ((0.005, (-0.03, 0.03), 0.03, (-0.03, 0.03)), (0.03, (0.025, 0.07), 0.04, (-0.065, -0.02)))
@@ -139,9 +158,6 @@ def test_spectral_methods_against_rainflow(seed):
 
 def test_spectral_damage_slopes():
     """Narrow band against its closed form; Dirlik and Tovo-Benasciutti along random PSD changes."""
-    pytest.importorskip("FLife")
-    from fowt_mdao.adapters.spectral_fatigue import spectral_damage, spectral_damage_slopes
-
     f = np.linspace(0.0, 0.5, 2001)
     psd = _gaussian_psd(f, 0.1, 0.03, 12.0) + _gaussian_psd(f, 0.3, 0.02, 4.0)
     slopes = spectral_damage_slopes(f, psd, C1, 3600.0)
@@ -149,14 +165,14 @@ def test_spectral_damage_slopes():
     w[[0, -1]] /= 2.0
     m0, m2 = w @ psd, w @ ((2 * np.pi * f) ** 2 * psd)
     nb = spectral_damage(f, psd, C1, 3600.0)["narrow_band"]
-    # D_NB ~ m0^((m - 1)/2) m2^(1/2): the moment differences' error, measured 3.9e-10, held at 8e-10
+    # D_NB ~ m0^((m - 1)/2) m2^(1/2): complex steps of the closed form, measured 9.8e-15
     exact = nb * ((C1.m - 1.0) / 2.0 * w / m0 + 0.5 * w * (2 * np.pi * f) ** 2 / m2)
-    assert_near_equal(slopes["narrow_band"], exact, 8e-10)
+    assert_near_equal(slopes["narrow_band"], exact, 5e-14)
     rng = np.random.default_rng(3)
     for _ in range(3):
         change = rng.uniform(size=f.size) * psd
         h = 1e-5
         up, down = (spectral_damage(f, psd + s * h * change, C1, 3600.0) for s in (1.0, -1.0))
         for method in ("dirlik", "tovo_benasciutti"):
-            # against central differences along the change: measured at most 5.2e-10, held at 1.1e-9
-            assert_near_equal(slopes[method] @ change, (up[method] - down[method]) / (2 * h), 1.1e-9)
+            # against central differences along the change (their own error): measured at most 8.0e-11
+            assert_near_equal(slopes[method] @ change, (up[method] - down[method]) / (2 * h), 1.6e-10)

@@ -5,7 +5,10 @@ of a virtualenv with ``openraft==2.0.4 pyyaml``; without it the RAFT column is l
 timing is a fresh process as the user starts it, from launch to exit, with its peak resident
 memory (``os.wait4``); the commands alternate within each repeat so that a changing background
 load hits all alike, and medians are reported. Every process runs in the caller's environment, as
-a user starts it (numpy's BLAS then uses both cores of this machine for matrix products).
+a user starts it (numpy's BLAS then uses both cores of this machine for matrix products). The
+package's bytecode is compiled first (``compileall``), as a user's first command leaves it: this
+machine's environment sets ``PYTHONDONTWRITEBYTECODE``, with which every process of an editable
+install would otherwise compile fowt_mdao's sources again.
 
 - ``run``: ``fowt-mdao run cases/verification.yaml`` on the OC3 reference (12 cases, C1, BEM cached);
 - ``evaluate C2``: ``fowt-mdao evaluate inputs/oc3_9radii.yaml --model C2`` (13 conditions);
@@ -101,6 +104,7 @@ def main() -> None:
         "evaluate_c1_new_hull": ["evaluate", "inputs/oc3_9radii.yaml", "--model", "C1"],
     }
     runs: dict[str, list[dict]] = {k: [] for k in [*commands, "raft"]}
+    subprocess.run([sys.executable, "-m", "compileall", "-q", str(ROOT / "fowt_mdao")], check=True)
     with tempfile.TemporaryDirectory() as tmp:
         warm = Path(tmp) / "cache"
         ours(commands["run"], Path(tmp) / "prime", warm)  # fills the cache of the reference hull

@@ -16,3 +16,4 @@ lr_patience: 10      # halve the learning rate after 10 epochs without a better 
 min_lr: 1.0e-5
 seed: 1
 tolerance: 0.05
+n_designs: 1032      # sample ids 0-1031: the shipped model's designs, fixed while the dataset grows

@@ -40,7 +40,7 @@ def _cmd_bem_train(args) -> int:
     meta = train_bem_surrogate(
         Path(args.data),
         load_bem_dataset_config(args.dataset_config),
-        load_training_config(Path(args.config)),
+        load_training_config(Path(args.config), counts=("n_designs",)),
         Path(args.out),
         workers=args.workers,
     )

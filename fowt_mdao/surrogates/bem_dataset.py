@@ -15,6 +15,7 @@ import numpy as np
 
 from fowt_mdao.adapters.capytaine_bem import mesh_spec, panel_size_for, solve_bem
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig, Lattice
+from fowt_mdao.config.errors import InputError
 from fowt_mdao.io.files import remove_stale_temporaries, write_npz
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
 from fowt_mdao.physics.hydrostatics import hydrostatics
@@ -178,6 +179,25 @@ def load_dataset(out: Path) -> dict[str, np.ndarray]:
     if np.unique(data["sample_id"]).size != data["sample_id"].size:
         raise ValueError(f"{out}: duplicated samples across shards")
     return data
+
+
+def first_designs(data: dict[str, np.ndarray], n: int | None, source: Path) -> dict[str, np.ndarray]:
+    """The designs of sample ids 0 .. n-1 (a training set fixed while the dataset grows); all for None.
+
+    Raises
+    ------
+    InputError
+        If any of those ids is missing from the dataset in ``source``.
+
+    """
+    if n is None:
+        return data
+    ids = data["sample_id"]  # sorted and unique: ids 0 .. k-1 lead exactly when ids[i] == i
+    gapless = int(np.sum(ids == np.arange(ids.size)))
+    if n > gapless:
+        raise InputError(source, "n_designs", n, f"at most {gapless}, the designs of sample ids 0 to {gapless - 1}")
+    keep = data["sample_id"] < n
+    return {k: (v if k == "omega" else v[keep]) for k, v in data.items()}
 
 
 def feature_table(data: dict[str, np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -11,7 +11,7 @@ import numpy as np
 from fowt_mdao.config import InputError
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.io.files import remove_stale_temporaries, write_json
-from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, load_dataset
+from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, first_designs, load_dataset
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
 from fowt_mdao.surrogates.training import Hyper, content_hash, sample_ids_by_split, search
@@ -50,7 +50,7 @@ def train_bem_surrogate(
     """Search, select, evaluate on the held-out test designs and write the model file; returns the report."""
     remove_stale_temporaries(Path(out).parent, Path(out).name)  # of an interrupted earlier write
     t0 = time.perf_counter()
-    data = load_dataset(data_dir)
+    data = first_designs(load_dataset(data_dir), train_cfg.get("n_designs"), data_dir)
     x, y, groups = feature_table(data)
     grid = grid_from(train_cfg)
     echo(
@@ -111,11 +111,14 @@ def train_bem_surrogate(
     return meta
 
 
-def load_training_config(path: Path, required_extra: tuple[str, ...] = (), choices: dict | None = None) -> dict:
+def load_training_config(
+    path: Path, required_extra: tuple[str, ...] = (), choices: dict | None = None, counts: tuple[str, ...] = ()
+) -> dict:
     """The training configuration (YAML): grid, epochs, batch size, patience, seed, tolerance, LR halving.
 
-    ``required_extra`` are further required keys and ``choices`` optional keys with their allowed
-    values (the mooring surrogate's window widths, row stride and target).
+    ``required_extra`` are further required keys, ``choices`` optional keys with their allowed
+    values (the mooring surrogate's window widths, row stride and target) and ``counts`` optional
+    positive integers (the BEM surrogate's ``n_designs``).
     """
     from fowt_mdao.config.yaml_reader import read_yaml
 
@@ -133,7 +136,7 @@ def load_training_config(path: Path, required_extra: tuple[str, ...] = (), choic
         *required_extra,
     )
     choices = choices or {}
-    optional = ("lr_patience", "min_lr", *choices)
+    optional = ("lr_patience", "min_lr", *choices, *counts)
     if not isinstance(cfg, dict):
         raise InputError(path, "(document)", cfg, "must be a mapping of training settings")
     for key in required:
@@ -142,6 +145,9 @@ def load_training_config(path: Path, required_extra: tuple[str, ...] = (), choic
     for key in cfg:
         if key not in required + optional:
             raise InputError(path, key, cfg[key], f"unknown key; allowed: {', '.join(required + optional)}")
+    for key in counts:
+        if key in cfg and not (type(cfg[key]) is int and cfg[key] > 0):
+            raise InputError(path, key, cfg[key], "must be a positive integer")
     for key, allowed in choices.items():
         if key in cfg and cfg[key] not in allowed:
             raise InputError(path, key, cfg[key], f"allowed: {', '.join(allowed)}")

@@ -101,6 +101,28 @@ def test_training_config_errors_name_the_file_and_key(tmp_path, edit, key):
     assert load_training_config(ROOT / "datasets" / "bem_training_quick.yaml")["lr_patience"] == 10
 
 
+def test_n_designs_fixes_the_training_set(tmp_path):
+    """``n_designs`` keeps sample ids 0 .. n-1 of the committed shards; more than the gapless ids is an input error."""
+    import yaml
+
+    from fowt_mdao.config import InputError
+    from fowt_mdao.surrogates.bem_dataset import first_designs, load_dataset
+    from fowt_mdao.surrogates.bem_train import load_training_config
+
+    data = load_dataset(ROOT / "datasets" / "bem")
+    kept = first_designs(data, 40, ROOT / "datasets" / "bem")
+    assert np.array_equal(kept["sample_id"], np.arange(40)) and kept["targets"].shape[0] == 40
+    assert np.array_equal(kept["omega"], data["omega"]) and first_designs(data, None, "x") is data
+    with pytest.raises(InputError, match="n_designs") as err:
+        first_designs(data, data["sample_id"].size + 1, ROOT / "datasets" / "bem")
+    assert f"at most {data['sample_id'].size}" in str(err.value)
+    cfg = yaml.safe_load((ROOT / "datasets" / "bem_training_quick.yaml").read_text()) | {"n_designs": 0}
+    path = tmp_path / "train.yaml"
+    path.write_text(yaml.safe_dump(cfg))
+    with pytest.raises(InputError, match="n_designs = 0: must be a positive integer"):
+        load_training_config(path, counts=("n_designs",))
+
+
 def test_metrics_by_hand():
     m = metrics(np.array([1.0, 2.0, 3.0]), np.array([1.0, 2.0, 4.0]))
     assert_near_equal([m["MSE"], m["MAE"], m["R2"]], [1 / 3, 1 / 3, 1 - 1 / 2], 1e-12)

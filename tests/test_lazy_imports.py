@@ -1,7 +1,9 @@
 """Commands import only what they use: no Capytaine when the BEM is cached or predicted, no torch, no MoorDyn.
 
-(matplotlib's pyplot is not on the list: OpenMDAO's ``Problem`` loads its report plugins, and one of
-them imports pyplot, whatever the problem's ``reports`` option.)
+Nor the modules that only cost start-up time: FLife and SciPy's signal and stats modules (the
+spectral damages are closed forms; the test suite holds them against FLife), ``openmdao.api`` (whose
+driver imports pull in matplotlib). matplotlib itself is not on the list: MoorPy's line module
+imports pyplot.
 """
 
 import json
@@ -13,7 +15,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 DESIGN = str(ROOT / "inputs" / "oc3_reference.yaml")
-HEAVY = ("capytaine", "torch", "moordyn")
+HEAVY = ("capytaine", "torch", "moordyn", "FLife", "scipy.signal", "scipy.stats", "openmdao.api")
 PROBE = (
     "import json, sys\n"
     "from fowt_mdao.cli import main\n"

@@ -25,7 +25,7 @@ import numpy as np
 
 from fowt_mdao.surrogates.bem_dataset import TARGETS, feature_table, load_dataset, target_columns
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
-from fowt_mdao.surrogates.bem_train import grid_from, load_training_config
+from fowt_mdao.surrogates.bem_train import grid_from, load_bem_training_config
 from fowt_mdao.surrogates.mlp import Scaler
 from fowt_mdao.surrogates.training import train
 
@@ -56,7 +56,7 @@ def summary(values: np.ndarray) -> dict:
 
 
 def main() -> None:
-    cfg = load_training_config(ROOT / "datasets" / "bem_training_quick.yaml")
+    cfg = load_bem_training_config(ROOT / "datasets" / "bem_training_quick.yaml")
     shipped = BemPredictor.load(ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz")
     data = load_dataset(ROOT / "datasets" / "bem")
     x, y, groups = feature_table(data)

@@ -35,12 +35,12 @@ def _cmd_bem_dataset(args) -> int:
 
 def _cmd_bem_train(args) -> int:
     from fowt_mdao.config import load_bem_dataset_config
-    from fowt_mdao.surrogates.bem_train import load_training_config, train_bem_surrogate, write_report
+    from fowt_mdao.surrogates.bem_train import load_bem_training_config, train_bem_surrogate, write_report
 
     meta = train_bem_surrogate(
         Path(args.data),
         load_bem_dataset_config(args.dataset_config),
-        load_training_config(Path(args.config), counts=("n_designs",)),
+        load_bem_training_config(Path(args.config)),
         Path(args.out),
         workers=args.workers,
     )

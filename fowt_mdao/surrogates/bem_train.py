@@ -21,8 +21,13 @@ DATASET_ARRAYS = ("sample_id", "draft", "radii", "omega", "targets")
 
 
 def grid_from(cfg: dict) -> list[Hyper]:
-    """Every combination of depth, width, activation and learning rate of a training configuration."""
-    combos = itertools.product(cfg["depth"], cfg["width"], cfg["activation"], cfg["learning_rate"])
+    """Every combination of depth, width, activation, learning rate (and ``init_seeds``) of a training configuration.
+
+    Without ``init_seeds`` every network starts from the configuration's ``seed``; with them each
+    combination is trained once per initialisation seed, and the selection sees every training.
+    """
+    seeds = cfg.get("init_seeds", [None])
+    combos = itertools.product(cfg["depth"], cfg["width"], cfg["activation"], cfg["learning_rate"], seeds)
     return [
         Hyper(
             d,
@@ -34,8 +39,9 @@ def grid_from(cfg: dict) -> list[Hyper]:
             patience=cfg["patience"],
             lr_patience=cfg.get("lr_patience"),
             min_lr=cfg.get("min_lr", 1e-5),
+            init_seed=s,
         )
-        for d, w, a, lr in combos
+        for d, w, a, lr, s in combos
     ]
 
 
@@ -61,7 +67,9 @@ def train_bem_surrogate(
     def progress(k: int, n: int, trial) -> None:
         h = trial.hyper
         echo(
-            f"  [{k}/{n}] depth {h.depth} width {h.width} {h.activation} lr {h.learning_rate}: "
+            f"  [{k}/{n}] depth {h.depth} width {h.width} {h.activation} lr {h.learning_rate}"
+            + ("" if h.init_seed is None else f" init seed {h.init_seed}")
+            + ": "
             f"val MSE {trial.val_mse:.3e} (epoch {trial.best_epoch}, {trial.n_parameters} parameters)"
         )
 
@@ -136,7 +144,7 @@ def load_training_config(
         *required_extra,
     )
     choices = choices or {}
-    optional = ("lr_patience", "min_lr", *choices, *counts)
+    optional = ("lr_patience", "min_lr", "init_seeds", *choices, *counts)
     if not isinstance(cfg, dict):
         raise InputError(path, "(document)", cfg, "must be a mapping of training settings")
     for key in required:
@@ -145,6 +153,9 @@ def load_training_config(
     for key in cfg:
         if key not in required + optional:
             raise InputError(path, key, cfg[key], f"unknown key; allowed: {', '.join(required + optional)}")
+    seeds = cfg.get("init_seeds", [0])
+    if not (isinstance(seeds, list) and seeds and all(type(s) is int for s in seeds) and len(set(seeds)) == len(seeds)):
+        raise InputError(path, "init_seeds", seeds, "must be a non-empty list of distinct integers")
     for key in counts:
         if key in cfg and not (type(cfg[key]) is int and cfg[key] > 0):
             raise InputError(path, key, cfg[key], "must be a positive integer")
@@ -152,6 +163,11 @@ def load_training_config(
         if key in cfg and cfg[key] not in allowed:
             raise InputError(path, key, cfg[key], f"allowed: {', '.join(allowed)}")
     return cfg
+
+
+def load_bem_training_config(path: Path) -> dict:
+    """A BEM-surrogate training configuration: :func:`load_training_config` with the optional ``n_designs``."""
+    return load_training_config(path, counts=("n_designs",))
 
 
 def write_report(meta: dict, path: Path) -> None:

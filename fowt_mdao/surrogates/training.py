@@ -32,6 +32,7 @@ class Hyper:
     patience: int = 25
     lr_patience: int | None = None  # halve the learning rate after this many epochs without improvement
     min_lr: float = 1e-5
+    init_seed: int | None = None  # weights' initialisation and batch order; None: the search's seed
 
 
 @dataclass(frozen=True)
@@ -167,6 +168,10 @@ class SearchResult:
         ]
 
 
+def _init_seed(hyper: Hyper, seed: int) -> int:
+    return seed if hyper.init_seed is None else hyper.init_seed
+
+
 def search(
     x: np.ndarray,
     y: np.ndarray,
@@ -179,9 +184,10 @@ def search(
 ) -> SearchResult:
     """Hold-out split, scalers fitted on the training set, every configuration trained, then :func:`select`.
 
-    With ``workers`` > 1 the configurations train in that many processes of one thread each (the
-    same seeds, so the same networks as one process of one thread); ``progress`` then follows the
-    order in which they finish.
+    The split comes from ``seed``, and so does every network's initialisation unless its
+    configuration names its own ``init_seed``. With ``workers`` > 1 the configurations train in that
+    many processes of one thread each (the same seeds, so the same networks as one process of one
+    thread); ``progress`` then follows the order in which they finish.
     """
     tr, va, te = split_by_group(groups, seed=seed)
     xs, ys = Scaler.fit(x[tr]), Scaler.fit(y[tr])
@@ -189,13 +195,13 @@ def search(
     trials: list[Trial | None] = [None] * len(grid)
     if workers <= 1:
         for k, hyper in enumerate(grid):
-            trials[k] = train(*data, hyper, seed)
+            trials[k] = train(*data, hyper, _init_seed(hyper, seed))
             if progress is not None:
                 progress(k + 1, len(grid), trials[k])
     else:
         context = multiprocessing.get_context("spawn")  # torch is not fork-safe
         with ProcessPoolExecutor(workers, mp_context=context, initializer=_one_thread) as pool:
-            jobs = {pool.submit(train, *data, hyper, seed): k for k, hyper in enumerate(grid)}
+            jobs = {pool.submit(train, *data, hyper, _init_seed(hyper, seed)): k for k, hyper in enumerate(grid)}
             for done, job in enumerate(as_completed(jobs), start=1):
                 trials[jobs[job]] = job.result()
                 if progress is not None:

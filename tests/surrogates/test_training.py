@@ -89,16 +89,42 @@ def test_training_config_errors_name_the_file_and_key(tmp_path, edit, key):
     import yaml
 
     from fowt_mdao.config import InputError
-    from fowt_mdao.surrogates.bem_train import load_training_config
+    from fowt_mdao.surrogates.bem_train import load_bem_training_config
 
     cfg = yaml.safe_load((ROOT / "datasets" / "bem_training_quick.yaml").read_text()) | edit
     cfg = {k: v for k, v in cfg.items() if v is not None}
     path = tmp_path / "train.yaml"
     path.write_text(yaml.safe_dump(cfg))
     with pytest.raises(InputError, match=key) as err:
-        load_training_config(path)
+        load_bem_training_config(path)
     assert str(path) in str(err.value)
-    assert load_training_config(ROOT / "datasets" / "bem_training_quick.yaml")["lr_patience"] == 10
+    assert load_bem_training_config(ROOT / "datasets" / "bem_training_quick.yaml")["lr_patience"] == 10
+
+
+def test_init_seeds_train_each_configuration_from_each_initialisation(tmp_path):
+    """A configuration's own init seed replaces the search's for its weights only; the split stays."""
+    import yaml
+
+    from fowt_mdao.config import InputError
+    from fowt_mdao.surrogates.bem_train import grid_from, load_bem_training_config
+
+    rng = np.random.default_rng(4)
+    groups = np.repeat(np.arange(30), 10)
+    x = rng.uniform(-1, 1, (300, 2))
+    y = np.column_stack([np.sin(3 * x[:, 0]) * x[:, 1]])
+    base = dict(max_epochs=20, batch_size=64, patience=20)
+    grid = [Hyper(1, 8, "sigmoid", 0.05, **base, init_seed=s) for s in (None, 0, 5)]
+    own, same, other = search(x, y, groups, grid, seed=0).trials
+    assert all(np.array_equal(u, v) for u, v in zip(own.model.weights, same.model.weights, strict=True))
+    assert not np.array_equal(own.model.weights[0], other.model.weights[0])
+    cfg = yaml.safe_load((ROOT / "datasets" / "bem_training_quick.yaml").read_text())
+    expanded = grid_from(cfg)
+    assert len(expanded) == len(grid_from(cfg | {"init_seeds": [1]})) * len(cfg["init_seeds"])
+    assert [h.init_seed for h in expanded[: len(cfg["init_seeds"])]] == cfg["init_seeds"]
+    path = tmp_path / "train.yaml"
+    path.write_text(yaml.safe_dump(cfg | {"init_seeds": [1, 1]}))
+    with pytest.raises(InputError, match="init_seeds = \\[1, 1\\]: must be a non-empty list of distinct integers"):
+        load_bem_training_config(path)
 
 
 def test_n_designs_fixes_the_training_set(tmp_path):
@@ -107,7 +133,7 @@ def test_n_designs_fixes_the_training_set(tmp_path):
 
     from fowt_mdao.config import InputError
     from fowt_mdao.surrogates.bem_dataset import first_designs, load_dataset
-    from fowt_mdao.surrogates.bem_train import load_training_config
+    from fowt_mdao.surrogates.bem_train import load_bem_training_config
 
     data = load_dataset(ROOT / "datasets" / "bem")
     kept = first_designs(data, 40, ROOT / "datasets" / "bem")
@@ -120,7 +146,7 @@ def test_n_designs_fixes_the_training_set(tmp_path):
     path = tmp_path / "train.yaml"
     path.write_text(yaml.safe_dump(cfg))
     with pytest.raises(InputError, match="n_designs = 0: must be a positive integer"):
-        load_training_config(path, counts=("n_designs",))
+        load_bem_training_config(path)
 
 
 def test_metrics_by_hand():

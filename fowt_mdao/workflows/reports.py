@@ -62,7 +62,7 @@ def bem_report(model_path: Path, data_dir: Path, out_md: Path, figures: Path) ->
         f"Capytaine {ds['mean_solve_time_s_per_design']:.1f} s per design on one core.",
         f"Chosen network: {meta['chosen']['depth']} hidden layer(s) x {meta['chosen']['width']} "
         f"{meta['chosen']['activation']}, lr {meta['chosen']['learning_rate']}, {meta['chosen']['n_parameters']} "
-        f"parameters (smallest within 5 % of the best validation MSE over {len(meta['search'])} configurations).",
+        f"parameters (smallest within 5 % of the best validation MSE over {len(meta['search'])} trainings).",
         "",
         "## Test-set metrics by mode (Table 8 form; pooled over each mode's coefficients, SI units)",
         "",

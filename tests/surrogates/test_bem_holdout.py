@@ -19,14 +19,14 @@ from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
 ROOT = Path(__file__).resolve().parents[2]
 # worst NRMSE over the four designs, measured with the shipped model (damping from its excitation by
-# the Haskind relation; the network's own damping outputs had B33 42.5 %, B11 2.3 %, B15 2.7 %,
-# B55 2.2 %, median 1.21 %)
+# the Haskind relation; the network's own damping outputs had B33 9.2 %, B11 1.1 %, B15 0.7 %,
+# B55 1.0 %, and went down to -1.2 % of the peak)
 MEASURED_WORST = {
-    "A11": 0.0124, "A15": 0.0169, "A33": 0.0501, "A55": 0.0117,
-    "B11": 0.0301, "B15": 0.0188, "B33": 0.1665, "B55": 0.0239,
-    "X1_re": 0.0239, "X1_im": 0.0116, "X3_re": 0.0461, "X3_im": 0.1054, "X5_re": 0.0270, "X5_im": 0.0110,
+    "A11": 0.0058, "A15": 0.0080, "A33": 0.0391, "A55": 0.0077,
+    "B11": 0.0150, "B15": 0.0167, "B33": 0.0607, "B55": 0.0150,
+    "X1_re": 0.0077, "X1_im": 0.0065, "X3_re": 0.0138, "X3_im": 0.0411, "X5_re": 0.0076, "X5_im": 0.0057,
 }  # fmt: skip
-MEASURED_MEDIAN = 0.0160
+MEASURED_MEDIAN = 0.0065
 
 
 @pytest.fixture(scope="module")
@@ -55,7 +55,7 @@ def test_nrmse_per_coefficient_on_unseen_spars(holdout):
 
 
 def test_predicted_radiation_damping_is_not_negative(holdout):
-    """Haskind's damping is non-negative by construction (the network's own went down to -18 % of the peak)."""
+    """Haskind's damping is non-negative by construction (the network's own went down to -1.2 % of the peak)."""
     _, predictions = holdout
     for h in predictions:
         for i in range(3):

@@ -74,7 +74,7 @@ def main() -> None:
         xs, ys = Scaler.fit(x[in_tr]), Scaler.fit(y[in_tr])
         for depth, width, activation in GRID:
             one = {"depth": [depth], "width": [width], "activation": [activation], "learning_rate": [0.005]}
-            (hyper,) = grid_from(cfg | one)
+            (hyper,) = grid_from({k: v for k, v in cfg.items() if k != "init_seeds"} | one)  # one training each
             start = time.perf_counter()
             trial = train(
                 xs.transform(x[in_tr]), ys.transform(y[in_tr]), xs.transform(x[in_va]), ys.transform(y[in_va]), hyper

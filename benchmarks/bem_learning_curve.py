@@ -23,7 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fowt_mdao.surrogates.bem_dataset import TARGETS, feature_table, load_dataset, target_columns
+from fowt_mdao.surrogates.bem_dataset import TARGETS, design_nrmse, feature_table, load_dataset
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.bem_train import grid_from, load_bem_training_config
 from fowt_mdao.surrogates.mlp import Scaler
@@ -35,15 +35,6 @@ FIGURE = ROOT / "docs" / "figures" / "bem_learning_curve.png"
 SIZES = (150, 300, 600)  # then every training design
 GRID = ((1, 128, "sigmoid"), (2, 128, "sigmoid"), (2, 256, "sigmoid"))  # the shipped network, deeper, wider
 SEED = 1
-
-
-def nrmse(predictor: BemPredictor, drafts, radii, omega, targets) -> np.ndarray:
-    """(designs, 14): RMS error over frequency over the peak |value| of Capytaine's coefficient."""
-    out = np.empty((len(drafts), len(TARGETS)))
-    for k, (draft, r) in enumerate(zip(drafts, radii, strict=True)):
-        pred, true = target_columns(predictor.predict(float(draft), r, omega)), targets[k]
-        out[k] = np.sqrt(np.mean((pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
-    return out
 
 
 def summary(values: np.ndarray) -> dict:
@@ -81,8 +72,10 @@ def main() -> None:
             )
             seconds = time.perf_counter() - start
             predictor = BemPredictor(trial.model, xs, ys, shipped.metadata)
-            scores = nrmse(predictor, data["draft"][test], data["radii"][test], data["omega"], data["targets"][test])
-            unseen = nrmse(predictor, holdout["draft"], holdout["radii"], holdout["omega"], holdout["targets"])
+            scores = design_nrmse(
+                predictor, data["draft"][test], data["radii"][test], data["omega"], data["targets"][test]
+            )
+            unseen = design_nrmse(predictor, holdout["draft"], holdout["radii"], holdout["omega"], holdout["targets"])
             row = {
                 "train_designs": int(tr.size),
                 "validation_designs": int(val.size),

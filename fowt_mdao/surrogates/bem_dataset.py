@@ -110,6 +110,20 @@ def target_columns(h) -> np.ndarray:
     return np.column_stack(cols)
 
 
+def design_nrmse(predictor, drafts, radii, omega: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    """NRMSE (designs, 14) of a predictor against solved targets, per design and per coefficient.
+
+    The RMS error over the frequencies over the peak |value| of the solved coefficient; never pooled
+    across coefficients. ``predictor`` has ``predict(draft, radii, omega)`` (a BEM surrogate);
+    ``targets`` are (designs, n_omega, 14) in :data:`TARGETS` order.
+    """
+    out = np.empty((len(drafts), len(TARGETS)))
+    for k, (draft, r) in enumerate(zip(drafts, radii, strict=True)):
+        pred, true = target_columns(predictor.predict(float(draft), r, omega)), targets[k]
+        out[k] = np.sqrt(np.mean((pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
+    return out
+
+
 def n_panels(cfg: BemDatasetConfig, draft: float, radii: np.ndarray, omega: np.ndarray) -> int:
     """Panel count of a design's mesh."""
     panel = panel_size_for(float(omega.max()), cfg.water_depth_m, cfg.gravity_m_s2, cfg.max_panel_size_m)
@@ -196,7 +210,7 @@ def first_designs(data: dict[str, np.ndarray], n: int | None, source: Path) -> d
     gapless = int(np.sum(ids == np.arange(ids.size)))
     if n > gapless:
         raise InputError(source, "n_designs", n, f"at most {gapless}, the designs of sample ids 0 to {gapless - 1}")
-    keep = data["sample_id"] < n
+    keep = ids < n
     return {k: (v if k == "omega" else v[keep]) for k, v in data.items()}
 
 

@@ -153,8 +153,10 @@ def load_training_config(
     for key in cfg:
         if key not in required + optional:
             raise InputError(path, key, cfg[key], f"unknown key; allowed: {', '.join(required + optional)}")
-    seeds = cfg.get("init_seeds", [0])
-    if not (isinstance(seeds, list) and seeds and all(type(s) is int for s in seeds) and len(set(seeds)) == len(seeds)):
+    seeds = cfg.get("init_seeds")
+    if seeds is not None and not (
+        isinstance(seeds, list) and seeds and all(type(s) is int for s in seeds) and len(set(seeds)) == len(seeds)
+    ):
         raise InputError(path, "init_seeds", seeds, "must be a non-empty list of distinct integers")
     for key in counts:
         if key in cfg and not (type(cfg[key]) is int and cfg[key] > 0):

@@ -13,8 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
-from fowt_mdao.surrogates.bem_dataset import TARGETS
+from fowt_mdao.surrogates.bem_dataset import TARGETS, design_nrmse
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -34,15 +33,8 @@ def holdout():
     data = np.load(ROOT / "tests" / "data" / "bem_holdout.npz")
     assert json.loads(str(data["metadata"]))["seed"] != 20261213  # not the training dataset's draw
     sur = BemPredictor.load(ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz")
-    nrmse, predictions = np.empty((data["draft"].size, len(TARGETS))), []
-    for k, (draft, radii) in enumerate(zip(data["draft"], data["radii"], strict=True)):
-        h = sur.predict(float(draft), radii, data["omega"])
-        cols = [h.added_mass[:, i, j] for i, j in RADIATION_PAIRS] + [h.damping[:, i, j] for i, j in RADIATION_PAIRS]
-        for m in range(3):
-            cols += [h.excitation[:, m].real, h.excitation[:, m].imag]
-        pred, true = np.column_stack(cols), data["targets"][k]
-        nrmse[k] = np.sqrt(np.mean((pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
-        predictions.append(h)
+    nrmse = design_nrmse(sur, data["draft"], data["radii"], data["omega"], data["targets"])
+    predictions = [sur.predict(float(d), r, data["omega"]) for d, r in zip(data["draft"], data["radii"], strict=True)]
     return nrmse, predictions
 
 

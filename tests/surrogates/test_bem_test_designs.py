@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fowt_mdao.surrogates.bem_dataset import TARGETS, first_designs, load_dataset, target_columns
+from fowt_mdao.surrogates.bem_dataset import TARGETS, design_nrmse, first_designs, load_dataset
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.bem_train import DATASET_ARRAYS
 from fowt_mdao.surrogates.training import content_hash
@@ -51,11 +51,7 @@ def test_model_file_names_the_committed_dataset(shipped):
 def test_nrmse_per_coefficient_on_the_test_designs(shipped):
     model, data = shipped
     rows = np.flatnonzero(np.isin(data["sample_id"], model.metadata["dataset"]["test_sample_ids"]))
-    nrmse = np.empty((rows.size, len(TARGETS)))
-    for k, row in enumerate(rows):
-        pred = target_columns(model.predict(float(data["draft"][row]), data["radii"][row], data["omega"]))
-        true = data["targets"][row]
-        nrmse[k] = np.sqrt(np.mean((pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
+    nrmse = design_nrmse(model, data["draft"][rows], data["radii"][rows], data["omega"], data["targets"][rows])
     worse = {
         name: (round(float(nrmse[:, j].max()), 4), round(float(np.median(nrmse[:, j])), 4))
         for j, name in enumerate(TARGETS)

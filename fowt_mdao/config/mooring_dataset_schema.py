@@ -1,6 +1,6 @@
 """Schema of the mooring-surrogate dataset configuration (paper Sec. 4.2.1, Table 12)."""
 
-from pydantic import Field
+from pydantic import Field, field_validator
 
 from fowt_mdao.config.base import StrictModel
 
@@ -11,6 +11,13 @@ class Levels(StrictModel):
     min: float
     max: float
     count: int = Field(ge=1)
+
+    @field_validator("max")
+    @classmethod
+    def _ordered(cls, value: float, info) -> float:
+        if "min" in info.data and value < info.data["min"]:
+            raise ValueError(f"max {value:g} is below min {info.data['min']:g}")
+        return value
 
 
 class MooringDatasetConfig(StrictModel):
@@ -39,3 +46,12 @@ class MooringDatasetConfig(StrictModel):
     alpha_moor_range: tuple[float, float] = Field(
         (0.0, 1.0), description="line shapes simulated (0 chord, 1 span + height); others count as infeasible"
     )
+
+    @field_validator("wind_speed_m_s", "turbulence_intensity", "hs_m", "tp_s")
+    @classmethod
+    def _environment(cls, value: Levels, info) -> Levels:
+        if info.field_name == "wind_speed_m_s" and value.min < 0.0:
+            raise ValueError(f"min {value.min:g} must be >= 0 (a level of 0 is a wave-only sea)")
+        if info.field_name != "wind_speed_m_s" and value.min <= 0.0:
+            raise ValueError(f"min {value.min:g} must be > 0")
+        return value

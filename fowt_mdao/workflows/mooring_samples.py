@@ -29,12 +29,9 @@ def simulate_sample(cfg: MooringDatasetConfig, base, values: dict, cache_dir=Non
     from fowt_mdao.options import mooring_layout
 
     design = design_variant(base, values)
-    case = {
-        "hs_m": values["hs_m"],
-        "tp_s": values["tp_s"],
-        "wind_speed_m_s": values["wind_speed_m_s"],
-        "turbulence_intensity": values["turbulence_intensity"],
-    }
+    case = {"hs_m": values["hs_m"], "tp_s": values["tp_s"]}
+    if values["wind_speed_m_s"] > 0.0:  # a wind speed level of 0 is a wave-only sea
+        case |= {"wind_speed_m_s": values["wind_speed_m_s"], "turbulence_intensity": values["turbulence_intensity"]}
     cases = CasesFile.model_validate({"name": "sample", "cases": {"s": case}})
     prob = build_problem(design, cases, cache_dir=cache_dir, comm=comm)
     try:

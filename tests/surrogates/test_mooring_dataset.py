@@ -73,3 +73,46 @@ def test_fairlead_motion_sign_follows_the_mean_offset(tmp_path, cache_dir):
     # motion: x_F ~ (27.3 - 70 * 0.085) cos 60 deg = 10.7 m (measured 10.5 m)
     assert 9.0 < s["x_f"].mean() < 12.0
     assert s["fx"].mean() > 1.0e6  # the most loaded line (1,260 kN mean tension in case 3.2)
+
+
+@pytest.mark.parametrize(
+    ("key", "levels", "message"),
+    [
+        ("hs_m", {"min": 0.0, "max": 8.0, "count": 4}, "min 0 must be > 0"),
+        ("wind_speed_m_s", {"min": -1.0, "max": 25.0, "count": 4}, "min -1 must be >= 0"),
+        ("tp_s", {"min": 12.0, "max": 6.0, "count": 3}, "max 6 is below min 12"),
+    ],
+)
+def test_environment_levels_are_checked_at_load(tmp_path, key, levels, message):
+    from fowt_mdao.config import InputError
+
+    path = _cfg(tmp_path, **{key: levels})
+    with pytest.raises(InputError, match=message) as err:
+        load_mooring_dataset_config(path)
+    assert str(path) in str(err.value) and key in str(err.value)
+
+
+def test_a_zero_wind_level_is_a_wave_only_sea(tmp_path, cache_dir):
+    """wind_speed_m_s level 0 simulates the sea without wind (the swell dataset's wave-only samples)."""
+    cfg = load_mooring_dataset_config(ROOT / "datasets" / "mooring_dataset_swell.yaml")
+    assert cfg.wind_speed_m_s.min == 0.0 and cfg.tp_s.max == 32.0
+    path = _cfg(
+        tmp_path,
+        n_samples=1,
+        shard_size=1,
+        wind_speed_m_s={"min": 0.0, "max": 0.0, "count": 1},
+        tp_s={"min": 32.0, "max": 32.0, "count": 1},
+        hs_m={"min": 1.0, "max": 1.0, "count": 1},
+        chain_diameter_m={"min": 0.07, "max": 0.07, "count": 1},
+        fairlead_radius_m={"min": 5.2, "max": 5.2, "count": 1},
+        fairlead_z_m={"min": -70.0, "max": -70.0, "count": 1},
+        anchor_radius_m={"min": 845.2, "max": 845.2, "count": 1},
+        anchor_z_m={"min": -320.0, "max": -320.0, "count": 1},
+        line_length_m={"min": 902.2, "max": 902.2, "count": 1},
+        platform_cg_z_m={"min": -78.0, "max": -78.0, "count": 1},
+        record_s=200.0,
+    )
+    counts = generate(load_mooring_dataset_config(path), path, tmp_path / "out", cache_dir=cache_dir)
+    assert counts == {"kept": 1, "infeasible": 0, "failed": 0}
+    shard = np.load(tmp_path / "out" / "shards" / "shard_00000.npz")
+    assert np.all(np.isfinite(shard["fx"])) and np.std(shard["z_f"]) > 0.0

@@ -1,7 +1,8 @@
 # Residual mooring surrogate (the shipped model): the network learns MoorDyn's fairlead loads minus
 # quasi-static MoorPy's on the same fairlead motion, i.e. only the line's dynamics; predictions add
-# the quasi-static loads back (fowt_mdao/surrogates/mooring_baseline.py). On both datasets:
-# `fowt-mdao mooring-train --data datasets/mooring --data datasets/mooring_taut --config THIS --workers 2`.
+# the quasi-static loads back (fowt_mdao/surrogates/mooring_baseline.py). On the three datasets:
+# `fowt-mdao mooring-train --data datasets/mooring --data datasets/mooring_taut
+#  --data datasets/mooring_swell --config THIS --workers 2` (the default --data).
 # Each window enters as its centre value and the other samples' offsets from it (window_form:
 # relative); with absolute windows the same search reached validation MSE 0.22 instead of 0.034
 # (Delta 0.5-2 s). Delta over all six values of Sec. 4.2.2 x width {64, 128}, 2 layers, ReLU,

@@ -8,7 +8,8 @@ from fowt_mdao.parallel import world
 
 log = logging.getLogger("fowt_mdao")
 
-SHIPPED_MOORING_DATA = ("datasets/mooring", "datasets/mooring_taut")  # the shipped model's datasets, in order
+#: the shipped mooring model's datasets, in order
+SHIPPED_MOORING_DATA = ("datasets/mooring", "datasets/mooring_taut", "datasets/mooring_swell")
 
 
 def _cmd_bem_dataset(args) -> int:

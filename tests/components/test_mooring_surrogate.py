@@ -58,11 +58,11 @@ def test_contract_matches_quasi_static(design):
 
 
 def test_slow_motion_is_quasi_static(design):
-    """At a 200 s period the line is quasi-static: the surrogate agrees with MoorPy (measured -0.08 %, -0.78 %)."""
+    """At a 200 s period the line is quasi-static: the surrogate agrees with MoorPy (measured -0.03 %, -0.78 %)."""
     rec = harmonic(200.0, 3.0)
     qs_mean, qs_std = stats(run(design, MooringTensionQuasiStatic, rec))
     su_mean, su_std = stats(run(design, MooringTensionSurrogate, rec))
-    assert_near_equal(su_mean, qs_mean, 1.7e-3)  # measured 8.3e-4, held at twice that
+    assert_near_equal(su_mean, qs_mean, 1.7e-3)  # measured 3.0e-4
     assert_near_equal(su_std, qs_std, 0.016)
 
 
@@ -70,9 +70,9 @@ def test_wave_frequency_dynamics_follow_moordyn(design):
     """At a 10 s period drag and inertia multiply the tension std over quasi-static; the surrogate adds dynamics.
 
     Line 2 of OC3's layout (the most loaded one), which sees the surge at 60 deg. Measured: quasi-static
-    5.4 kN, MoorDyn 12.5 kN, surrogate 20.9 kN. The network, trained on irregular seas, over-predicts
-    a pure sinusoid by 67 % (a narrow-band input off its training manifold); on the reference design's
-    own 1 h records it is within 11 % of MoorDyn in every verification case
+    5.4 kN, MoorDyn 12.5 kN, surrogate 14.3 kN. The network, trained on irregular seas, over-predicts
+    a pure sinusoid by 15 % (a narrow-band input off its training manifold); on the reference
+    design's own 1 h records it is within 13 % of MoorDyn in every verification case
     (tests/regression/test_mooring_surrogate_cases.py). Held here: the dynamics more than double the
     quasi-static std, the surrogate adds dynamics over quasi-static, and its mean is MoorDyn's.
     """
@@ -145,9 +145,9 @@ def test_matrix_free_products(design, fallback):
         fine = prob.check_partials(method="fd", form="central", step=1e-8, step_calc="abs", out_stream=None)
         wide = prob.check_partials(method="fd", form="central", step=1e-3, step_calc="abs", out_stream=None)
     # per block relative to its largest entry. The motions against 1e-8 steps (few ReLU kinks
-    # crossed): measured at most 4.6e-6 inside, 5.9e-6 on the fallback (round-off), held at 1.3e-5.
+    # crossed): measured at most 4.4e-6 inside, 6.4e-6 on the fallback (round-off), held at 1.3e-5.
     # The geometry against 1 mm steps: on the fallback 3.3e-8 (the table alone), held at 7e-8;
-    # inside 8.0e-3 (exact through the network; the differences cross its ReLU kinks in the line
+    # inside 9.9e-3 (exact through the network; the differences cross its ReLU kinks in the line
     # scalars, and MoorPy's ~1e-4 m tolerance enters the rebuilt baseline tables), held at 1.6e-2
     motions = {"c": {k: v for k, v in fine["c"].items() if k[1].endswith("_ts")}}
     shape = {"c": {k: v for k, v in wide["c"].items() if k[1] in MOORING_GEOMETRY}}

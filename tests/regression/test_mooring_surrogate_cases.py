@@ -2,10 +2,13 @@
 
 Measured by ``benchmarks/mooring_case32.py`` (``benchmarks/results_mooring_case32.json``): fairlead
 tension std of the most loaded line (line 2), quasi-static / MoorDyn / surrogate, case 3.2
-69.05 / 69.11 / 69.17 kN (DEL 36.1 / 40.1 / 39.6 kN), wave-only case 1.2 0.64 / 3.41 / 3.31 kN.
-The runs are deterministic. Held here: in case 1.2 quasi-static misses most of MoorDyn's std and the
-surrogate is within 6 % of it (measured -3.2 %); in case 3.2 the surrogate's std is within 0.18 %
-(measured +0.09 %) and its DEL within 2.5 % (measured -1.2 %) of MoorDyn's.
+69.05 / 69.11 / 69.28 kN (DEL 36.1 / 40.1 / 39.6 kN), wave-only case 1.2 0.64 / 3.41 / 3.20 kN,
+swell case 1.5 (Tp 32 s, inside the swell dataset's DOE) 4.54 / 2.78 / 2.72 kN. The runs are
+deterministic. Held here, at the measured error plus a quarter or about a point: in case 1.2
+quasi-static misses most of MoorDyn's std and the surrogate is within 7 % of it (measured -6.2 %);
+in case 3.2 the surrogate's std is within 0.3 % (measured +0.24 %) and its DEL within 2.5 %
+(measured -1.2 %) of MoorDyn's; in case 1.5 quasi-static overshoots MoorDyn's std by more than 40 %
+(measured +63 %) and the surrogate is within 3 % (measured -2.4 %).
 """
 
 from pathlib import Path
@@ -27,12 +30,12 @@ pytest.importorskip("moordyn")
 
 @pytest.fixture(scope="module")
 def tensions(design, cases, cache_dir, tmp_path_factory) -> dict[str, dict[str, np.ndarray]]:
-    """Most loaded line's fairlead tension [kN] of cases 1.2 and 3.2 by each method, from C1's 1 h motion."""
-    prob = build_problem(design, cases, ["1.2", "3.2"], cache_dir=cache_dir)
+    """Most loaded line's fairlead tension [kN] of cases 1.2, 1.5 and 3.2 by each method, from C1's 1 h motion."""
+    prob = build_problem(design, cases, ["1.2", "1.5", "3.2"], cache_dir=cache_dir)
     prob.run_model()
     work = tmp_path_factory.mktemp("mooring_cases")
     out = {}
-    for cid in ("1.2", "3.2"):
+    for cid in ("1.2", "1.5", "3.2"):
         get = lambda n, c=cid: np.asarray(prob.get_val(f"cases.case_{c.replace('.', '_')}.{n}"))  # noqa: E731
         motion = write_csv(
             work / f"motion_{cid}.csv",
@@ -54,12 +57,18 @@ def tensions(design, cases, cache_dir, tmp_path_factory) -> dict[str, dict[str, 
 def test_wave_only_dynamics(tensions):
     t = tensions["1.2"]
     assert t["quasi-static"].std() < 0.3 * t["moordyn"].std()  # quasi-static misses most of it
-    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.06)
+    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.07)
+
+
+def test_swell_inside_the_trained_seas(tensions):
+    t = tensions["1.5"]
+    assert t["quasi-static"].std() > 1.4 * t["moordyn"].std()  # the line's dynamics damp the swell's tension
+    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 0.03)
 
 
 def test_rated_case_std_and_del(tensions):
     t = tensions["3.2"]
-    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 1.8e-3)  # measured 8.8e-4
+    assert_near_equal(t["surrogate"].std(), t["moordyn"].std(), 3e-3)  # measured 2.4e-3
     dels = {m: damage_equivalent_load(*rainflow_cycles(v, "half"), 3.0, 3600.0) for m, v in t.items()}
     assert_near_equal(dels["surrogate"], dels["moordyn"], 0.025)
     assert dels["quasi-static"] < 0.95 * dels["moordyn"]  # misses the wave-frequency cycles (measured 0.90)

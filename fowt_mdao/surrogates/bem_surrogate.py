@@ -8,7 +8,7 @@ relation (:mod:`fowt_mdao.physics.haskind`), so it is non-negative and positive 
 construction. On Capytaine's own solutions the relation reproduces Capytaine's B within 1.3 %
 NRMSE (the mesh's own consistency, ``tests/physics/test_haskind.py``); on four unseen spars it
 brings the worst B33 NRMSE from 9.2 % (the network's own damping outputs, which went down to
--1.2 % of the peak) to 6.1 %. The network's damping columns are trained but not used.
+-33 % of the peak) to 3.6 %. The network's damping columns are trained but not used.
 """
 
 from dataclasses import dataclass

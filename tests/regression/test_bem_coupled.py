@@ -2,10 +2,10 @@
 
 In the default suite (about 25 s, one Capytaine solve of ``inputs/oc3_9radii.yaml``). Measured with
 the shipped model on the reference system (its damping from the predicted excitation by the Haskind
-relation): std differences surge +0.027 %, heave +0.075 %, pitch +0.045 %, nacelle acceleration
-+2.68 %, fairlead tension +0.014 %, tower-base My +0.81 % (the nacelle acceleration and My from the
-predicted excitation, ``benchmarks/bem_coupled.py``'s attribution). The runs are deterministic (same
-seed, same phases); each bound is its measured value plus a quarter, at least 0.1 %.
+relation): std differences surge +0.050 %, heave +0.080 %, pitch +0.045 %, nacelle acceleration
++0.088 %, fairlead tension +0.044 %, tower-base My +0.035 % (``benchmarks/bem_coupled.py``). The
+runs are deterministic (same seed, same phases); each bound is its measured value plus a quarter,
+at least 0.1 %.
 """
 
 from pathlib import Path
@@ -19,11 +19,11 @@ DESIGN = Path(__file__).resolve().parents[2] / "inputs" / "oc3_9radii.yaml"
 
 BOUND_PCT = {  # the measured difference plus a quarter, at least 0.1 %
     "surge_m": 0.1,
-    "heave_m": 0.1,
+    "heave_m": 0.11,
     "pitch_deg": 0.1,
-    "nacelle_acc_ms2": 3.35,
+    "nacelle_acc_ms2": 0.11,
     "fairlead_tension_kN": 0.1,
-    "tower_base_my_MNm": 1.01,
+    "tower_base_my_MNm": 0.1,
 }
 KEYS = {k: v for k, v in SUMMARY_SERIES.items() if k != "aero_thrust_kN"}  # summary.json key -> (output, scale)
 

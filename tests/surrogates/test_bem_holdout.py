@@ -18,12 +18,12 @@ from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
 ROOT = Path(__file__).resolve().parents[2]
 # worst NRMSE over the four designs, measured with the shipped model (damping from its excitation by
-# the Haskind relation; the network's own damping outputs had B33 9.2 %, B11 1.1 %, B15 0.7 %,
-# B55 1.0 %, and went down to -1.2 % of the peak)
+# the Haskind relation; the network's own damping outputs had B33 9.2 %, B11 0.9 %, B15 1.1 %,
+# B55 0.8 %, and went down to -33 % of the peak: B33 at 2.5 rad/s on the third design)
 MEASURED_WORST = {
-    "A11": 0.0058, "A15": 0.0080, "A33": 0.0391, "A55": 0.0077,
-    "B11": 0.0150, "B15": 0.0167, "B33": 0.0607, "B55": 0.0150,
-    "X1_re": 0.0077, "X1_im": 0.0065, "X3_re": 0.0138, "X3_im": 0.0411, "X5_re": 0.0076, "X5_im": 0.0057,
+    "A11": 0.0062, "A15": 0.0106, "A33": 0.0198, "A55": 0.0135,
+    "B11": 0.0143, "B15": 0.0112, "B33": 0.0357, "B55": 0.0147,
+    "X1_re": 0.0112, "X1_im": 0.0050, "X3_re": 0.0158, "X3_im": 0.0449, "X5_re": 0.0111, "X5_im": 0.0054,
 }  # fmt: skip
 MEASURED_MEDIAN = 0.0065
 
@@ -47,7 +47,7 @@ def test_nrmse_per_coefficient_on_unseen_spars(holdout):
 
 
 def test_predicted_radiation_damping_is_not_negative(holdout):
-    """Haskind's damping is non-negative by construction (the network's own went down to -1.2 % of the peak)."""
+    """Haskind's damping is non-negative by construction (the network's own went down to -33 % of the peak)."""
     _, predictions = holdout
     for h in predictions:
         for i in range(3):

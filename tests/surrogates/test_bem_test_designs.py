@@ -20,16 +20,16 @@ from fowt_mdao.surrogates.training import content_hash
 
 ROOT = Path(__file__).resolve().parents[2]
 # measured with the shipped model on its test designs: worst and median NRMSE over the designs
-# (103 designs); the worst B33 and X3_im come from one design, sample id 567
+# (120 designs); the worst X3_im comes from one design, sample id 1057
 MEASURED_WORST = {
-    "A11": 0.0123, "A15": 0.0217, "A33": 0.1180, "A55": 0.0238,
-    "B11": 0.0272, "B15": 0.0235, "B33": 0.2924, "B55": 0.0283,
-    "X1_re": 0.0234, "X1_im": 0.0120, "X3_re": 0.0256, "X3_im": 0.2757, "X5_re": 0.0365, "X5_im": 0.0112,
+    "A11": 0.0088, "A15": 0.0112, "A33": 0.0754, "A55": 0.0324,
+    "B11": 0.0263, "B15": 0.0198, "B33": 0.1661, "B55": 0.0233,
+    "X1_re": 0.0261, "X1_im": 0.0086, "X3_re": 0.0179, "X3_im": 0.3152, "X5_re": 0.0273, "X5_im": 0.0078,
 }  # fmt: skip
 MEASURED_MEDIAN = {
-    "A11": 0.0029, "A15": 0.0032, "A33": 0.0101, "A55": 0.0039,
-    "B11": 0.0114, "B15": 0.0097, "B33": 0.0278, "B55": 0.0091,
-    "X1_re": 0.0060, "X1_im": 0.0035, "X3_re": 0.0053, "X3_im": 0.0155, "X5_re": 0.0061, "X5_im": 0.0029,
+    "A11": 0.0019, "A15": 0.0025, "A33": 0.0077, "A55": 0.0038,
+    "B11": 0.0112, "B15": 0.0102, "B33": 0.0244, "B55": 0.0092,
+    "X1_re": 0.0055, "X1_im": 0.0027, "X3_re": 0.0043, "X3_im": 0.0154, "X5_re": 0.0052, "X5_im": 0.0022,
 }  # fmt: skip
 
 

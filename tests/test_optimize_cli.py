@@ -116,8 +116,9 @@ def test_both_drivers_give_the_same_failure_record(tmp_path_factory, cache_dir):
     ]
     for a, b in zip(ours["failures"], theirs["failures"], strict=True):
         # the two interfaces hand IPOPT the same numbers, to round-off in its iterates: measured
-        # 1.9e-9 to 4.1e-9 over runs, held at twice the largest
-        assert_near_equal(list(a["design_variables"].values()), list(b["design_variables"].values()), 8e-9)
+        # 2.7e-9 to 2.3e-8 over the failed evaluations (the largest at the first failed trial step,
+        # each back-off halving it), held at twice the largest
+        assert_near_equal(list(a["design_variables"].values()), list(b["design_variables"].values()), 5e-8)
     assert ours["model_evaluations"] == theirs["model_evaluations"]
 
 

@@ -47,11 +47,16 @@ class MooringDatasetConfig(StrictModel):
         (0.0, 1.0), description="line shapes simulated (0 chord, 1 span + height); others count as infeasible"
     )
 
-    @field_validator("wind_speed_m_s", "turbulence_intensity", "hs_m", "tp_s")
+    @field_validator("wind_speed_m_s")
     @classmethod
-    def _environment(cls, value: Levels, info) -> Levels:
-        if info.field_name == "wind_speed_m_s" and value.min < 0.0:
+    def _wind(cls, value: Levels) -> Levels:
+        if value.min < 0.0:
             raise ValueError(f"min {value.min:g} must be >= 0 (a level of 0 is a wave-only sea)")
-        if info.field_name != "wind_speed_m_s" and value.min <= 0.0:
+        return value
+
+    @field_validator("turbulence_intensity", "hs_m", "tp_s")
+    @classmethod
+    def _positive(cls, value: Levels) -> Levels:
+        if value.min <= 0.0:
             raise ValueError(f"min {value.min:g} must be > 0")
         return value

@@ -151,7 +151,7 @@ def model_for_cases(
 ) -> om.Group:
     """The C1 or C2 group for chosen cases, with the rotor and aero table their wind cases need.
 
-    ``options`` are the group's others (``progress``, ``fatigue``, ``bounds``).
+    ``options`` are the group's others (``progress``, ``fatigue``, ``bounds``, ``statics_partials``).
     """
     windy = {cid: c for cid, c in chosen.items() if c.has_wind}
     rotor, table = load_aero(design, windy, analysis, cases_path) if windy else (None, None)
@@ -170,8 +170,13 @@ def build_problem(
     cases_path: str = "<cases>",
     fatigue: dict | None = None,
     comm=None,
+    statics_partials: str = "full",
 ) -> om.Problem:
     """A set-up problem for ``model`` (default: the design's ``model``) with the design's values and cases.
+
+    ``statics_partials="balance"`` declares only the partials that the static balance's solver needs
+    (:data:`~fowt_mdao.components.mooring_statics.STATICS_PARTIALS`): for a problem that is only run,
+    never asked for total derivatives.
 
     ``comm``: the problem's MPI communicator (``MPI.COMM_SELF`` for one rank's share of the cases under
     ``mpiexec``; default OpenMDAO's, which needs petsc4py on more than one rank).
@@ -183,7 +188,15 @@ def build_problem(
     chosen = {cid: ok[cid] for cid in (case_ids or list(ok))}
     check_sea_states(design, chosen, cases_path)
     group = model_for_cases(
-        name, design, chosen, cases.analysis, cases_path, cache_dir, progress=progress, fatigue=fatigue
+        name,
+        design,
+        chosen,
+        cases.analysis,
+        cases_path,
+        cache_dir,
+        progress=progress,
+        fatigue=fatigue,
+        statics_partials=statics_partials,
     )
     prob = om.Problem(group, comm=comm, reports=False)
     prob.setup()

@@ -183,6 +183,7 @@ def case_options(
     fatigue: dict | None = None,
     bounds: dict | None = None,
     progress=None,
+    statics_partials: str = "full",
 ) -> dict:
     """CaseGroup options of one case: statics, aero, dynamics, time series, loads and fatigue."""
     a, geo = analysis, _rotor_geometry(d, rotor)
@@ -222,5 +223,6 @@ def case_options(
         tower=tower,
         fatigue=fatigue["case"] if fatigue and case_id in fatigue["probabilities"] else None,
         bounds=bounds or statics_bounds(d),
+        statics_partials=statics_partials,
         mooring_loads=mooring_loads_options(d, mooring_loads, grid.dt),
     )

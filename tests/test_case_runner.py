@@ -27,10 +27,27 @@ def test_cases_of_one_structure_share_a_problem_and_match_fresh_problems(design,
     assert got["1.1"][0] == got["1.3"][0] and got["1.3"][1] == "1.1"  # the slot of the first wave case
     assert got["2.2"][0] != got["1.1"][0] and got["2.2"][1] == "2.2"
     for cid in ("1.3", "2.2"):
-        fresh = build_problem(design, cases, [cid], cache_dir=cache_dir)
+        fresh = build_problem(design, cases, [cid], cache_dir=cache_dir, statics_partials="balance")
         run_model_named(fresh)
         for name, value in _values(fresh, cid).items():
             np.testing.assert_array_equal(got[cid][2][name], value, err_msg=f"case {cid}: {name}")
+
+
+def test_the_balance_partials_alone_give_the_full_models_results(design, cases, cache_dir):
+    """A problem that only runs declares only dF/d(eta) = -K of the mooring statics: the same solve.
+
+    The static balance's Jacobian is the same; only the linear system around it is smaller, so the
+    values agree to round-off: case 1.3's fairlead tension by 3.3e-15 of its peak, mean surge by
+    1.4e-16 (case 2.2 bit for bit); held at 1e-14 of each output's peak.
+    """
+    values = {}
+    for partials in ("full", "balance"):
+        prob = build_problem(design, cases, ["1.3"], cache_dir=cache_dir, statics_partials=partials)
+        run_model_named(prob)
+        values[partials] = _values(prob, "1.3")
+    for name in OUTPUTS:
+        full = values["full"][name]
+        assert np.max(np.abs(values["balance"][name] - full)) <= 1e-14 * np.max(np.abs(full)), name
 
 
 def test_a_case_run_twice_gives_the_same_result(design, cases, cache_dir):

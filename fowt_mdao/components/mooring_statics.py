@@ -20,6 +20,9 @@ _TENSIONS = ["fairlead_tension", "loaded_fairlead_tension"]
 # central-difference steps: well above MoorPy's catenary tolerance (~1e-4 m), well inside a line's range
 GEOMETRY_STEPS = (1e-4, 1e-2, 1e-2, 1e-2, 1e-2)  # chain diameter, fairlead r and z, anchor r, length
 _STEPS = (*GEOMETRY_STEPS, 1e-2, 1e-2, 1e-4)  # then the offsets: surge, heave, pitch
+#: which partials the component declares: all of them, or only the analytic dF/d(eta) = -K that the
+#: static balance's solver needs (a model that only runs, computing no total derivatives)
+STATICS_PARTIALS = ("full", "balance")
 
 
 @lru_cache(maxsize=64)
@@ -71,6 +74,9 @@ class MooringStatics(om.ExplicitComponent):
         self.options.declare("water_depth", types=float, desc="water depth = -anchor z [m]")
         self.options.declare("rho", types=float, desc="water density [kg/m^3]")
         self.options.declare("g", types=float, desc="gravity [m/s^2]")
+        self.options.declare(
+            "partials", default="full", values=STATICS_PARTIALS, desc="declared partials (STATICS_PARTIALS)"
+        )
 
     def setup(self):
         n = len(self.options["headings_deg"])
@@ -97,6 +103,8 @@ class MooringStatics(om.ExplicitComponent):
         # dF/d(eta) = -K, analytic from MoorPy; everything else by central differences of MoorPy
         # (compute_partials), on models of their own so that the values never depend on them
         self.declare_partials(_FORCES, _OFFSETS)
+        if self.options["partials"] == "balance":
+            return
         self.declare_partials(_FORCES, MOORING_GEOMETRY)
         self.declare_partials(_STIFFNESS + _TENSIONS, MOORING_GEOMETRY + _OFFSETS)
 
@@ -110,6 +118,8 @@ class MooringStatics(om.ExplicitComponent):
         for i, f in enumerate(_FORCES):
             for j, dof in enumerate(_OFFSETS):
                 partials[f, dof] = -k[i, j]
+        if self.options["partials"] == "balance":
+            return
         layout, o = self.layout(inputs), self.options
         env = (o["water_depth"], o["rho"], o["g"])
         loaded = most_loaded_line(state.fairlead_tension, layout.headings_deg)

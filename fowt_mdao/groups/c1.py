@@ -3,7 +3,7 @@
 from fowt_mdao import om
 from fowt_mdao.components.bem import bem_variables
 from fowt_mdao.components.fatigue_damage import LOCATIONS, SPECTRAL, LifetimeFatigue
-from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY
+from fowt_mdao.components.mooring_statics import MOORING_GEOMETRY, STATICS_PARTIALS
 from fowt_mdao.components.natural_frequencies import NaturalFrequencies
 from fowt_mdao.components.spar_hydrostatics import SparHydrostatics
 from fowt_mdao.groups.case import CaseGroup
@@ -109,6 +109,12 @@ class C1Group(om.Group):
         self.options.declare(
             "bounds", default=None, allow_none=True, desc="statics bounds per DOF (default: statics_bounds(design))"
         )
+        self.options.declare(
+            "statics_partials",
+            default="full",
+            values=STATICS_PARTIALS,
+            desc="MooringStatics' declared partials: 'balance' for a model that computes no total derivatives",
+        )
 
     def setup(self):
         d, a, rotor = self.options["design"], self.options["analysis"], self.options["rotor"]
@@ -138,6 +144,7 @@ class C1Group(om.Group):
                 fatigue=fatigue,
                 bounds=self.options["bounds"],
                 progress=progress,
+                statics_partials=self.options["statics_partials"],
             )
             name = case_group_name(cid)
             cases.add_subsystem(name, CaseGroup(**opts))

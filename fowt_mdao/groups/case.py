@@ -3,6 +3,7 @@
 from fowt_mdao import om
 from fowt_mdao.components.dynamics import FrequencyDomainDynamics, ViscousDamping
 from fowt_mdao.components.fatigue_damage import FatigueDamage
+from fowt_mdao.components.mooring_statics import STATICS_PARTIALS
 from fowt_mdao.components.time_synthesis import TimeSeries
 from fowt_mdao.components.tower_base_loads import TowerBaseLoads
 from fowt_mdao.groups.statics import StaticsGroup
@@ -23,6 +24,9 @@ class CaseGroup(om.Group):
         self.options.declare("fatigue", default=None, allow_none=True, desc="FatigueDamage options (evaluate)")
         self.options.declare("bounds", types=dict, default={}, desc="bounds of the mean offsets (StaticsGroup)")
         self.options.declare(
+            "statics_partials", default="full", values=STATICS_PARTIALS, desc="MooringStatics' declared partials"
+        )
+        self.options.declare(
             "mooring_loads",
             types=dict,
             default={"method": "quasi-static"},
@@ -32,7 +36,9 @@ class CaseGroup(om.Group):
     def setup(self):
         o = self.options
         self.add_subsystem(
-            "statics", StaticsGroup(mooring=o["mooring"], aero=o["aero"], bounds=o["bounds"]), promotes=["*"]
+            "statics",
+            StaticsGroup(mooring=o["mooring"], aero=o["aero"], bounds=o["bounds"], partials=o["statics_partials"]),
+            promotes=["*"],
         )
         self.add_subsystem("viscous", ViscousDamping(**o["dynamics"]), promotes=["*"])
         self.add_subsystem("dynamics", FrequencyDomainDynamics(**o["dynamics"]), promotes=["*"])

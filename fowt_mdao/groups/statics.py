@@ -5,7 +5,7 @@ import numpy as np
 from fowt_mdao import om
 from fowt_mdao.components.aero_lookup import AeroLookup
 from fowt_mdao.components.equilibrium import StaticEquilibrium
-from fowt_mdao.components.mooring_statics import MooringStatics
+from fowt_mdao.components.mooring_statics import STATICS_PARTIALS, MooringStatics
 
 RESTART_RESIDUAL = 1.0  # scaled balance residual (the solver stops below 1e-3) beyond which a solve restarts
 
@@ -19,6 +19,9 @@ class StaticsGroup(om.Group):
             "aero", default=None, allow_none=True, recordable=False, desc="AeroLookup options (wind cases)"
         )
         self.options.declare("bounds", types=dict, default={}, desc="dof -> (lower, upper) for the Broyden line search")
+        self.options.declare(
+            "partials", default="full", values=STATICS_PARTIALS, desc="MooringStatics' declared partials"
+        )
 
     def setup(self):
         balance = om.BalanceComp()
@@ -43,7 +46,9 @@ class StaticsGroup(om.Group):
                 upper=upper,
             )
         self.add_subsystem("balance", balance, promotes=["*"])
-        self.add_subsystem("mooring", MooringStatics(**self.options["mooring"]), promotes=["*"])
+        self.add_subsystem(
+            "mooring", MooringStatics(**self.options["mooring"], partials=self.options["partials"]), promotes=["*"]
+        )
         if self.options["aero"] is not None:
             self.add_subsystem("aero", AeroLookup(**self.options["aero"]), promotes=["*"])
         self.add_subsystem("equilibrium", StaticEquilibrium(), promotes=["*"])

@@ -101,6 +101,7 @@ class CaseRunner:
                 cases_path=self.cases_path,
                 fatigue=fatigue,
                 comm=self.comm,
+                statics_partials="balance",  # run only: no total derivatives
             )
             prob.final_setup()
             self._problems[key] = (prob, cid)

@@ -129,13 +129,19 @@ def fairlead_positions(
     layout: MooringLayout, surge: np.ndarray, heave: np.ndarray, pitch: np.ndarray, line: int | None = None
 ) -> np.ndarray:
     """Global fairlead positions (x, y, z) [m] of a line (default: upwind), shape (n, 3); rigid in-plane motion."""
-    psi = layout.headings[layout.upwind_line if line is None else line]
+    x, y, z = _fairlead_xyz(layout, surge, heave, pitch, layout.upwind_line if line is None else line)
+    return np.stack([x, np.full_like(x, y), z], axis=-1)
+
+
+def _fairlead_xyz(layout: MooringLayout, surge, heave, pitch, line: int) -> tuple[np.ndarray, float, np.ndarray]:
+    """Fairlead x(t), y (constant: in-plane motion) and z(t) [m] of ``line``."""
+    psi = layout.headings[line]
     x0, y0, z0 = layout.fairlead_radius * math.cos(psi), layout.fairlead_radius * math.sin(psi), layout.fairlead_z
     pitch = np.asarray(pitch, float)
     cp, sp = np.cos(pitch), np.sin(pitch)
     x = np.asarray(surge, float) + x0 * cp + z0 * sp
     z = np.asarray(heave, float) - x0 * sp + z0 * cp
-    return np.stack([x, np.full_like(x, y0), z], axis=-1)
+    return x, y0, z
 
 
 def fairlead_span_height(
@@ -162,10 +168,10 @@ def fairlead_span_height(
 
     """
     k = layout.upwind_line if line is None else line
+    x, y, z = _fairlead_xyz(layout, surge, heave, pitch, k)
     psi = layout.headings[k]
-    pos = fairlead_positions(layout, surge, heave, pitch, k)
     anchor_x, anchor_y = layout.anchor_radius * math.cos(psi), layout.anchor_radius * math.sin(psi)
-    return np.hypot(anchor_x - pos[..., 0], anchor_y - pos[..., 1]), pos[..., 2]
+    return np.hypot(anchor_x - x, anchor_y - y), z
 
 
 def line_fairlead_motion(

@@ -65,7 +65,8 @@ class Mlp:
         act = _ACTIVATIONS[self.activation]
         z = act(pre)
         for k, (w, b) in enumerate(zip(self.weights[1:], self.biases[1:], strict=True)):
-            z = w @ z + b[:, None]
+            z = w @ z
+            z += b[:, None]  # in place: a 1 h record's layer is 64 x 36,000 values
             if k < len(self.weights) - 2:
                 z = act(z)
         return z

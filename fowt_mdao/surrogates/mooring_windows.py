@@ -6,7 +6,7 @@ first and last samples, so every time step of a record gets a prediction.
 """
 
 import numpy as np
-from scipy.fft import next_fast_len
+from scipy import fft
 
 SCALAR_NAMES = ("chain_diameter_m", "line_length_m", "height_m", "span_m")
 
@@ -134,13 +134,13 @@ class WindowLayer:
         per unit), summed over the units and folded back from the edge padding.
         """
         n, h = bar.shape[1], self.half_width
-        size = next_fast_len(n + 2 * h, real=True)  # the full convolution, unwrapped
+        size = fft.next_fast_len(n + 2 * h, real=True)  # the full convolution, unwrapped
         if size not in self._taps_spectra:
-            self._taps_spectra[size] = [np.fft.rfft(t, size, axis=1) for t in self.taps]
-        spectrum = np.fft.rfft(bar, size, axis=1)
+            self._taps_spectra[size] = [fft.rfft(t, size, axis=1) for t in self.taps]
+        spectrum = fft.rfft(bar, size, axis=1)
         out = []
         for taps_spectrum in self._taps_spectra[size]:
-            padded = np.fft.irfft(np.einsum("uf,uf->f", spectrum, taps_spectrum), size)[: n + 2 * h]
+            padded = fft.irfft(np.einsum("uf,uf->f", spectrum, taps_spectrum), size)[: n + 2 * h]
             series = padded[h : h + n].copy()
             series[0] += padded[:h].sum()
             series[-1] += padded[h + n :].sum()
@@ -150,15 +150,15 @@ class WindowLayer:
     def _apply(self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, bias) -> np.ndarray:
         n, h = x_f.size, self.half_width
         width = 2 * h + 1
-        size = next_fast_len(n + 2 * h + width - 1, real=True)
+        size = fft.next_fast_len(n + 2 * h + width - 1, real=True)
         if size not in self._spectra:
-            self._spectra[size] = [np.fft.rfft(t[:, ::-1], size, axis=1) for t in self.taps]
+            self._spectra[size] = [fft.rfft(t[:, ::-1], size, axis=1) for t in self.taps]
         constant = bias + self.weights[:, : self.n_scalars] @ scalars
         spectrum = 0.0
         for series, taps, taps_spectrum in zip((x_f, z_f), self.taps, self._spectra[size], strict=True):
             mean = float(np.mean(series))
             constant = constant + mean * taps.sum(axis=1)
             padded = np.pad(np.asarray(series, float) - mean, h, mode="edge")
-            spectrum = spectrum + np.fft.rfft(padded, size) * taps_spectrum
-        out = np.fft.irfft(spectrum, size, axis=1)[:, width - 1 : width - 1 + n]
+            spectrum = spectrum + fft.rfft(padded, size) * taps_spectrum
+        out = fft.irfft(spectrum, size, axis=1)[:, width - 1 : width - 1 + n]
         return out + constant[:, None]

@@ -286,8 +286,8 @@ def markdown(res: dict) -> str:
             ".venv/bin/python benchmarks/bem_coupled.py   # about half a minute on one core",
             "```",
             "",
-            "`tests/regression/test_bem_coupled.py` (marked `slow`; run it with `pytest -m slow "
-            "tests/regression/test_bem_coupled.py`) repeats case 3.2 both ways and asserts the tolerance.",
+            "`tests/regression/test_bem_coupled.py` (in the default suite, one Capytaine solve) repeats case "
+            "3.2 both ways and holds each std difference at its measured value plus a quarter, at least 0.1 %.",
             "",
         ]
     )

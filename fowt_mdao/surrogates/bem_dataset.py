@@ -124,6 +124,25 @@ def design_nrmse(predictor, drafts, radii, omega: np.ndarray, targets: np.ndarra
     return out
 
 
+#: the excitation scored as one complex coefficient per DOF (:func:`excitation_nrmse`)
+EXCITATIONS = ("X1", "X3", "X5")
+
+
+def excitation_nrmse(predictor, drafts, radii, omega: np.ndarray, targets: np.ndarray) -> np.ndarray:
+    """NRMSE (designs, 3) of the complex excitation X1, X3, X5: RMS of |X_pred - X| over the frequencies / max |X|.
+
+    The excitation is one complex coefficient per DOF; its real and imaginary parts, scored apart
+    by :func:`design_nrmse`, are each measured against their own peak, which for the heave of some
+    spars is a fraction of a percent of the coefficient's modulus.
+    """
+    out = np.empty((len(drafts), len(EXCITATIONS)))
+    for k, (draft, r) in enumerate(zip(drafts, radii, strict=True)):
+        pred = predictor.predict(float(draft), r, omega).excitation
+        true = targets[k][:, 8::2] + 1j * targets[k][:, 9::2]
+        out[k] = np.sqrt(np.mean(np.abs(pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
+    return out
+
+
 def n_panels(cfg: BemDatasetConfig, draft: float, radii: np.ndarray, omega: np.ndarray) -> int:
     """Panel count of a design's mesh."""
     panel = panel_size_for(float(omega.max()), cfg.water_depth_m, cfg.gravity_m_s2, cfg.max_panel_size_m)

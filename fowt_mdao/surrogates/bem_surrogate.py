@@ -12,6 +12,7 @@ brings the worst B33 NRMSE from 9.2 % (the network's own damping outputs, which 
 """
 
 from dataclasses import dataclass
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +22,7 @@ from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficie
 from fowt_mdao.physics.hydrostatics import hydrostatics
 from fowt_mdao.physics.spar_geometry import SparProfile, make_profile
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
+from fowt_mdao.surrogates.frequency_scaling import FrequencyScaling
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 
 __all__ = ["BemPredictor", "SurrogateDomainError"]
@@ -78,13 +80,36 @@ class BemPredictor:
             [np.full(n, draft), np.tile(radii, (n, 1)), np.full(n, mass), np.full(n, hs.cb_z), omega]
         )
 
+    @cached_property
+    def _factors(self) -> dict[bytes, np.ndarray]:
+        """Haskind factors per frequency vector (a root of the dispersion relation per frequency)."""
+        return {}
+
     def _haskind_factor(self, omega: np.ndarray) -> np.ndarray:
-        env = self.metadata["environment"]
-        return haskind_factor(omega, env["water_depth_m"], env["rho"], env["g"])
+        key = np.ascontiguousarray(omega, float).tobytes()
+        if key not in self._factors:
+            if len(self._factors) >= 8:  # a component queries one grid; keep the few most recent
+                self._factors.pop(next(iter(self._factors)))
+            env = self.metadata["environment"]
+            self._factors[key] = haskind_factor(omega, env["water_depth_m"], env["rho"], env["g"])
+        return self._factors[key]
+
+    @cached_property
+    def target_scaling(self) -> FrequencyScaling | None:
+        """The targets' scaling per frequency (:mod:`~fowt_mdao.surrogates.frequency_scaling`), if trained with it."""
+        d = self.metadata.get("target_scaling")
+        return None if d is None else FrequencyScaling.from_dict(d)
+
+    def network_outputs(self, features: np.ndarray) -> np.ndarray:
+        """The network's 14 columns (dataset order) for feature rows, unscaled; its damping columns included."""
+        y = self.y_scaler.inverse(self.model(self.x_scaler.transform(features)))
+        if self.target_scaling is not None:
+            y = self.target_scaling.inverse(y, features[:, -1])
+        return y
 
     def outputs(self, features: np.ndarray) -> np.ndarray:
         """The 14 target columns (dataset order) for feature rows: the network's A and X, Haskind's B."""
-        y = self.y_scaler.inverse(self.model(self.x_scaler.transform(features)))
+        y = self.network_outputs(features)
         b = haskind_damping(self._haskind_factor(features[:, -1]), y[:, 8::2] + 1j * y[:, 9::2])
         for k, (i, j) in enumerate(RADIATION_PAIRS):
             y[:, 4 + k] = b[:, i, j]
@@ -103,6 +128,8 @@ class BemPredictor:
         x = self.features(draft, radii, omegas)
         net = self.model.jacobian(self.x_scaler.transform(x))  # scaled outputs / scaled inputs
         net = self.y_scaler.std[None, :, None] * net / self.x_scaler.std[None, None, :]
+        if self.target_scaling is not None:
+            net = self.target_scaling.at(omegas)[1][:, :, None] * net
         env, h = self.metadata["environment"], 1e-30
         n_r = radii.size
         dx = np.zeros((x.shape[1], 1 + n_r))  # features / (draft, radii), the same on every row

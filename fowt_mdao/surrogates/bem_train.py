@@ -13,8 +13,13 @@ from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.io.files import remove_stale_temporaries, write_json
 from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, first_designs, load_dataset
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
+from fowt_mdao.surrogates.frequency_scaling import FrequencyScaling
 from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
-from fowt_mdao.surrogates.training import Hyper, content_hash, sample_ids_by_split, search
+from fowt_mdao.surrogates.training import Hyper, content_hash, sample_ids_by_split, search, split_by_group
+
+#: how the targets are standardised before training: per coefficient over all frequencies, or per
+#: coefficient and frequency (:class:`FrequencyScaling`)
+TARGET_SCALINGS = ("column", "frequency")
 
 #: the dataset arrays whose hash the model file records (its identity: designs, frequencies, targets)
 DATASET_ARRAYS = ("sample_id", "draft", "radii", "omega", "targets")
@@ -73,11 +78,19 @@ def train_bem_surrogate(
             f"val MSE {trial.val_mse:.3e} (epoch {trial.best_epoch}, {trial.n_parameters} parameters)"
         )
 
+    scaling = None
+    if train_cfg.get("target_scaling", "column") == "frequency":  # fitted on the training designs only
+        rows = split_by_group(groups, seed=train_cfg["seed"])[0]
+        scaling = FrequencyScaling.fit(x[rows, -1], y[rows])
+    fitted = y if scaling is None else scaling.transform(y, x[:, -1])
     res = search(
-        x, y, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"], progress=progress, workers=workers
-    )
+        x, fitted, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"], progress=progress,
+        workers=workers,
+    )  # fmt: skip
     tr, va, te = res.split
     pred = res.y_scaler.inverse(res.chosen.model(res.x_scaler.transform(x[te])))
+    if scaling is not None:
+        pred = scaling.inverse(pred, x[te, -1])
     by_col, by_mode = metrics_by_column(y[te], pred, TARGETS), metrics_by_mode(y[te], pred, TARGETS)
     meta = {
         "inputs": list(INPUTS),
@@ -106,6 +119,7 @@ def train_bem_surrogate(
             "content_sha256": content_hash({k: data[k] for k in DATASET_ARRAYS}),
             "mean_solve_time_s_per_design": float(np.mean(data["solve_time_s"])),
         },
+        **({} if scaling is None else {"target_scaling": scaling.to_dict()}),
         "chosen": res.table()[res.trials.index(res.chosen)],
         "search": res.table(),
         "test_metrics": {"by_column": by_col, "by_mode": by_mode},
@@ -168,8 +182,11 @@ def load_training_config(
 
 
 def load_bem_training_config(path: Path) -> dict:
-    """A BEM-surrogate training configuration: :func:`load_training_config` with the optional ``n_designs``."""
-    return load_training_config(path, counts=("n_designs",))
+    """A BEM-surrogate training configuration: :func:`load_training_config` with two optional keys.
+
+    They are ``n_designs`` and ``target_scaling`` (:data:`TARGET_SCALINGS`, default ``column``).
+    """
+    return load_training_config(path, choices={"target_scaling": TARGET_SCALINGS}, counts=("n_designs",))
 
 
 def write_report(meta: dict, path: Path) -> None:

@@ -6,7 +6,14 @@ import numpy as np
 
 from fowt_mdao.io.files import atomic_write
 from fowt_mdao.io.surrogate_plots import plot_nrmse_trend, plot_residual_diagnostics, plot_true_vs_predicted
-from fowt_mdao.surrogates.bem_dataset import TARGETS, feature_table, load_dataset
+from fowt_mdao.surrogates.bem_dataset import (
+    EXCITATIONS,
+    TARGETS,
+    design_nrmse,
+    excitation_nrmse,
+    feature_table,
+    load_dataset,
+)
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.metrics import (
     LOAD_STATISTICS,
@@ -25,6 +32,19 @@ def _table(by: dict[str, dict], heads: list[str], rows: tuple[str, ...] = _ROWS)
     for row in rows:
         fmt = ".5f" if row == "R2" else ".3g"  # R² close to 1 needs its decimals
         lines.append(f"| {row} | " + " | ".join(f"{by[h][row]:{fmt}}" for h in heads) + " |")
+    return lines
+
+
+def _nrmse_table(names, scores: np.ndarray, sample_ids: np.ndarray) -> list[str]:
+    """Median, worst (with its sample id) and count above 5 % of per-design NRMSE columns."""
+    lines = ["| coefficient | median | worst (sample) | designs above 5 % |", "|---|---|---|---|"]
+    for j, name in enumerate(names):
+        col = scores[:, j]
+        worst = int(np.argmax(col))
+        lines.append(
+            f"| {name} | {100 * np.median(col):.2f} % | {100 * col[worst]:.1f} % ({sample_ids[worst]}) "
+            f"| {int(np.sum(col > 0.05))} |"
+        )
     return lines
 
 
@@ -51,6 +71,9 @@ def bem_report(model_path: Path, data_dir: Path, out_md: Path, figures: Path) ->
     plot_nrmse_trend(
         figures / "bem_nrmse_vs_waterline_radius.png", sub["radii"][:, -1], per_design, "waterline radius [m]"
     )
+    args = (sub["draft"], sub["radii"], sub["omega"], sub["targets"])
+    nrmse, complex_x = design_nrmse(sur, *args), excitation_nrmse(sur, *args)
+    parts = np.hstack([nrmse[:, :8], complex_x])  # A, B and the complex excitation
     meta = sur.metadata
     ds = meta["dataset"]
     lines = [
@@ -74,13 +97,28 @@ def bem_report(model_path: Path, data_dir: Path, out_md: Path, figures: Path) ->
         "",
         f"Minimum R² over the 14 coefficients: {min(v['R2'] for v in by_col.values()):.5f} (target 0.999).",
         "",
+        "## NRMSE per test design",
+        "",
+        "RMS error over the frequencies over the coefficient's peak |value| in Capytaine's solution, per"
+        " design and coefficient; the excitation's real and imaginary parts each against their own peak.",
+        "",
+        *_nrmse_table(TARGETS, nrmse, sub["sample_id"]),
+        "",
+        "The excitation as one complex coefficient per DOF: RMS of |X_pred - X| over the frequencies over max |X|.",
+        "",
+        *_nrmse_table(EXCITATIONS, complex_x, sub["sample_id"]),
+        "",
+        f"Median over the designs and the 14 columns: {100 * np.median(nrmse):.2f} %. Designs with any A, B or"
+        f" complex-excitation NRMSE above 5 %: {int(np.sum(parts.max(axis=1) > 0.05))} of {nrmse.shape[0]};"
+        f" with the excitation's parts scored apart: {int(np.sum(nrmse.max(axis=1) > 0.05))}.",
+        "",
         "Figures: `figures/bem_true_vs_predicted.png` (Fig. 23), `figures/bem_residuals_B33.png`,"
         " `figures/bem_residuals_X3_im.png` (Figs 24-25), `figures/bem_nrmse_vs_draft.png`,"
         " `figures/bem_nrmse_vs_waterline_radius.png` (Figs 26-27).",
         "",
     ]
     atomic_write(out_md, lambda f: f.write_text("\n".join(lines)))
-    return {"by_mode": by_mode, "by_column": by_col}
+    return {"by_mode": by_mode, "by_column": by_col, "nrmse": nrmse, "excitation_nrmse": complex_x}
 
 
 def mooring_report(

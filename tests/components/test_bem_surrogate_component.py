@@ -26,7 +26,7 @@ def test_partials_on_the_nine_radius_hull():
     outputs = ["A11", "A15_inf", "B33", "B55", "X1_re", "X5_im"]
     jac = prob.compute_totals(of=outputs, wrt=["hull_radii"])
     r0 = np.asarray(design_values(design)["hull_radii"][0], float)
-    h = 1e-4
+    h = 2.5e-5  # the differences' truncation falls as h^2 (4.2e-9 at 1e-4, 1.0e-9 at 5e-5) to 2.6e-10 here
     for k in range(r0.size):
         ends = []
         for sign in (1.0, -1.0):
@@ -38,8 +38,8 @@ def test_partials_on_the_nine_radius_hull():
         for name in outputs:
             slope = (ends[0][name] - ends[1][name]) / (2 * h)
             block = jac[name, "hull_radii"]
-            # relative to the block's largest entry: measured at most 1.1e-9, held at 2.5e-9
-            assert np.abs(block[:, k] - slope).max() <= 2.5e-9 * np.abs(block).max(), (name, k)
+            # relative to the block's largest entry: measured at most 2.7e-10, held at 5e-10
+            assert np.abs(block[:, k] - slope).max() <= 5e-10 * np.abs(block).max(), (name, k)
     prob.set_val("hull_radii", r0)
 
     # the stations only in the network's domain, equally spaced: a change of draft moves them all
@@ -58,5 +58,5 @@ def test_partials_on_the_nine_radius_hull():
     for name in ("A33", "X5_re"):
         slope = (ends[0][name] - ends[1][name]) / (2 * h)
         got = jac[name, "hull_stations_z"] @ along
-        # measured relative error 1.8e-9 of the largest slope, held at 4e-9
-        assert np.abs(got - slope).max() <= 4e-9 * np.abs(slope).max(), name
+        # measured relative error 5.9e-10 of the largest slope (A33), held at 1.2e-9
+        assert np.abs(got - slope).max() <= 1.2e-9 * np.abs(slope).max(), name

@@ -2,8 +2,8 @@
 
 In the default suite (about 25 s, one Capytaine solve of ``inputs/oc3_9radii.yaml``). Measured with
 the shipped model on the reference system (its damping from the predicted excitation by the Haskind
-relation): std differences surge +0.050 %, heave +0.080 %, pitch +0.045 %, nacelle acceleration
-+0.088 %, fairlead tension +0.044 %, tower-base My +0.035 % (``benchmarks/bem_coupled.py``). The
+relation): std differences surge +0.093 %, heave +0.013 %, pitch +0.020 %, nacelle acceleration
+-0.365 %, fairlead tension +0.082 %, tower-base My -0.111 % (``benchmarks/bem_coupled.py``). The
 runs are deterministic (same seed, same phases); each bound is its measured value plus a quarter,
 at least 0.1 %.
 """
@@ -18,12 +18,12 @@ from fowt_mdao.workflows import SUMMARY_SERIES
 DESIGN = Path(__file__).resolve().parents[2] / "inputs" / "oc3_9radii.yaml"
 
 BOUND_PCT = {  # the measured difference plus a quarter, at least 0.1 %
-    "surge_m": 0.1,
-    "heave_m": 0.11,
+    "surge_m": 0.12,
+    "heave_m": 0.1,
     "pitch_deg": 0.1,
-    "nacelle_acc_ms2": 0.11,
-    "fairlead_tension_kN": 0.1,
-    "tower_base_my_MNm": 0.1,
+    "nacelle_acc_ms2": 0.46,
+    "fairlead_tension_kN": 0.11,
+    "tower_base_my_MNm": 0.14,
 }
 KEYS = {k: v for k, v in SUMMARY_SERIES.items() if k != "aero_thrust_kN"}  # summary.json key -> (output, scale)
 
@@ -37,7 +37,7 @@ def _std_case_3_2(design, cases, cache_dir) -> dict[str, float]:
 
 
 def test_surrogate_std_within_tolerance_of_capytaine_case_3_2(cases, cache_dir):
-    """The six stds of case 3.2 within twice their measured differences from Capytaine's."""
+    """The six stds of case 3.2 within their measured differences from Capytaine's plus a quarter (at least 0.1 %)."""
     design = load_design(DESIGN)
     hydro = {
         solver: design.model_copy(

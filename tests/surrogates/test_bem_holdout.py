@@ -18,14 +18,14 @@ from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
 ROOT = Path(__file__).resolve().parents[2]
 # worst NRMSE over the four designs, measured with the shipped model (damping from its excitation by
-# the Haskind relation; the network's own damping outputs had B33 9.2 %, B11 0.9 %, B15 1.1 %,
-# B55 0.8 %, and went down to -33 % of the peak: B33 at 2.5 rad/s on the third design)
+# the Haskind relation; the network's own damping outputs had B33 8.9 %, B11 1.0 %, B15 0.9 %,
+# B55 0.8 %, and B33 went down to -4.9 % of its peak; the previous network's to -33 %)
 MEASURED_WORST = {
-    "A11": 0.0062, "A15": 0.0106, "A33": 0.0198, "A55": 0.0135,
-    "B11": 0.0143, "B15": 0.0112, "B33": 0.0357, "B55": 0.0147,
-    "X1_re": 0.0112, "X1_im": 0.0050, "X3_re": 0.0158, "X3_im": 0.0449, "X5_re": 0.0111, "X5_im": 0.0054,
+    "A11": 0.0042, "A15": 0.0027, "A33": 0.0195, "A55": 0.0090,
+    "B11": 0.0137, "B15": 0.0100, "B33": 0.0305, "B55": 0.0115,
+    "X1_re": 0.0113, "X1_im": 0.0042, "X3_re": 0.0209, "X3_im": 0.0410, "X5_re": 0.0097, "X5_im": 0.0028,
 }  # fmt: skip
-MEASURED_MEDIAN = 0.0065
+MEASURED_MEDIAN = 0.0061
 
 
 @pytest.fixture(scope="module")

@@ -7,6 +7,7 @@ import numpy as np
 import openmdao.api as om
 import pytest
 import yaml
+from openmdao.utils.assert_utils import assert_near_equal
 
 from fowt_mdao.components.bem import CapytaineBEM
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
@@ -140,3 +141,20 @@ def test_report_writes_tables_and_figures(tiny_model, tmp_path):
         "bem_nrmse_vs_waterline_radius",
     ):
         assert (tmp_path / "fig" / f"{name}.png").stat().st_size > 5_000
+
+
+def test_complex_excitation_nrmse_combines_its_parts_over_the_modulus_peak(tiny_model):
+    """RMS |X_pred - X| / max |X| = sqrt(RMS_re^2 + RMS_im^2) / max |X|, from design_nrmse's parts by hand."""
+    from fowt_mdao.surrogates.bem_dataset import design_nrmse, excitation_nrmse, load_dataset
+    from fowt_mdao.surrogates.bem_surrogate import BemPredictor
+
+    path, _ = tiny_model
+    sur, data = BemPredictor.load(path), load_dataset(path.parent / "data")
+    args = (data["draft"], data["radii"], data["omega"], data["targets"])
+    parts, whole = design_nrmse(sur, *args), excitation_nrmse(sur, *args)
+    for k in range(3):
+        true = data["targets"][:, :, 8 + 2 * k] + 1j * data["targets"][:, :, 9 + 2 * k]
+        peak_part = np.abs(data["targets"][:, :, 8 + 2 * k : 10 + 2 * k]).max(axis=1)  # (designs, 2)
+        scale = peak_part / np.abs(true).max(axis=1)[:, None]  # each part's error over max |X|
+        rms_parts = parts[:, 8 + 2 * k : 10 + 2 * k] * scale
+        assert_near_equal(whole[:, k], np.sqrt((rms_parts**2).sum(axis=1)), 1e-12)

@@ -13,24 +13,34 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fowt_mdao.surrogates.bem_dataset import TARGETS, design_nrmse, first_designs, load_dataset
+from fowt_mdao.surrogates.bem_dataset import (
+    EXCITATIONS,
+    TARGETS,
+    design_nrmse,
+    excitation_nrmse,
+    first_designs,
+    load_dataset,
+)
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.bem_train import DATASET_ARRAYS
 from fowt_mdao.surrogates.training import content_hash
 
 ROOT = Path(__file__).resolve().parents[2]
 # measured with the shipped model on its test designs: worst and median NRMSE over the designs
-# (120 designs); the worst X3_im comes from one design, sample id 1057
+# (120 designs); the worst X3_im and B33 come from one design, sample id 1057
 MEASURED_WORST = {
-    "A11": 0.0088, "A15": 0.0112, "A33": 0.0754, "A55": 0.0324,
-    "B11": 0.0263, "B15": 0.0198, "B33": 0.1661, "B55": 0.0233,
-    "X1_re": 0.0261, "X1_im": 0.0086, "X3_re": 0.0179, "X3_im": 0.3152, "X5_re": 0.0273, "X5_im": 0.0078,
+    "A11": 0.0108, "A15": 0.0140, "A33": 0.0527, "A55": 0.0195,
+    "B11": 0.0205, "B15": 0.0169, "B33": 0.0935, "B55": 0.0182,
+    "X1_re": 0.0186, "X1_im": 0.0061, "X3_re": 0.0249, "X3_im": 0.7439, "X5_re": 0.0283, "X5_im": 0.0054,
 }  # fmt: skip
 MEASURED_MEDIAN = {
-    "A11": 0.0019, "A15": 0.0025, "A33": 0.0077, "A55": 0.0038,
-    "B11": 0.0112, "B15": 0.0102, "B33": 0.0244, "B55": 0.0092,
-    "X1_re": 0.0055, "X1_im": 0.0027, "X3_re": 0.0043, "X3_im": 0.0154, "X5_re": 0.0052, "X5_im": 0.0022,
+    "A11": 0.0024, "A15": 0.0030, "A33": 0.0073, "A55": 0.0040,
+    "B11": 0.0114, "B15": 0.0089, "B33": 0.0224, "B55": 0.0081,
+    "X1_re": 0.0047, "X1_im": 0.0018, "X3_re": 0.0044, "X3_im": 0.0143, "X5_re": 0.0038, "X5_im": 0.0016,
 }  # fmt: skip
+# the excitation as one complex coefficient per DOF (excitation_nrmse): worst and median
+MEASURED_COMPLEX_WORST = {"X1": 0.0062, "X3": 0.0249, "X5": 0.0055}
+MEASURED_COMPLEX_MEDIAN = {"X1": 0.0021, "X3": 0.0045, "X5": 0.0017}
 
 
 @pytest.fixture(scope="module")
@@ -56,5 +66,19 @@ def test_nrmse_per_coefficient_on_the_test_designs(shipped):
         name: (round(float(nrmse[:, j].max()), 4), round(float(np.median(nrmse[:, j])), 4))
         for j, name in enumerate(TARGETS)
         if nrmse[:, j].max() > 1.2 * MEASURED_WORST[name] or np.median(nrmse[:, j]) > 1.1 * MEASURED_MEDIAN[name]
+    }
+    assert not worse, f"(worst, median) NRMSE above 1.2x / 1.1x their measured values: {worse}"
+
+
+def test_complex_excitation_nrmse_on_the_test_designs(shipped):
+    """X1, X3, X5 scored as complex coefficients: worst within 1.2x and median within 1.1x of their measured values."""
+    model, data = shipped
+    rows = np.flatnonzero(np.isin(data["sample_id"], model.metadata["dataset"]["test_sample_ids"]))
+    nrmse = excitation_nrmse(model, data["draft"][rows], data["radii"][rows], data["omega"], data["targets"][rows])
+    worse = {
+        name: (round(float(nrmse[:, j].max()), 4), round(float(np.median(nrmse[:, j])), 4))
+        for j, name in enumerate(EXCITATIONS)
+        if nrmse[:, j].max() > 1.2 * MEASURED_COMPLEX_WORST[name]
+        or np.median(nrmse[:, j]) > 1.1 * MEASURED_COMPLEX_MEDIAN[name]
     }
     assert not worse, f"(worst, median) NRMSE above 1.2x / 1.1x their measured values: {worse}"

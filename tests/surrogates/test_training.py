@@ -84,7 +84,10 @@ def test_plateaus_halve_the_learning_rate_and_parallel_search_equals_serial():
         assert a.val_mse == b.val_mse and all(np.array_equal(u, v) for u, v in zip(a.model.weights, b.model.weights))
 
 
-@pytest.mark.parametrize(("edit", "key"), [({"depth": None}, "depth"), ({"dropout": 0.1}, "dropout")])
+@pytest.mark.parametrize(
+    ("edit", "key"),
+    [({"depth": None}, "depth"), ({"dropout": 0.1}, "dropout"), ({"target_scaling": "octave"}, "target_scaling")],
+)
 def test_training_config_errors_name_the_file_and_key(tmp_path, edit, key):
     import yaml
 

@@ -36,6 +36,11 @@ class Scaler:
 
 
 _ACTIVATIONS = {"relu": lambda z: np.maximum(z, 0.0), "sigmoid": lambda z: 1.0 / (1.0 + np.exp(-z))}
+#: the same, overwriting z (an intermediate array of the caller's own)
+_IN_PLACE = {
+    "relu": lambda z: np.maximum(z, 0.0, out=z),
+    "sigmoid": lambda z: np.reciprocal(np.add(np.exp(np.negative(z, out=z), out=z), 1.0, out=z), out=z),
+}
 #: their derivatives at the pre-activation z (ReLU's at 0 taken as 0, as torch does; a boolean mask)
 _SLOPES = {
     "relu": lambda z: z > 0.0,
@@ -68,7 +73,7 @@ class Mlp:
             z = w @ z
             z += b[:, None]  # in place: a 1 h record's layer is 64 x 36,000 values
             if k < len(self.weights) - 2:
-                z = act(z)
+                z = _IN_PLACE[self.activation](z)
         return z
 
     def jacobian(self, z: np.ndarray) -> np.ndarray:

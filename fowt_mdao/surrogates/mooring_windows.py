@@ -154,11 +154,15 @@ class WindowLayer:
         if size not in self._spectra:
             self._spectra[size] = [fft.rfft(t[:, ::-1], size, axis=1) for t in self.taps]
         constant = bias + self.weights[:, : self.n_scalars] @ scalars
-        spectrum = 0.0
+        spectrum = None  # (n_out, size // 2 + 1), summed in place: each term is ~19 MB on a 1 h record
         for series, taps, taps_spectrum in zip((x_f, z_f), self.taps, self._spectra[size], strict=True):
             mean = float(np.mean(series))
             constant = constant + mean * taps.sum(axis=1)
-            padded = np.pad(np.asarray(series, float) - mean, h, mode="edge")
-            spectrum = spectrum + fft.rfft(padded, size) * taps_spectrum
-        out = fft.irfft(spectrum, size, axis=1)[:, width - 1 : width - 1 + n]
-        return out + constant[:, None]
+            padded = fft.rfft(np.pad(np.asarray(series, float) - mean, h, mode="edge"), size)
+            if spectrum is None:
+                spectrum = taps_spectrum * padded
+            else:
+                spectrum += taps_spectrum * padded
+        out = fft.irfft(spectrum, size, axis=1, overwrite_x=True)[:, width - 1 : width - 1 + n]
+        out += constant[:, None]
+        return out

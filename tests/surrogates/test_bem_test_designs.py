@@ -58,27 +58,22 @@ def test_model_file_names_the_committed_dataset(shipped):
     assert sum(map(len, splits)) == len(set().union(*splits)) == data["sample_id"].size
 
 
-def test_nrmse_per_coefficient_on_the_test_designs(shipped):
+@pytest.mark.parametrize(
+    ("score", "names", "worst", "median"),
+    [
+        (design_nrmse, TARGETS, MEASURED_WORST, MEASURED_MEDIAN),
+        (excitation_nrmse, EXCITATIONS, MEASURED_COMPLEX_WORST, MEASURED_COMPLEX_MEDIAN),
+    ],
+    ids=["per-coefficient", "complex-excitation"],
+)
+def test_nrmse_on_the_test_designs(shipped, score, names, worst, median):
+    """Per column (the 14 targets, or X1, X3, X5 as complex coefficients): worst and median, as measured."""
     model, data = shipped
     rows = np.flatnonzero(np.isin(data["sample_id"], model.metadata["dataset"]["test_sample_ids"]))
-    nrmse = design_nrmse(model, data["draft"][rows], data["radii"][rows], data["omega"], data["targets"][rows])
+    nrmse = score(model, data["draft"][rows], data["radii"][rows], data["omega"], data["targets"][rows])
     worse = {
         name: (round(float(nrmse[:, j].max()), 4), round(float(np.median(nrmse[:, j])), 4))
-        for j, name in enumerate(TARGETS)
-        if nrmse[:, j].max() > 1.2 * MEASURED_WORST[name] or np.median(nrmse[:, j]) > 1.1 * MEASURED_MEDIAN[name]
-    }
-    assert not worse, f"(worst, median) NRMSE above 1.2x / 1.1x their measured values: {worse}"
-
-
-def test_complex_excitation_nrmse_on_the_test_designs(shipped):
-    """X1, X3, X5 scored as complex coefficients: worst within 1.2x and median within 1.1x of their measured values."""
-    model, data = shipped
-    rows = np.flatnonzero(np.isin(data["sample_id"], model.metadata["dataset"]["test_sample_ids"]))
-    nrmse = excitation_nrmse(model, data["draft"][rows], data["radii"][rows], data["omega"], data["targets"][rows])
-    worse = {
-        name: (round(float(nrmse[:, j].max()), 4), round(float(np.median(nrmse[:, j])), 4))
-        for j, name in enumerate(EXCITATIONS)
-        if nrmse[:, j].max() > 1.2 * MEASURED_COMPLEX_WORST[name]
-        or np.median(nrmse[:, j]) > 1.1 * MEASURED_COMPLEX_MEDIAN[name]
+        for j, name in enumerate(names)
+        if nrmse[:, j].max() > 1.2 * worst[name] or np.median(nrmse[:, j]) > 1.1 * median[name]
     }
     assert not worse, f"(worst, median) NRMSE above 1.2x / 1.1x their measured values: {worse}"

@@ -87,7 +87,7 @@ def _failing_run(backend: str, tmp_path_factory, cache_dir) -> dict:
 
 @pytest.mark.parametrize("backend", ["cyipopt", "pyoptsparse"])
 def test_failed_evaluations_are_flagged_and_the_optimiser_goes_on(backend, tmp_path_factory, cache_dir):
-    """The C2 optimum's chain (58.5 mm) lies below a surrogate domain cut at 66 mm: IPOPT steps there,
+    """The C2 optimum's chain (60.4 mm) lies below a surrogate domain cut at 66 mm: IPOPT steps there,
     such evaluations fail with a flagged domain error (others with a line stretched taut), IPOPT backs
     off and continues, and ends inside the domain."""
     if backend == "pyoptsparse":
@@ -116,9 +116,9 @@ def test_both_drivers_give_the_same_failure_record(tmp_path_factory, cache_dir):
     ]
     for a, b in zip(ours["failures"], theirs["failures"], strict=True):
         # the two interfaces hand IPOPT the same numbers, to round-off in its iterates: measured
-        # 2.7e-9 to 2.3e-8 over the failed evaluations (the largest at the first failed trial step,
+        # 2.2e-9 to 9.4e-9 over the failed evaluations (the largest at the first failed trial step,
         # each back-off halving it), held at twice the largest
-        assert_near_equal(list(a["design_variables"].values()), list(b["design_variables"].values()), 5e-8)
+        assert_near_equal(list(a["design_variables"].values()), list(b["design_variables"].values()), 2e-8)
     assert ours["model_evaluations"] == theirs["model_evaluations"]
 
 

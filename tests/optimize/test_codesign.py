@@ -66,7 +66,7 @@ def test_a_small_codesign_lowers_the_cost_within_every_limit(small_codesign):
             parts["total"], rel=1e-15
         )
         assert len(point["design_variables"]["radii_m"]) == 9
-    # measured: $3.707M to $3.399M (-8.3 %); held at a 5 % saving
+    # measured: $3.707M to $3.277M (-11.6 %); held at a 5 % saving
     assert last["cost_usd"]["total"] < 0.95 * first["cost_usd"]["total"]
     # every limit state met within IPOPT's acceptable constraint violation (1e-2 of the scaled
     # constraints); measured largest 0.929 (tower-base fatigue)
@@ -93,9 +93,9 @@ def test_the_verification_reports_every_limit_state(small_codesign, tmp_path, ca
         assert set(verified) == {k for k in model if k.endswith("_utilisation")}
         for key, v in verified.items():
             # C2 against C1 + Capytaine + MoorDyn, relative: the fairlead fatigue measured +4.6 % and
-            # +24.3 % (MoorDyn's tension cycles against the surrogate's, cubed by the S-N curve), held
-            # at 30 %; the others at most 0.82 % (the tower-base fatigue at the optimum; the natural
-            # periods 0.27 %), held at 1.5 %
+            # +15.1 % (MoorDyn's tension cycles against the surrogate's, cubed by the S-N curve), held
+            # at 30 %; the others at most 1.37 % (the nacelle acceleration at the optimum; the natural
+            # periods 0.22 %), held at 1.5 %
             bound = {"fatigue_fairlead_utilisation": 0.30}.get(key, 0.015)
             assert abs(v["value"] / model[key]["value"] - 1.0) < bound, (point, key)
             assert v["met"] == (v["value"] <= 1.0) and v["margin"] == pytest.approx(1.0 - v["value"], rel=1e-15)

@@ -62,7 +62,7 @@ def test_slow_motion_is_quasi_static(design):
     rec = harmonic(200.0, 3.0)
     qs_mean, qs_std = stats(run(design, MooringTensionQuasiStatic, rec))
     su_mean, su_std = stats(run(design, MooringTensionSurrogate, rec))
-    assert_near_equal(su_mean, qs_mean, 1.7e-3)  # measured 3.0e-4
+    assert_near_equal(su_mean, qs_mean, 6e-4)  # measured -3.0e-4, held at twice (as the std: -0.78 %)
     assert_near_equal(su_std, qs_std, 0.016)
 
 

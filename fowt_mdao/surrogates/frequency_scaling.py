@@ -14,6 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fowt_mdao.surrogates.interpolation import interp_apply, interp_weights
+
 
 @dataclass(frozen=True)
 class FrequencyScaling:
@@ -42,9 +44,8 @@ class FrequencyScaling:
         omega = np.asarray(omega, float)
         if self.omega.size == 1:
             return np.repeat(self.mean, omega.size, axis=0), np.repeat(self.std, omega.size, axis=0)
-        i = np.clip(np.searchsorted(self.omega, omega, side="right") - 1, 0, self.omega.size - 2)
-        w = np.clip((omega - self.omega[i]) / (self.omega[i + 1] - self.omega[i]), 0.0, 1.0)[:, None]
-        return (1.0 - w) * self.mean[i] + w * self.mean[i + 1], (1.0 - w) * self.std[i] + w * self.std[i + 1]
+        i, w = interp_weights(omega, self.omega)
+        return interp_apply(i, w, self.mean), interp_apply(i, w, self.std)
 
     def transform(self, y: np.ndarray, omega: np.ndarray) -> np.ndarray:
         """Scaled targets of rows ``y`` at frequencies ``omega``."""

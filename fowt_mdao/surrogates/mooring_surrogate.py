@@ -11,6 +11,7 @@ import numpy as np
 from fowt_mdao.physics.mooring import MooringLayout
 from fowt_mdao.physics.mooring_design import shape_parameter
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
+from fowt_mdao.surrogates.interpolation import interp_apply, interp_transpose, interp_weights
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads
 from fowt_mdao.surrogates.mooring_windows import (
@@ -178,8 +179,8 @@ class MooringPredictor:
         step = self.metadata["sample_dt_s"]
         t = np.arange(x_f.size) * dt
         grid = np.arange(0.0, t[-1] + 1e-9, step)
-        down, back = _interp_weights(grid, t), _interp_weights(t, grid)
-        xs, zs = _interp_apply(*down, x_f), _interp_apply(*down, z_f)
+        down, back = interp_weights(grid, t), interp_weights(t, grid)
+        xs, zs = interp_apply(*down, x_f), interp_apply(*down, z_f)
         pre = self.window_layer.pre_activations(np.asarray(scalars, float), xs, zs)
         return NetworkPoint(x_f.size, down, back, self.unscaled_model.hidden_slopes(pre))
 
@@ -192,21 +193,21 @@ class MooringPredictor:
         (:meth:`WindowLayer.linear`) and the hidden layers through their slopes at the point.
         """
         dpre = self.window_layer.linear(
-            np.asarray(d_scalars, float), _interp_apply(*point.down, dx_f), _interp_apply(*point.down, dz_f)
+            np.asarray(d_scalars, float), interp_apply(*point.down, dx_f), interp_apply(*point.down, dz_f)
         )
         dy = self.unscaled_model.tangent_after_first(point.slopes, dpre) * (self.y_scaler.std * 1e3)[:, None]
-        return _interp_apply(*point.back, dy[0]), _interp_apply(*point.back, dy[1])
+        return interp_apply(*point.back, dy[0]), interp_apply(*point.back, dy[1])
 
     def adjoint(
         self, point: "NetworkPoint", bar_fx: np.ndarray, bar_fz: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Weights on (scalars, x_F, z_F) for weights (bar F_x, bar F_z) on the loads (:meth:`tangent` transposed)."""
         n_grid = point.slopes[0].shape[1]
-        bar_y = np.vstack([_interp_transpose(*point.back, b, n_grid) for b in (bar_fx, bar_fz)])
+        bar_y = np.vstack([interp_transpose(*point.back, b, n_grid) for b in (bar_fx, bar_fz)])
         bar_pre = self.unscaled_model.adjoint_to_first(point.slopes, bar_y * (self.y_scaler.std * 1e3)[:, None])
         bar_s, bar_xs, bar_zs = self.window_layer.transpose(bar_pre)
         n = point.n_samples
-        return bar_s, _interp_transpose(*point.down, bar_xs, n), _interp_transpose(*point.down, bar_zs, n)
+        return bar_s, interp_transpose(*point.down, bar_xs, n), interp_transpose(*point.down, bar_zs, n)
 
     def network_loads(
         self, scalars: np.ndarray, x_f: np.ndarray, z_f: np.ndarray, dt: float
@@ -232,21 +233,6 @@ class NetworkPoint:
     down: tuple[np.ndarray, np.ndarray]  # interpolation from the record to the training step
     back: tuple[np.ndarray, np.ndarray]  # and back
     slopes: tuple[np.ndarray, ...]  # each hidden layer's activation slopes (n_hidden, n_grid)
-
-
-def _interp_weights(x_new: np.ndarray, x_old: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Left indices and weights of ``np.interp(x_new, x_old, .)`` inside the grid (linear in the values)."""
-    i = np.clip(np.searchsorted(x_old, x_new, side="right") - 1, 0, x_old.size - 2)
-    w = np.clip((x_new - x_old[i]) / (x_old[i + 1] - x_old[i]), 0.0, 1.0)
-    return i, w
-
-
-def _interp_apply(i: np.ndarray, w: np.ndarray, values: np.ndarray) -> np.ndarray:
-    return (1.0 - w) * values[i] + w * values[i + 1]
-
-
-def _interp_transpose(i: np.ndarray, w: np.ndarray, bar: np.ndarray, n_old: int) -> np.ndarray:
-    return np.bincount(i, (1.0 - w) * bar, n_old) + np.bincount(i + 1, w * bar, n_old)
 
 
 def surrogate_fairlead_loads(

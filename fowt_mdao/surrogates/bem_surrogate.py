@@ -12,7 +12,7 @@ brings the worst B33 NRMSE from 9.2 % (the network's own damping outputs, which 
 """
 
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -26,6 +26,14 @@ from fowt_mdao.surrogates.frequency_scaling import FrequencyScaling
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 
 __all__ = ["BemPredictor", "SurrogateDomainError"]
+
+
+@lru_cache(maxsize=8)
+def _haskind_factor_of(omega_bytes: bytes, depth: float, rho: float, g: float) -> np.ndarray:
+    """:func:`haskind_factor` of a frequency vector (a dispersion root per frequency), kept per grid."""
+    factor = haskind_factor(np.frombuffer(omega_bytes, float), depth, rho, g)
+    factor.setflags(write=False)
+    return factor
 
 
 @dataclass(frozen=True)
@@ -80,19 +88,10 @@ class BemPredictor:
             [np.full(n, draft), np.tile(radii, (n, 1)), np.full(n, mass), np.full(n, hs.cb_z), omega]
         )
 
-    @cached_property
-    def _factors(self) -> dict[bytes, np.ndarray]:
-        """Haskind factors per frequency vector (a root of the dispersion relation per frequency)."""
-        return {}
-
     def _haskind_factor(self, omega: np.ndarray) -> np.ndarray:
+        env = self.metadata["environment"]
         key = np.ascontiguousarray(omega, float).tobytes()
-        if key not in self._factors:
-            if len(self._factors) >= 8:  # a component queries one grid; keep the few most recent
-                self._factors.pop(next(iter(self._factors)))
-            env = self.metadata["environment"]
-            self._factors[key] = haskind_factor(omega, env["water_depth_m"], env["rho"], env["g"])
-        return self._factors[key]
+        return _haskind_factor_of(key, env["water_depth_m"], env["rho"], env["g"])
 
     @cached_property
     def target_scaling(self) -> FrequencyScaling | None:

@@ -35,12 +35,19 @@ class Scaler:
         return z * self.std + self.mean
 
 
-_ACTIVATIONS = {"relu": lambda z: np.maximum(z, 0.0), "sigmoid": lambda z: 1.0 / (1.0 + np.exp(-z))}
-#: the same, overwriting z (an intermediate array of the caller's own)
+#: hidden activations overwriting z (an intermediate array of the caller's own)
 _IN_PLACE = {
     "relu": lambda z: np.maximum(z, 0.0, out=z),
     "sigmoid": lambda z: np.reciprocal(np.add(np.exp(np.negative(z, out=z), out=z), 1.0, out=z), out=z),
 }
+
+
+def _on_a_copy(activation):
+    return lambda z: activation(np.array(z))  # np.array copies
+
+
+#: the same on a copy of z: max(z, 0) and 1 / (1 + exp(-z))
+_ACTIVATIONS = {name: _on_a_copy(f) for name, f in _IN_PLACE.items()}
 #: their derivatives at the pre-activation z (ReLU's at 0 taken as 0, as torch does; a boolean mask)
 _SLOPES = {
     "relu": lambda z: z > 0.0,

@@ -21,7 +21,8 @@ $(STAMP): pyproject.toml
 	touch $(STAMP) $(DEMO)
 
 demo: $(DEMO)
-	$(VENV)/bin/fowt-mdao run cases/verification.yaml --design inputs/oc3_reference.yaml --out results/verification
+	$(VENV)/bin/fowt-mdao run cases/verification.yaml --design inputs/oc3_reference.yaml --save-timeseries \
+		--out results/verification
 
 test: $(STAMP)
 	$(VENV)/bin/ruff check fowt_mdao tests benchmarks examples

@@ -11,6 +11,7 @@ machine's environment sets ``PYTHONDONTWRITEBYTECODE``, with which every process
 install would otherwise compile fowt_mdao's sources again.
 
 - ``run``: ``fowt-mdao run cases/verification.yaml`` on the OC3 reference (12 cases, C1, BEM cached);
+- ``run --save-timeseries``: the same with the 1 h records as CSV (``make demo``'s command);
 - ``evaluate C2``: ``fowt-mdao evaluate inputs/oc3_9radii.yaml --model C2`` (13 conditions);
 - ``evaluate C1, new hull``: the same hull with C1 and an empty BEM cache (Capytaine runs);
 - RAFT: ``benchmarks/raft_process.py``, the 12 cases at RAFT's default 0.005 Hz step.
@@ -66,6 +67,7 @@ def median(runs: list[dict], key: str) -> float:
 
 LABELS = {
     "run": "`fowt-mdao run cases/verification.yaml`: 12 cases, C1, BEM cached",
+    "run_timeseries": "the same with `--save-timeseries` (`make demo`): 12 × 5 MB of CSV",
     "evaluate_c2": "`fowt-mdao evaluate inputs/oc3_9radii.yaml --model C2`: 13 conditions",
     "evaluate_c1_new_hull": "`evaluate inputs/oc3_9radii.yaml --model C1` on a new hull (Capytaine runs)",
     "raft": "RAFT 2.0.4, the 12 cases at its stock 0.005 Hz step (`benchmarks/raft_process.py`)",
@@ -98,8 +100,10 @@ def main() -> None:
     if a.render:
         print(render(json.loads(Path(a.out).read_text())))
         return
+    run = ["run", "cases/verification.yaml", "--design", "inputs/oc3_reference.yaml"]
     commands = {
-        "run": ["run", "cases/verification.yaml", "--design", "inputs/oc3_reference.yaml"],
+        "run": run,
+        "run_timeseries": [*run, "--save-timeseries"],
         "evaluate_c2": ["evaluate", "inputs/oc3_9radii.yaml", "--model", "C2"],
         "evaluate_c1_new_hull": ["evaluate", "inputs/oc3_9radii.yaml", "--model", "C1"],
     }

@@ -68,11 +68,14 @@ def _cmd_run(args) -> int:
         plots=args.plots,
         echo=log.info,
         record=args.record,
+        save_timeseries=args.save_timeseries,
     )
     if summary is None:
         return 0
     log.info(_table(summary))
     log.info(f"total {summary['timing_s']['total']:.2f} s; results in {args.out}/summary.json")
+    if not (args.plots or args.save_timeseries):
+        log.info("time series: not saved (use --save-timeseries for timeseries_<case>.csv)")
     log.info(_figures_hint(args.out, args.plots))
     return 0
 
@@ -86,8 +89,11 @@ def _figures_hint(out: str, drawn: bool) -> str:
 def _cmd_plot(args) -> int:
     from fowt_mdao.io.result_plots import plot_results
 
-    written = plot_results(Path(args.results))
+    folder = Path(args.results)
+    written = plot_results(folder)
     log.info(f"{len(written)} figures written in {args.results}/")
+    if (folder / "summary.json").is_file() and not list(folder.glob("timeseries_*.csv")):
+        log.info("no time-series figures: the run saved no time series (run ... --save-timeseries)")
     return 0
 
 
@@ -265,7 +271,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--design", default="inputs/oc3_reference.yaml")
     r.add_argument("--model", default=None, choices=MODEL_NAMES, help="default: the design file's model")
     r.add_argument("--out", default="results/run")
-    r.add_argument("--plots", action="store_true", help="also draw the figures (else: fowt-mdao plot OUT)")
+    r.add_argument("--save-timeseries", action="store_true", help="write each case's 1 h time series as CSV")
+    r.add_argument("--plots", action="store_true", help="also draw the figures (saves the time series)")
     r.add_argument("--record", action="store_true", help="OpenMDAO recorder of the final case: OUT/cases.sql")
     r.set_defaults(func=_cmd_run)
     pl = sub.add_parser("plot", help="draw the figures of a run or evaluate results folder from its files")

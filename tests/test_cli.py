@@ -28,7 +28,14 @@ def test_run_writes_summary_time_series_and_plots(tmp_path, cache_dir, capsys):
     path = tmp_path / "cases.yaml"
     path.write_text(yaml.safe_dump(cases))
     out = tmp_path / "out"
-    assert main(["--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN, "--out", str(out)]) == 0
+    args, bare = ["--cache-dir", str(cache_dir), "run", str(path), "--design", DESIGN], tmp_path / "default"
+    assert main([*args, "--out", str(bare)]) == 0  # by default no time series: spectra and summary only
+    assert "--save-timeseries" in capsys.readouterr().out and not list(bare.glob("timeseries_*"))
+    assert main(["plot", str(bare)]) == 0
+    printed = capsys.readouterr().out
+    assert "3 figures written" in printed and "no time-series figures" in printed
+    default = json.loads((bare / "summary.json").read_text())
+    assert main([*args, "--save-timeseries", "--out", str(out)]) == 0
     printed = capsys.readouterr().out
     assert "[1/2] case w done" in printed and "[2/2] case ww done" in printed
     summary = json.loads((out / "summary.json").read_text())
@@ -38,6 +45,7 @@ def test_run_writes_summary_time_series_and_plots(tmp_path, cache_dir, capsys):
         assert set(summary["cases"]["w"][block]) == keys  # no rotor in a wave-only case: no thrust key
         assert set(summary["cases"]["ww"][block]) == keys | {"aero_thrust_kN"}
     assert set(summary["timing_s"]) == {"total", "design", "per_case"}
+    assert default["cases"] == summary["cases"]  # saving the time series changes no result
     table = np.genfromtxt(out / "timeseries_ww.csv", delimiter=",", names=True)
     assert table.dtype.names == ("time_s", "wave_elevation_m", *summary["cases"]["ww"]["mean"])
     assert table.size == 72000

@@ -63,6 +63,7 @@ def test_run(tmp_path, cache_dir, hydro_problem):
     """Killed while writing the sixth case's time series (case 2.1): the re-run completes all 12."""
     out = tmp_path / "out"
     args = ["--cache-dir", str(cache_dir), "run", "cases/verification.yaml", "--design", DESIGN, "--out", str(out)]
+    args.append("--save-timeseries")
     _killed_while_writing(args, out, "timeseries_2.1.csv")
     before = sorted(p.name for p in out.glob("timeseries_*.csv"))
     assert before == [f"timeseries_1.{k}.csv" for k in range(1, 6)] and not (out / "summary.json").exists()

@@ -1,8 +1,8 @@
 """``fowt-mdao plot``: draw the figures of a results folder from its saved files, off the critical path.
 
-A ``run`` folder holds ``summary.json``, ``timeseries_<case>.csv`` and ``spectra_<case>.csv``; an
-``evaluate`` folder ``evaluation.json`` and, with ``--save-timeseries``, ``timeseries_<case>.csv``
-with the stress columns.
+A ``run`` folder holds ``summary.json``, ``spectra_<case>.csv`` and, with ``--save-timeseries``,
+``timeseries_<case>.csv``; an ``evaluate`` folder ``evaluation.json`` and, with
+``--save-timeseries``, ``timeseries_<case>.csv`` with the stress columns.
 """
 
 import json
@@ -26,18 +26,19 @@ DOFS = ("surge", "heave", "pitch")
 
 
 def plot_run(folder: Path) -> list[Path]:
-    """RAO, PSD and time-series figures of a ``run`` results folder."""
+    """RAO, PSD and (where the time series were saved) time-series figures of a ``run`` results folder."""
     folder = Path(folder)
     summary = json.loads(_required(folder / "summary.json").read_text())
     written, raos, omega = [], {}, None
     for cid in summary["cases"]:
-        ts = read_columns(folder / f"timeseries_{cid}.csv")
-        sp = read_columns(folder / f"spectra_{cid}.csv")
+        sp = read_columns(_required(folder / f"spectra_{cid}.csv"))
         psds = {k[4:]: v for k, v in sp.items() if k.startswith("psd_")}
         written.append(plot_psd(folder / f"psd_{cid}.png", cid, sp["omega_rad_s"], psds, PSD_UNITS))
-        waves = {"wave [m]": ts["wave_elevation_m"]} if "psd_wave" in sp else {}
-        shown = waves | {LABELS[k]: ts[k] for k in LABELS if k in ts}
-        written.append(plot_time_series(folder / f"timeseries_{cid}.png", cid, ts["time_s"], shown))
+        if (folder / f"timeseries_{cid}.csv").is_file():
+            ts = read_columns(folder / f"timeseries_{cid}.csv")
+            waves = {"wave [m]": ts["wave_elevation_m"]} if "psd_wave" in sp else {}
+            shown = waves | {LABELS[k]: ts[k] for k in LABELS if k in ts}
+            written.append(plot_time_series(folder / f"timeseries_{cid}.png", cid, ts["time_s"], shown))
         if "rao_surge_re" in sp:
             omega = sp["omega_rad_s"]
             raos[cid] = {d: sp[f"rao_{d}_re"] + 1j * sp[f"rao_{d}_im"] for d in DOFS}

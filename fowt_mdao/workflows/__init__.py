@@ -145,11 +145,14 @@ def run_cases(
     echo: Callable[[str], None] = print,
     plots: bool = False,
     record: bool = False,
+    save_timeseries: bool = False,
 ) -> dict | None:
-    """Run the supported cases of a cases file; write summary.json, time series and spectra (and plots if asked).
+    """Run the supported cases of a cases file; write summary.json and spectra (time series and plots if asked).
 
-    Also writes ``responses.nc`` (RAOs and spectra, :mod:`fowt_mdao.io.netcdf`) and, with ``record``,
-    the final case in an OpenMDAO recorder (:func:`attach_recorder`).
+    ``save_timeseries`` (implied by ``plots``) writes each case's 1 h records as CSV, about 5 MB and
+    0.13 s of formatting per case. Also writes ``responses.nc`` (RAOs and spectra,
+    :mod:`fowt_mdao.io.netcdf`) and, with ``record``, the final case in an OpenMDAO recorder
+    (:func:`attach_recorder`).
 
     Cases the current model cannot compute (wind) are reported and left out of the summary. Under
     ``mpiexec -n N`` the cases are shared over the ranks (:mod:`fowt_mdao.parallel`): each rank
@@ -165,6 +168,7 @@ def run_cases(
     if not ok:
         raise PhysicsError("none of the cases is supported by this model yet")
     mine, out_dir, timer = start_share(w, design, list(ok), out, model, cache_dir, echo)
+    save_timeseries = save_timeseries or plots
 
     def run_share() -> dict:
         if not mine:
@@ -175,11 +179,11 @@ def run_cases(
         if record:
             prob = run_recorded(design, cases, mine, model, cache_dir, str(cases_path), timer, out_dir, w)
             finish_recording(prob)
-            results = {cid: _case_results(prob, cid, ok[cid], out_dir) for cid in mine}
+            results = {cid: _case_results(prob, cid, ok[cid], out_dir, save_timeseries) for cid in mine}
         else:
             runner = CaseRunner(design, cases, model, cache_dir, str(cases_path), comm=w.local_comm)
             for cid, prob, slot in runner.run_all(mine):
-                results[cid] = _case_results(prob, slot, ok[cid], out_dir, cid)
+                results[cid] = _case_results(prob, slot, ok[cid], out_dir, save_timeseries, cid)
                 timer(cid)
         total = time.perf_counter() - t0
         return {"results": results, "total": total, "seconds": timer.seconds}
@@ -273,14 +277,16 @@ def case_statistics(prob: om.Problem, cid: str, case, series: dict[str, np.ndarr
     return result
 
 
-def _case_results(prob: om.Problem, slot: str, case, out_dir: Path, cid: str | None = None) -> dict:
-    """Statistics of case ``cid`` (default ``slot``), read at ``slot``; writes its time series and spectra (CSV)."""
+def _case_results(
+    prob: om.Problem, slot: str, case, out_dir: Path, save_timeseries: bool, cid: str | None = None
+) -> dict:
+    """Statistics of case ``cid`` (default ``slot``), read at ``slot``; writes its spectra (and time series) as CSV."""
     cid = slot if cid is None else cid
     get = _getter(prob, slot)
     series = case_series(prob, slot, case)
-    write_csv(
-        out_dir / f"timeseries_{cid}.csv", {"time_s": get("time"), "wave_elevation_m": get("wave_elevation"), **series}
-    )
+    if save_timeseries:
+        columns = {"time_s": get("time"), "wave_elevation_m": get("wave_elevation"), **series}
+        write_csv(out_dir / f"timeseries_{cid}.csv", columns)
     psds = ({"wave": get("wave_psd")} if case.has_waves else {}) | {d: get(f"psd_{d}") for d in DOFS}
     raos = {d: get(f"rao_{d}_re") + 1j * get(f"rao_{d}_im") for d in DOFS} if case.has_waves else {}
     write_csv(out_dir / f"spectra_{cid}.csv", spectra_columns(get("omega"), psds, raos), fmt="%.10g")

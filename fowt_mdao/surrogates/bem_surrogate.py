@@ -22,6 +22,7 @@ from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficie
 from fowt_mdao.physics.hydrostatics import hydrostatics
 from fowt_mdao.physics.spar_geometry import SparProfile, make_profile
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
+from fowt_mdao.surrogates.excitation_baseline import baseline_columns, baseline_jacobian
 from fowt_mdao.surrogates.frequency_scaling import FrequencyScaling
 from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
 
@@ -99,11 +100,21 @@ class BemPredictor:
         d = self.metadata.get("target_scaling")
         return None if d is None else FrequencyScaling.from_dict(d)
 
+    @property
+    def has_baseline(self) -> bool:
+        """Whether the network learnt the excitation less its Froude-Krylov part (:mod:`.excitation_baseline`)."""
+        return self.metadata.get("excitation_baseline", "none") != "none"
+
     def network_outputs(self, features: np.ndarray) -> np.ndarray:
-        """The network's 14 columns (dataset order) for feature rows, unscaled; its damping columns included."""
+        """The network's 14 columns (dataset order) for feature rows, unscaled, plus any excitation baseline.
+
+        Its damping columns are included.
+        """
         y = self.y_scaler.inverse(self.model(self.x_scaler.transform(features)))
         if self.target_scaling is not None:
             y = self.target_scaling.inverse(y, features[:, -1])
+        if self.has_baseline:
+            y += baseline_columns(features, self.metadata["domain"]["n_radii"], self.metadata["environment"])
         return y
 
     def outputs(self, features: np.ndarray) -> np.ndarray:
@@ -144,6 +155,8 @@ class BemPredictor:
             dx[1 + n_r, col] = env["rho"] * hs.volume.imag / h
             dx[2 + n_r, col] = hs.cb_z.imag / h
         jac = net @ dx
+        if self.has_baseline:
+            jac += baseline_jacobian(draft, radii, omegas, env)
         y = self.outputs(x)
         exc = y[:, 8::2] + 1j * y[:, 9::2]
         d_exc = jac[:, 8::2] + 1j * jac[:, 9::2]

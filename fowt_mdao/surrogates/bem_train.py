@@ -13,6 +13,7 @@ from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.io.files import remove_stale_temporaries, write_json
 from fowt_mdao.surrogates.bem_dataset import INPUTS, TARGETS, feature_table, first_designs, load_dataset
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
+from fowt_mdao.surrogates.excitation_baseline import BASELINES, baseline_columns
 from fowt_mdao.surrogates.frequency_scaling import FrequencyScaling
 from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
 from fowt_mdao.surrogates.training import Hyper, content_hash, sample_ids_by_split, search, split_by_group
@@ -78,11 +79,18 @@ def train_bem_surrogate(
             f"val MSE {trial.val_mse:.3e} (epoch {trial.best_epoch}, {trial.n_parameters} parameters)"
         )
 
+    env = {
+        "rho": dataset_cfg.rho_water_kg_m3,
+        "g": dataset_cfg.gravity_m_s2,
+        "water_depth_m": dataset_cfg.water_depth_m,
+    }
+    baseline = train_cfg.get("excitation_baseline", "none")
+    base = baseline_columns(x, dataset_cfg.n_radii, env) if baseline != "none" else np.zeros_like(y)
     scaling = None
     if train_cfg.get("target_scaling", "column") == "frequency":  # fitted on the training designs only
         rows = split_by_group(groups, seed=train_cfg["seed"])[0]
-        scaling = FrequencyScaling.fit(x[rows, -1], y[rows])
-    fitted = y if scaling is None else scaling.transform(y, x[:, -1])
+        scaling = FrequencyScaling.fit(x[rows, -1], y[rows] - base[rows])
+    fitted = y - base if scaling is None else scaling.transform(y - base, x[:, -1])
     res = search(
         x, fitted, groups, grid, seed=train_cfg["seed"], tolerance=train_cfg["tolerance"], progress=progress,
         workers=workers,
@@ -91,6 +99,7 @@ def train_bem_surrogate(
     pred = res.y_scaler.inverse(res.chosen.model(res.x_scaler.transform(x[te])))
     if scaling is not None:
         pred = scaling.inverse(pred, x[te, -1])
+    pred += base[te]
     by_col, by_mode = metrics_by_column(y[te], pred, TARGETS), metrics_by_mode(y[te], pred, TARGETS)
     meta = {
         "inputs": list(INPUTS),
@@ -102,11 +111,7 @@ def train_bem_surrogate(
             "omega_rad_s": [float(data["omega"].min()), float(data["omega"].max())],
         },
         "mass_rule": dataset_cfg.mass.model_dump(),
-        "environment": {
-            "rho": dataset_cfg.rho_water_kg_m3,
-            "g": dataset_cfg.gravity_m_s2,
-            "water_depth_m": dataset_cfg.water_depth_m,
-        },
+        "environment": env,
         "mesh": {"max_panel_size_m": dataset_cfg.max_panel_size_m, "n_azimuth": dataset_cfg.n_azimuth},
         "dataset": {
             "name": dataset_cfg.name,
@@ -120,6 +125,7 @@ def train_bem_surrogate(
             "mean_solve_time_s_per_design": float(np.mean(data["solve_time_s"])),
         },
         **({} if scaling is None else {"target_scaling": scaling.to_dict()}),
+        **({} if baseline == "none" else {"excitation_baseline": baseline}),
         "chosen": res.table()[res.trials.index(res.chosen)],
         "search": res.table(),
         "test_metrics": {"by_column": by_col, "by_mode": by_mode},
@@ -182,11 +188,13 @@ def load_training_config(
 
 
 def load_bem_training_config(path: Path) -> dict:
-    """A BEM-surrogate training configuration: :func:`load_training_config` with two optional keys.
+    """A BEM-surrogate training configuration: :func:`load_training_config` with three optional keys.
 
-    They are ``n_designs`` and ``target_scaling`` (:data:`TARGET_SCALINGS`, default ``column``).
+    They are ``n_designs``, ``target_scaling`` (:data:`TARGET_SCALINGS`, default ``column``) and
+    ``excitation_baseline`` (:data:`~fowt_mdao.surrogates.excitation_baseline.BASELINES`, default ``none``).
     """
-    return load_training_config(path, choices={"target_scaling": TARGET_SCALINGS}, counts=("n_designs",))
+    choices = {"target_scaling": TARGET_SCALINGS, "excitation_baseline": BASELINES}
+    return load_training_config(path, choices=choices, counts=("n_designs",))
 
 
 def write_report(meta: dict, path: Path) -> None:

@@ -19,6 +19,7 @@ functions through their derivative, since scipy's complex-argument routine loses
 """
 
 import numpy as np
+from scipy import special
 from scipy.special import jv, jvp
 
 from fowt_mdao.physics.spar_geometry import SparProfile
@@ -30,10 +31,18 @@ _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(N_POINTS)
 
 
 def _bessel(n: int, x: np.ndarray) -> np.ndarray:
-    """J_n(x); for a complex-step argument x + i h, J_n(x) + i h J_n'(x) (exact to first order in h)."""
-    if np.iscomplexobj(x):
-        return jv(n, x.real) + 1j * x.imag * jvp(n, x.real)
-    return jv(n, x)
+    """J_n(x); for a complex-step argument x + i h, J_n(x) + i h J_n'(x) (exact to first order in h).
+
+    J_0 and J_1 by SciPy's dedicated routines (about 40 times faster than ``jv`` on these arrays),
+    with J_0' = -J_1 and J_1' = J_0 - J_1 / x (x > 0 here: k r with r > 0).
+    """
+    if n > 1:
+        return jv(n, x.real) + 1j * x.imag * jvp(n, x.real) if np.iscomplexobj(x) else jv(n, x)
+    re = x.real
+    a, b = special.j0(re), special.j1(re)
+    if not np.iscomplexobj(x):
+        return a if n == 0 else b
+    return (a - 1j * x.imag * b) if n == 0 else (b + 1j * x.imag * (a - b / re))
 
 
 def _depth_profile(k: np.ndarray, z: np.ndarray, depth: float) -> np.ndarray:

@@ -119,12 +119,16 @@ def scaled(data: dict) -> dict:
 @pytest.mark.parametrize(("waves", "wind"), [(True, False), (False, True), (True, True)])
 def test_partials_against_central_differences(waves, wind):
     prob = problem(waves, wind)
+    # B33 moves the surge and pitch terms only weakly, and at a relative step of 1e-4 the model's
+    # convergence noise dominated those blocks (3.0e-3 of their scale; 2.4e-4 at 1e-3, falling
+    # with the step): it gets 1e-3. Tp keeps 1e-4, where JONSWAP's curvature stays small.
+    for comp in (prob.model.dynamics, prob.model.viscous):
+        comp.set_check_partial_options(wrt="B33", method="fd", form="central", step=1e-3, step_calc="rel_avg")
     data = prob.check_partials(method="fd", form="central", step=1e-4, step_calc="rel_avg", out_stream=None)
     # analytic against central differences of the converged (rtol 1e-13) model, per block relative
-    # to its largest entry: measured at most 1.3e-3, all of it the differences' own error (it falls
-    # as the step grows for the weak heave-damping terms, and shrinks with the step for Tp's
-    # JONSWAP curvature); held at 2.5e-3
-    assert_check_partials(scaled(data), atol=2.5e-3, rtol=0.0)
+    # to its largest entry: measured at most 8.1e-4 (the nacelle acceleration's std against Tp
+    # with wind and waves), all of it the differences' own error; held at 1.2e-3
+    assert_check_partials(scaled(data), atol=1.2e-3, rtol=0.0)
 
 
 def test_viscous_damping_is_the_fixed_point():

@@ -17,6 +17,7 @@ from fowt_mdao.adapters.capytaine_bem import mesh_spec, panel_size_for, solve_be
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig, Lattice
 from fowt_mdao.config.errors import InputError
 from fowt_mdao.io.files import remove_stale_temporaries, write_npz
+from fowt_mdao.physics.haskind import haskind_damping, haskind_factor
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
 from fowt_mdao.physics.hydrostatics import hydrostatics
 from fowt_mdao.physics.spar_geometry import make_profile
@@ -141,6 +142,37 @@ def excitation_nrmse(predictor, drafts, radii, omega: np.ndarray, targets: np.nd
         true = targets[k][:, 8::2] + 1j * targets[k][:, 9::2]
         out[k] = np.sqrt(np.mean(np.abs(pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
     return out
+
+
+#: the damping coefficients and their (row, column) in the 3 x 3 surge-heave-pitch matrix
+DAMPINGS = {"B11": (0, 0), "B15": (0, 2), "B33": (1, 1), "B55": (2, 2)}
+
+
+def haskind_targets(omega: np.ndarray, targets: np.ndarray, env: dict) -> np.ndarray:
+    """``targets`` (designs, n_omega, 14) with the damping replaced by the Haskind damping of their excitation.
+
+    ``env`` has ``water_depth_m``, ``rho`` and ``g``.
+    """
+    c = haskind_factor(omega, env["water_depth_m"], env["rho"], env["g"])
+    out = np.array(targets, float)
+    for t in out:
+        b = haskind_damping(c, t[:, 8::2] + 1j * t[:, 9::2])
+        for name, (p, q) in DAMPINGS.items():
+            t[:, TARGETS.index(name)] = b[:, p, q]
+    return out
+
+
+def haskind_consistency(omega: np.ndarray, targets: np.ndarray, env: dict) -> np.ndarray:
+    """NRMSE (designs, 4) of the Haskind damping of each solution's own excitation against its damping.
+
+    The consistency of the BEM solutions themselves, in :data:`DAMPINGS` order, over the peak of
+    the solved damping: zero for an exact solution, about 1 % for the dataset's mesh, more where
+    the irregular frequencies of the interior problem spoil the solution. A surrogate whose damping
+    is the Haskind damping of its predicted excitation carries it in its error against these targets.
+    """
+    cols = [TARGETS.index(name) for name in DAMPINGS]
+    true, haskind = np.asarray(targets)[:, :, cols], haskind_targets(omega, targets, env)[:, :, cols]
+    return np.sqrt(np.mean((haskind - true) ** 2, axis=1)) / np.max(np.abs(true), axis=1)
 
 
 def n_panels(cfg: BemDatasetConfig, draft: float, radii: np.ndarray, omega: np.ndarray) -> int:

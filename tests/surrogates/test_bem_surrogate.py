@@ -133,6 +133,7 @@ def test_report_writes_tables_and_figures(tiny_model, tmp_path):
     res = bem_report(path, path.parent / "data", tmp_path / "report.md", tmp_path / "fig")
     text = (tmp_path / "report.md").read_text()
     assert "| R2 |" in text and set(res["by_mode"]) == {"surge", "heave", "pitch", "surge-pitch"}
+    assert "own excitation" in text and res["haskind_consistency"].shape == res["damping_to_haskind"].shape
     for name in (
         "bem_true_vs_predicted",
         "bem_residuals_B33",

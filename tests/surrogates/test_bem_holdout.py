@@ -18,14 +18,14 @@ from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
 ROOT = Path(__file__).resolve().parents[2]
 # worst NRMSE over the four designs, measured with the shipped model (damping from its excitation by
-# the Haskind relation; the network's own damping outputs had B33 8.9 %, B11 1.0 %, B15 0.9 %,
-# B55 0.8 %, and B33 went down to -4.9 % of its peak; the previous network's to -33 %)
+# the Haskind relation, the excitation learnt over the Froude-Krylov force; a network's own damping
+# outputs had B33 8.9 %, B11 1.0 %, B15 0.9 %, B55 0.8 %, and B33 went down to -4.9 % of its peak)
 MEASURED_WORST = {
-    "A11": 0.0042, "A15": 0.0027, "A33": 0.0195, "A55": 0.0090,
-    "B11": 0.0137, "B15": 0.0100, "B33": 0.0305, "B55": 0.0115,
-    "X1_re": 0.0113, "X1_im": 0.0042, "X3_re": 0.0209, "X3_im": 0.0410, "X5_re": 0.0097, "X5_im": 0.0028,
+    "A11": 0.0044, "A15": 0.0068, "A33": 0.0132, "A55": 0.0110,
+    "B11": 0.0136, "B15": 0.0126, "B33": 0.0138, "B55": 0.0091,
+    "X1_re": 0.0085, "X1_im": 0.0023, "X3_re": 0.0022, "X3_im": 0.0281, "X5_re": 0.0114, "X5_im": 0.0013,
 }  # fmt: skip
-MEASURED_MEDIAN = 0.0061
+MEASURED_MEDIAN = 0.0053
 
 
 @pytest.fixture(scope="module")

@@ -7,16 +7,19 @@ and ballast of ``cases/codesign.yaml``; the system floats at its draft with the 
 still-water vertical load, the BEM dataset's rule). The mooring is the reference one. Cases 3.1-3.3
 of ``cases/verification.yaml`` run with each BEM as ``benchmarks/bem_coupled.py`` does (same seeds,
 surrogate without fallback); the signed relative std differences (surrogate - Capytaine) /
-Capytaine go to ``benchmarks/results_bem_coupled_unseen.json``. Run
-``.venv/bin/python benchmarks/bem_coupled_unseen.py`` (a few minutes on one core). Not a test.
+Capytaine go to ``benchmarks/results_bem_coupled_unseen.json``, with the attribution of
+``bem_coupled.py`` (Capytaine's coefficients with one group, A, B or X, from the surrogate). Run
+``.venv/bin/python benchmarks/bem_coupled_unseen.py [--model M.npz --out R.json]`` (about a minute
+on one core; ``--model`` checks another trained model file). Not a test.
 """
 
+import argparse
 import json
 import tempfile
 from pathlib import Path
 
 import numpy as np
-from bem_coupled import CASE_IDS, KEYS, run_c1, with_solver  # beside this script (one core set there)
+from bem_coupled import CASE_IDS, KEYS, SWAPS, attribution, run_c1, with_solver  # beside this script
 
 from fowt_mdao.config import load_cases, load_design
 from fowt_mdao.config.codesign import load_codesign
@@ -64,21 +67,28 @@ def unseen_design(design, draft: float, radii: np.ndarray, hull_cfg, vertical_lo
 
 
 def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--model", default=None, help="BEM surrogate model file (default: the design's)")
+    parser.add_argument("--out", default=str(RESULTS))
+    args = parser.parse_args()
     design = load_design(ROOT / "inputs" / "oc3_9radii.yaml")
+    if args.model is not None:
+        design = design.model_copy(update={"hydro": design.hydro.model_copy(update={"surrogate_model": args.model})})
     cases = load_cases(ROOT / "cases" / "verification.yaml")
     cfg, _, _ = load_codesign(ROOT / "cases" / "codesign.yaml")
     from fowt_mdao.config import load_bem_dataset_config
 
     load = load_bem_dataset_config(ROOT / "datasets" / "bem_dataset.yaml").mass.mooring_vertical_load_N
     holdout = np.load(ROOT / "tests" / "data" / "bem_holdout.npz")
-    out = {"target_pct": TARGET_PCT, "hulls": {}}
+    out = {"target_pct": TARGET_PCT, "surrogate_model": design.hydro.surrogate_model, "hulls": {}}
     for k in HULLS:
         draft, radii = float(holdout["draft"][k]), np.asarray(holdout["radii"][k], float)
         d = unseen_design(design, draft, radii, cfg.hull, load)
         runs = {}
-        for solver in ("capytaine", "surrogate"):
-            with tempfile.TemporaryDirectory() as cache:  # a fresh BEM cache: Capytaine runs
+        with tempfile.TemporaryDirectory() as cache:  # a fresh BEM cache: Capytaine runs
+            for solver in ("capytaine", "surrogate"):
                 runs[solver] = run_c1(with_solver(d, solver), cases, CASE_IDS, cache)
+            parts = attribution(d, cases, runs["capytaine"]["bem"], runs["surrogate"]["bem"], cache)
         rel = {
             c: {key: 100 * (runs["surrogate"]["cases"][c]["std"][key] / runs["capytaine"]["cases"][c]["std"][key] - 1)
                 for key in KEYS}
@@ -93,12 +103,17 @@ def main() -> None:
             "relative_std_difference_pct": rel,
             "largest_abs_pct": worst,
             "std_capytaine": {c: runs["capytaine"]["cases"][c]["std"] for c in CASE_IDS},
+            "attribution_pct": parts,
+            "attribution_swaps": SWAPS,
             "timing_s": {s: runs[s]["timing_s"] for s in runs},
         }
         print(f"hull {k} (draft {draft:g} m): largest |std difference| {worst:.2f} % (target {TARGET_PCT:g} %)")
         for c in CASE_IDS:
             print("  " + c + ": " + ", ".join(f"{key} {v:+.2f} %" for key, v in rel[c].items()))
-    RESULTS.write_text(json.dumps(out, indent=2) + "\n")
+        for swap, label in SWAPS.items():
+            worst = {key: max((parts[swap][c][key] for c in CASE_IDS), key=abs) for key in KEYS}
+            print(f"  from the surrogate, {label}: " + ", ".join(f"{key} {v:+.2f} %" for key, v in worst.items()))
+    Path(args.out).write_text(json.dumps(out, indent=2) + "\n")
 
 
 if __name__ == "__main__":

@@ -11,11 +11,13 @@
 # selection sees all three. The targets are standardised per coefficient and frequency
 # (target_scaling: frequency), which brought the test designs' worst B33 from 16.6 % to 9.3 % and
 # A33 from 7.5 % to 5.3 % against standardising per coefficient over all frequencies (one training
-# each, init seed 2). The network learns the excitation less the Froude-Krylov force of the hull
-# (excitation_baseline: froude_krylov, exact and cheap for an axisymmetric spar), which brought the
-# test designs' worst B33 from 9.3 % to 6.2 %, A33 from 5.3 % to 4.2 % and the worst complex heave
-# excitation from 2.5 % to 0.6 % against learning the whole excitation (the same three
-# initialisations each; the hold-out spars' worst B33 from 3.0 % to 1.4 %).
+# each, init seed 2). Learning the excitation less the hull's Froude-Krylov force
+# (excitation_baseline: froude_krylov) improved the worst coefficient scores of the same three-seed
+# search (test designs' worst B33 9.3 -> 6.2 %, A33 5.3 -> 4.2 %, complex X3 2.5 -> 0.6 %, median
+# 0.53 -> 0.43 %; hold-out worst B33 3.0 -> 1.4 %, though A15 0.27 -> 0.68 %), but that training's
+# added mass (which the baseline does not touch) moved the nacelle acceleration's std on
+# the unseen hull 0 of benchmarks/bem_coupled_unseen.py by +1.75 % (+2.06 % in all, above the 2 %
+# target; hull 2 +1.61 %) against -0.12 % (0.23 %) with this model, so it is not the shipped one.
 # Training runs in float32. The model file lists the trainings it tried.
 depth: [2]
 width: [128]
@@ -31,4 +33,3 @@ init_seeds: [1, 2, 3]
 tolerance: 0.05
 n_designs: 1200      # sample ids 0-1199: the shipped model's designs, fixed while the dataset grows
 target_scaling: frequency
-excitation_baseline: froude_krylov

@@ -44,7 +44,7 @@ def test_partials_on_the_nine_radius_hull():
 
     # the stations only in the network's domain, equally spaced: a change of draft moves them all
     # (at 119 m: the reference's 120 m is the domain's upper end, beyond which Capytaine takes over)
-    draft, h = 119.0, 5e-4  # the smallest error over h = 2e-3 ... 1.25e-4 (round-off below it)
+    draft, h = 119.0, 1e-3
     z0 = np.linspace(-draft, 0.0, len(design.platform.hull.radii_m))
     along = z0 / draft  # d z / d draft at equal spacing
     prob.set_val("hull_stations_z", z0)
@@ -58,5 +58,5 @@ def test_partials_on_the_nine_radius_hull():
     for name in ("A33", "X5_re"):
         slope = (ends[0][name] - ends[1][name]) / (2 * h)
         got = jac[name, "hull_stations_z"] @ along
-        # measured relative error 1.2e-9 of the largest slope (A33), held at 2.5e-9
-        assert np.abs(got - slope).max() <= 2.5e-9 * np.abs(slope).max(), name
+        # measured relative error 5.9e-10 of the largest slope (A33), held at 1.2e-9
+        assert np.abs(got - slope).max() <= 1.2e-9 * np.abs(slope).max(), name

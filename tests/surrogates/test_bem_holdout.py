@@ -18,14 +18,14 @@ from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
 ROOT = Path(__file__).resolve().parents[2]
 # worst NRMSE over the four designs, measured with the shipped model (damping from its excitation by
-# the Haskind relation, the excitation learnt over the Froude-Krylov force; a network's own damping
-# outputs had B33 8.9 %, B11 1.0 %, B15 0.9 %, B55 0.8 %, and B33 went down to -4.9 % of its peak)
+# the Haskind relation; the network's own damping outputs had B33 8.9 %, B11 1.0 %, B15 0.9 %,
+# B55 0.8 %, and B33 went down to -4.9 % of its peak; the previous network's to -33 %)
 MEASURED_WORST = {
-    "A11": 0.0044, "A15": 0.0068, "A33": 0.0132, "A55": 0.0110,
-    "B11": 0.0136, "B15": 0.0126, "B33": 0.0138, "B55": 0.0091,
-    "X1_re": 0.0085, "X1_im": 0.0023, "X3_re": 0.0022, "X3_im": 0.0281, "X5_re": 0.0114, "X5_im": 0.0013,
+    "A11": 0.0042, "A15": 0.0027, "A33": 0.0195, "A55": 0.0090,
+    "B11": 0.0137, "B15": 0.0100, "B33": 0.0305, "B55": 0.0115,
+    "X1_re": 0.0113, "X1_im": 0.0042, "X3_re": 0.0209, "X3_im": 0.0410, "X5_re": 0.0097, "X5_im": 0.0028,
 }  # fmt: skip
-MEASURED_MEDIAN = 0.0053
+MEASURED_MEDIAN = 0.0061
 
 
 @pytest.fixture(scope="module")
@@ -53,3 +53,19 @@ def test_predicted_radiation_damping_is_not_negative(holdout):
         for i in range(3):
             b = h.damping[:, i, i]
             assert b.min() >= 0.0
+
+
+def test_haskind_damping_beats_the_networks_own(holdout):
+    """The network's own damping outputs, kept but unused: B33 worst 8.9 % and down to -4.9 % of its
+    peak on these spars, against Haskind's 3.0 % (2.9x); held at Haskind's being 2x better."""
+    _, predictions = holdout
+    data = np.load(ROOT / "tests" / "data" / "bem_holdout.npz")
+    sur = BemPredictor.load(ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz")
+    k = TARGETS.index("B33")
+    own, haskind, lowest = 0.0, 0.0, 0.0
+    for d, r, t, h in zip(data["draft"], data["radii"], data["targets"], predictions, strict=True):
+        y, peak = sur.network_outputs(sur.features(float(d), r, data["omega"]))[:, k], np.abs(t[:, k]).max()
+        own = max(own, np.sqrt(np.mean((y - t[:, k]) ** 2)) / peak)
+        haskind = max(haskind, np.sqrt(np.mean((h.damping[:, 1, 1] - t[:, k]) ** 2)) / peak)
+        lowest = min(lowest, y.min() / peak)
+    assert own > 2.0 * haskind and lowest < 0.0

@@ -27,21 +27,20 @@ from fowt_mdao.surrogates.training import content_hash
 
 ROOT = Path(__file__).resolve().parents[2]
 # measured with the shipped model on its test designs: worst and median NRMSE over the designs
-# (120 designs); the worst X3_im comes from sample 1057, the worst B33 from sample 202, whose own
-# Capytaine damping is 7.1 % off the Haskind damping of its excitation (test_haskind_consistency.py)
+# (120 designs); the worst X3_im and B33 come from one design, sample id 1057
 MEASURED_WORST = {
-    "A11": 0.0101, "A15": 0.0118, "A33": 0.0418, "A55": 0.0255,
-    "B11": 0.0236, "B15": 0.0137, "B33": 0.0622, "B55": 0.0161,
-    "X1_re": 0.0178, "X1_im": 0.0042, "X3_re": 0.0050, "X3_im": 0.4500, "X5_re": 0.0234, "X5_im": 0.0048,
+    "A11": 0.0108, "A15": 0.0140, "A33": 0.0527, "A55": 0.0195,
+    "B11": 0.0205, "B15": 0.0169, "B33": 0.0935, "B55": 0.0182,
+    "X1_re": 0.0186, "X1_im": 0.0061, "X3_re": 0.0249, "X3_im": 0.7439, "X5_re": 0.0283, "X5_im": 0.0054,
 }  # fmt: skip
 MEASURED_MEDIAN = {
-    "A11": 0.0022, "A15": 0.0023, "A33": 0.0054, "A55": 0.0033,
-    "B11": 0.0106, "B15": 0.0088, "B33": 0.0135, "B55": 0.0083,
-    "X1_re": 0.0043, "X1_im": 0.0011, "X3_re": 0.0011, "X3_im": 0.0139, "X5_re": 0.0037, "X5_im": 0.0009,
+    "A11": 0.0024, "A15": 0.0030, "A33": 0.0073, "A55": 0.0040,
+    "B11": 0.0114, "B15": 0.0089, "B33": 0.0224, "B55": 0.0081,
+    "X1_re": 0.0047, "X1_im": 0.0018, "X3_re": 0.0044, "X3_im": 0.0143, "X5_re": 0.0038, "X5_im": 0.0016,
 }  # fmt: skip
 # the excitation as one complex coefficient per DOF (excitation_nrmse): worst and median
-MEASURED_COMPLEX_WORST = {"X1": 0.0052, "X3": 0.0059, "X5": 0.0049}
-MEASURED_COMPLEX_MEDIAN = {"X1": 0.0015, "X3": 0.0014, "X5": 0.0010}
+MEASURED_COMPLEX_WORST = {"X1": 0.0062, "X3": 0.0249, "X5": 0.0055}
+MEASURED_COMPLEX_MEDIAN = {"X1": 0.0021, "X3": 0.0045, "X5": 0.0017}
 
 
 @pytest.fixture(scope="module")

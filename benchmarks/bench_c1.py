@@ -113,7 +113,7 @@ def bench_command(cache_dir: str) -> dict:
     times, figure = [], []
     with tempfile.TemporaryDirectory() as out:
         cmd = [sys.executable, "-m", "fowt_mdao.cli", "--cache-dir", cache_dir, "run", "cases/verification.yaml"]
-        cmd += ["--design", "inputs/oc3_reference.yaml", "--out", out]
+        cmd += ["--design", "inputs/oc3_reference.yaml", "--save-timeseries", "--out", out]
         env = os.environ | {"OMP_NUM_THREADS": "1"}
         for _ in range(3):
             t0 = time.perf_counter()

@@ -47,6 +47,27 @@ def make_profile(radii: np.ndarray, draft: float, stations_z: np.ndarray | None 
     return SparProfile(z=np.asarray(stations_z, dtype=float), r=radii)
 
 
+#: the complex step of :func:`complex_step_profiles`
+COMPLEX_STEP = 1e-30
+
+
+def complex_step_profiles(draft: float, radii: np.ndarray) -> list[SparProfile]:
+    """Equally spaced profiles of (draft, radii) with the draft, then each radius, moved by i h.
+
+    One profile per design variable, h = :data:`COMPLEX_STEP`: a function of the profile that is
+    complex-step safe gives its derivative in each as ``f(profile).imag / h``.
+    """
+    out = []
+    for col in range(1 + len(radii)):
+        d, r = complex(draft), np.asarray(radii).astype(complex)
+        if col == 0:
+            d += 1j * COMPLEX_STEP
+        else:
+            r[col - 1] += 1j * COMPLEX_STEP
+        out.append(SparProfile(z=np.linspace(-d, 0.0, r.size), r=r))
+    return out
+
+
 def _segment_integral(profile: SparProfile, integrand) -> float:
     """Integrate ``integrand(z, r)`` over the wetted length, exactly for polynomials up to degree 5."""
     total = 0.0

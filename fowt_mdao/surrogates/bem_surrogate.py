@@ -20,7 +20,7 @@ import numpy as np
 from fowt_mdao.physics.haskind import haskind_damping, haskind_damping_tangent, haskind_factor
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficients
 from fowt_mdao.physics.hydrostatics import hydrostatics
-from fowt_mdao.physics.spar_geometry import SparProfile, make_profile
+from fowt_mdao.physics.spar_geometry import COMPLEX_STEP, complex_step_profiles, make_profile
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.excitation_baseline import baseline_columns, baseline_jacobian
 from fowt_mdao.surrogates.frequency_scaling import FrequencyScaling
@@ -140,20 +140,14 @@ class BemPredictor:
         net = self.y_scaler.std[None, :, None] * net / self.x_scaler.std[None, None, :]
         if self.target_scaling is not None:
             net = self.target_scaling.at(omegas)[1][:, :, None] * net
-        env, h = self.metadata["environment"], 1e-30
-        n_r = radii.size
+        env, n_r = self.metadata["environment"], radii.size
         dx = np.zeros((x.shape[1], 1 + n_r))  # features / (draft, radii), the same on every row
         dx[0, 0] = 1.0
         dx[1 : 1 + n_r, 1:] = np.eye(n_r)
-        for col in range(1 + n_r):
-            d, r = complex(draft), radii.astype(complex)
-            if col == 0:
-                d += 1j * h
-            else:
-                r[col - 1] += 1j * h
-            hs = hydrostatics(SparProfile(z=np.linspace(-d, 0.0, n_r), r=r), env["rho"], env["g"])
-            dx[1 + n_r, col] = env["rho"] * hs.volume.imag / h
-            dx[2 + n_r, col] = hs.cb_z.imag / h
+        for col, profile in enumerate(complex_step_profiles(draft, radii)):
+            hs = hydrostatics(profile, env["rho"], env["g"])
+            dx[1 + n_r, col] = env["rho"] * hs.volume.imag / COMPLEX_STEP
+            dx[2 + n_r, col] = hs.cb_z.imag / COMPLEX_STEP
         jac = net @ dx
         if self.has_baseline:
             jac += baseline_jacobian(draft, radii, omegas, env)

@@ -13,7 +13,7 @@ from functools import lru_cache
 import numpy as np
 
 from fowt_mdao.physics.froude_krylov import froude_krylov_amplitudes
-from fowt_mdao.physics.spar_geometry import SparProfile, make_profile
+from fowt_mdao.physics.spar_geometry import COMPLEX_STEP, SparProfile, complex_step_profiles, make_profile
 from fowt_mdao.physics.waves import wavenumber
 
 #: the baselines a training configuration may name
@@ -57,14 +57,7 @@ def baseline_columns(features: np.ndarray, n_radii: int, env: dict) -> np.ndarra
 
 def baseline_jacobian(draft: float, radii: np.ndarray, omega: np.ndarray, env: dict) -> np.ndarray:
     """d(baseline columns) / d(draft, radii), (n_omega, 14, 1 + n_radii), by complex step."""
-    n_r, h = radii.size, 1e-30
-    jac = np.zeros((omega.size, 14, 1 + n_r))
-    for col in range(1 + n_r):
-        d, r = complex(draft), radii.astype(complex)
-        if col == 0:
-            d += 1j * h
-        else:
-            r[col - 1] += 1j * h
-        profile = SparProfile(z=np.linspace(-d, 0.0, n_r), r=r)
-        jac[:, COLUMNS, col] = _amplitudes(profile, omega, env).imag / h
+    jac = np.zeros((omega.size, 14, 1 + radii.size))
+    for col, profile in enumerate(complex_step_profiles(draft, radii)):
+        jac[:, COLUMNS, col] = _amplitudes(profile, omega, env).imag / COMPLEX_STEP
     return jac

@@ -4,6 +4,7 @@ import importlib.metadata
 import itertools
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -16,11 +17,23 @@ from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.excitation_baseline import BASELINES, baseline_columns
 from fowt_mdao.surrogates.frequency_scaling import FrequencyScaling
 from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
-from fowt_mdao.surrogates.training import Hyper, content_hash, sample_ids_by_split, search, split_by_group
+from fowt_mdao.surrogates.mlp import Ensemble, Mlp
+from fowt_mdao.surrogates.training import (
+    Hyper,
+    SearchResult,
+    content_hash,
+    sample_ids_by_split,
+    search,
+    split_by_group,
+)
 
 #: how the targets are standardised before training: per coefficient over all frequencies, or per
 #: coefficient and frequency (:class:`FrequencyScaling`)
 TARGET_SCALINGS = ("column", "frequency")
+
+#: the network written to the model file: the chosen training alone, or the mean of the chosen
+#: configuration's trainings from every init seed (:class:`~fowt_mdao.surrogates.mlp.Ensemble`)
+ENSEMBLES = ("none", "init_seeds")
 
 #: the dataset arrays whose hash the model file records (its identity: designs, frequencies, targets)
 DATASET_ARRAYS = ("sample_id", "draft", "radii", "omega", "targets")
@@ -96,7 +109,9 @@ def train_bem_surrogate(
         workers=workers,
     )  # fmt: skip
     tr, va, te = res.split
-    pred = res.y_scaler.inverse(res.chosen.model(res.x_scaler.transform(x[te])))
+    model, seeds = shipped_network(res, train_cfg.get("ensemble", "none"))
+    val_mse = _val_mse(res, model, x, fitted)
+    pred = res.y_scaler.inverse(model(res.x_scaler.transform(x[te])))
     if scaling is not None:
         pred = scaling.inverse(pred, x[te, -1])
     pred += base[te]
@@ -126,6 +141,7 @@ def train_bem_surrogate(
         },
         **({} if scaling is None else {"target_scaling": scaling.to_dict()}),
         **({} if baseline == "none" else {"excitation_baseline": baseline}),
+        **({} if isinstance(model, Mlp) else {"ensemble": {"init_seeds": seeds, "val_mse": val_mse}}),
         "chosen": res.table()[res.trials.index(res.chosen)],
         "search": res.table(),
         "test_metrics": {"by_column": by_col, "by_mode": by_mode},
@@ -133,10 +149,28 @@ def train_bem_surrogate(
         "torch": importlib.metadata.version("torch"),
         "training_time_s": time.perf_counter() - t0,
     }
-    BemPredictor(res.chosen.model, res.x_scaler, res.y_scaler, meta).save(out)
+    BemPredictor(model, res.x_scaler, res.y_scaler, meta).save(out)
     worst = min(v["R2"] for v in by_col.values())
     echo(f"chosen: {meta['chosen']}; test R2 min over targets {worst:.5f}; written {out}")
     return meta
+
+
+def shipped_network(res: SearchResult, ensemble: str) -> tuple[Mlp | Ensemble, list[int | None]]:
+    """The network to ship and the init seeds in it.
+
+    The chosen training, or with ``init_seeds`` the mean of every training of the chosen
+    configuration that differs from it only in its init seed.
+    """
+    if ensemble == "none":
+        return res.chosen.model, [res.chosen.hyper.init_seed]
+    same = [t for t in res.trials if replace(t.hyper, init_seed=None) == replace(res.chosen.hyper, init_seed=None)]
+    return Ensemble(tuple(t.model for t in same)), [t.hyper.init_seed for t in same]
+
+
+def _val_mse(res: SearchResult, model, x: np.ndarray, fitted: np.ndarray) -> float:
+    """Validation MSE of ``model`` in the scaled targets, as each training's ``val_mse``."""
+    va = res.split[1]
+    return float(np.mean((model(res.x_scaler.transform(x[va])) - res.y_scaler.transform(fitted[va])) ** 2))
 
 
 def load_training_config(
@@ -188,12 +222,13 @@ def load_training_config(
 
 
 def load_bem_training_config(path: Path) -> dict:
-    """A BEM-surrogate training configuration: :func:`load_training_config` with three optional keys.
+    """A BEM-surrogate training configuration: :func:`load_training_config` with four optional keys.
 
-    They are ``n_designs``, ``target_scaling`` (:data:`TARGET_SCALINGS`, default ``column``) and
-    ``excitation_baseline`` (:data:`~fowt_mdao.surrogates.excitation_baseline.BASELINES`, default ``none``).
+    They are ``n_designs``, ``target_scaling`` (:data:`TARGET_SCALINGS`, default ``column``),
+    ``excitation_baseline`` (:data:`~fowt_mdao.surrogates.excitation_baseline.BASELINES`, default
+    ``none``) and ``ensemble`` (:data:`ENSEMBLES`, default ``none``).
     """
-    choices = {"target_scaling": TARGET_SCALINGS, "excitation_baseline": BASELINES}
+    choices = {"target_scaling": TARGET_SCALINGS, "excitation_baseline": BASELINES, "ensemble": ENSEMBLES}
     return load_training_config(path, choices=choices, counts=("n_designs",))
 
 

@@ -134,10 +134,48 @@ class Mlp:
         return int(sum(w.size + b.size for w, b in zip(self.weights, self.biases, strict=True)))
 
 
-def save_network(path: str | Path, model: Mlp, x_scaler: Scaler, y_scaler: Scaler, metadata: dict) -> None:
-    """Write weights, scalers and metadata (JSON) to one compressed .npz file, atomically."""
-    arrays = {f"w{k}": w for k, w in enumerate(model.weights)} | {f"b{k}": b for k, b in enumerate(model.biases)}
-    meta = metadata | {"format_version": FORMAT_VERSION, "n_layers": len(model.weights), "activation": model.activation}
+@dataclass(frozen=True)
+class Ensemble:
+    """The mean of networks of one architecture trained from different initialisations.
+
+    Their outputs and input Jacobians are averaged; each member alone is an :class:`Mlp`.
+    """
+
+    members: tuple[Mlp, ...]
+
+    def __call__(self, z: np.ndarray) -> np.ndarray:
+        """The members' mean output on scaled inputs."""
+        return sum(m(z) for m in self.members) / len(self.members)
+
+    def jacobian(self, z: np.ndarray) -> np.ndarray:
+        """The members' mean d(scaled outputs) / d(scaled inputs), as :meth:`Mlp.jacobian`."""
+        return sum(m.jacobian(z) for m in self.members) / len(self.members)
+
+    @property
+    def n_parameters(self) -> int:
+        """Weights and biases of all members."""
+        return sum(m.n_parameters for m in self.members)
+
+
+def _layer_arrays(model: Mlp, prefix: str = "") -> dict[str, np.ndarray]:
+    return {f"{prefix}w{k}": w for k, w in enumerate(model.weights)} | {
+        f"{prefix}b{k}": b for k, b in enumerate(model.biases)
+    }
+
+
+def save_network(path: str | Path, model: Mlp | Ensemble, x_scaler: Scaler, y_scaler: Scaler, metadata: dict) -> None:
+    """Write weights, scalers and metadata (JSON) to one compressed .npz file, atomically.
+
+    An :class:`Ensemble`'s member i has its layers under ``m{i}_w{k}``, ``m{i}_b{k}``.
+    """
+    first = model.members[0] if isinstance(model, Ensemble) else model
+    if isinstance(model, Ensemble):
+        arrays = {k: v for i, m in enumerate(model.members) for k, v in _layer_arrays(m, f"m{i}_").items()}
+        members = {"n_members": len(model.members)}
+    else:
+        arrays, members = _layer_arrays(model), {}
+    meta = metadata | members
+    meta |= {"format_version": FORMAT_VERSION, "n_layers": len(first.weights), "activation": first.activation}
     write_npz(
         Path(path),
         compressed=True,
@@ -150,14 +188,14 @@ def save_network(path: str | Path, model: Mlp, x_scaler: Scaler, y_scaler: Scale
     )
 
 
-def load_network(path: str | Path) -> tuple[Mlp, Scaler, Scaler, dict]:
+def load_network(path: str | Path) -> tuple[Mlp | Ensemble, Scaler, Scaler, dict]:
     """Read a file written by :func:`save_network` (once per file version in a process)."""
     model, x_scaler, y_scaler, meta = _load_network(*file_version(path))
     return model, x_scaler, y_scaler, copy.deepcopy(meta)
 
 
 @functools.lru_cache(maxsize=8)
-def _load_network(path: str, _mtime_ns: int, _size: int) -> tuple[Mlp, Scaler, Scaler, dict]:
+def _load_network(path: str, _mtime_ns: int, _size: int) -> tuple[Mlp | Ensemble, Scaler, Scaler, dict]:
     with np.load(Path(path)) as f:
         meta = json.loads(str(f["metadata"]))
         if meta.get("format_version") != FORMAT_VERSION:
@@ -166,5 +204,12 @@ def _load_network(path: str, _mtime_ns: int, _size: int) -> tuple[Mlp, Scaler, S
         arrays = {k: f[k] for k in f.files if k != "metadata"}
         for array in arrays.values():
             array.setflags(write=False)  # one network per file, shared by every reader
-        model = Mlp([arrays[f"w{k}"] for k in range(n)], [arrays[f"b{k}"] for k in range(n)], meta["activation"])
+
+        def mlp(prefix: str) -> Mlp:
+            layers = range(n)
+            w, b = [arrays[f"{prefix}w{k}"] for k in layers], [arrays[f"{prefix}b{k}"] for k in layers]
+            return Mlp(w, b, meta["activation"])
+
+        members = meta.get("n_members")
+        model = mlp("") if members is None else Ensemble(tuple(mlp(f"m{i}_") for i in range(members)))
         return model, Scaler(arrays["x_mean"], arrays["x_std"]), Scaler(arrays["y_mean"], arrays["y_std"]), meta

@@ -10,12 +10,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
-
-from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 
 pytest.importorskip("torch")
-from fowt_mdao.surrogates.bem_dataset import generate  # noqa: E402
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor  # noqa: E402
 from fowt_mdao.surrogates.bem_train import train_bem_surrogate  # noqa: E402
 from fowt_mdao.surrogates.mlp import Ensemble, Mlp  # noqa: E402
@@ -28,12 +24,8 @@ TRAINING = dict(
 
 
 @pytest.fixture(scope="module")
-def models(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("ensemble")
-    raw = yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text())
-    raw.update(n_designs=10, shard_size=5, omega_segments_rad_s=[[0.4, 0.8, 0.4]], max_panel_size_m=12.0, n_azimuth=8)
-    cfg = BemDatasetConfig.model_validate(raw)
-    generate(cfg, tmp / "data")
+def models(tiny_bem_dataset):
+    tmp, cfg = tiny_bem_dataset
     out = {}
     for name, extra in {
         "ensemble": {"init_seeds": [1, 2], "ensemble": "init_seeds"},

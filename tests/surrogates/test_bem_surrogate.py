@@ -6,27 +6,21 @@ from pathlib import Path
 import numpy as np
 import openmdao.api as om
 import pytest
-import yaml
 from openmdao.utils.assert_utils import assert_near_equal
 
 from fowt_mdao.components.bem import CapytaineBEM
-from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 
 pytest.importorskip("torch")
 from fowt_mdao.components.hydro_surrogate import BEMSurrogate  # noqa: E402
-from fowt_mdao.surrogates.bem_dataset import frequency_grid, generate  # noqa: E402
+from fowt_mdao.surrogates.bem_dataset import frequency_grid  # noqa: E402
 from fowt_mdao.surrogates.bem_train import train_bem_surrogate  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")
-def tiny_model(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("surrogate")
-    raw = yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text())
-    raw.update(n_designs=10, shard_size=5, omega_segments_rad_s=[[0.4, 0.8, 0.4]], max_panel_size_m=12.0, n_azimuth=8)
-    cfg = BemDatasetConfig.model_validate(raw)
-    generate(cfg, tmp / "data")
+def tiny_model(tiny_bem_dataset):
+    tmp, cfg = tiny_bem_dataset
     train_cfg = dict(
         depth=[1],
         width=[8],

@@ -19,7 +19,7 @@ DOF order (surge, heave, pitch) as :mod:`fowt_mdao.physics.hydro_coefficients`.
 
 import numpy as np
 
-from fowt_mdao.physics.waves import wavenumber
+from fowt_mdao.physics.waves import wavenumbers
 
 
 def haskind_factor(omega: np.ndarray, depth: float, rho: float, g: float) -> np.ndarray:
@@ -36,7 +36,7 @@ def haskind_factor(omega: np.ndarray, depth: float, rho: float, g: float) -> np.
 
     """
     omega = np.asarray(omega, float)
-    k = np.array([wavenumber(w, depth, g) for w in omega])
+    k = wavenumbers(omega, depth, g)
     kh = k * depth
     shallow = 2.0 * kh / np.sinh(np.minimum(2.0 * kh, 700.0)) if np.isfinite(depth) else np.zeros_like(k)
     group = omega / (2.0 * k) * (1.0 + shallow)

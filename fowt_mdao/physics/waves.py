@@ -14,6 +14,11 @@ def wavenumber(omega: float, depth: float, g: float) -> float:
     return float(brentq(lambda k: g * k * np.tanh(k * depth) - omega**2, 1e-12, 10 * k_deep + 1.0 / depth))
 
 
+def wavenumbers(omega: np.ndarray, depth: float, g: float) -> np.ndarray:
+    """:func:`wavenumber` at each frequency of ``omega`` [rad/s], shape (n,)."""
+    return np.array([wavenumber(w, depth, g) for w in np.asarray(omega, float)])
+
+
 def wavelength(omega: float, depth: float, g: float) -> float:
     """Wavelength [m]."""
     return 2.0 * np.pi / wavenumber(omega, depth, g)

@@ -24,7 +24,7 @@ from fowt_mdao.physics.spar_geometry import COMPLEX_STEP, complex_step_profiles,
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.excitation_baseline import baseline_columns, baseline_jacobian
 from fowt_mdao.surrogates.frequency_scaling import FrequencyScaling
-from fowt_mdao.surrogates.mlp import Mlp, Scaler, load_network, save_network
+from fowt_mdao.surrogates.mlp import Ensemble, Mlp, Scaler, load_network, save_network
 
 __all__ = ["BemPredictor", "SurrogateDomainError"]
 
@@ -45,7 +45,7 @@ class BemPredictor:
     :class:`fowt_mdao.components.hydro_surrogate.BEMSurrogate`.
     """
 
-    model: Mlp
+    model: Mlp | Ensemble
     x_scaler: Scaler
     y_scaler: Scaler
     metadata: dict

@@ -110,7 +110,7 @@ def train_bem_surrogate(
     )  # fmt: skip
     tr, va, te = res.split
     model, seeds = shipped_network(res, train_cfg.get("ensemble", "none"))
-    val_mse = _val_mse(res, model, x, fitted)
+    members = {} if isinstance(model, Mlp) else {"init_seeds": seeds, "val_mse": _val_mse(res, model, x, fitted)}
     pred = res.y_scaler.inverse(model(res.x_scaler.transform(x[te])))
     if scaling is not None:
         pred = scaling.inverse(pred, x[te, -1])
@@ -141,7 +141,7 @@ def train_bem_surrogate(
         },
         **({} if scaling is None else {"target_scaling": scaling.to_dict()}),
         **({} if baseline == "none" else {"excitation_baseline": baseline}),
-        **({} if isinstance(model, Mlp) else {"ensemble": {"init_seeds": seeds, "val_mse": val_mse}}),
+        **({"ensemble": members} if members else {}),
         "chosen": res.table()[res.trials.index(res.chosen)],
         "search": res.table(),
         "test_metrics": {"by_column": by_col, "by_mode": by_mode},

@@ -14,7 +14,7 @@ import numpy as np
 
 from fowt_mdao.physics.froude_krylov import froude_krylov_amplitudes
 from fowt_mdao.physics.spar_geometry import COMPLEX_STEP, SparProfile, complex_step_profiles, make_profile
-from fowt_mdao.physics.waves import wavenumber
+from fowt_mdao.physics.waves import wavenumbers
 
 #: the baselines a training configuration may name
 BASELINES = ("none", "froude_krylov")
@@ -26,19 +26,15 @@ COLUMNS = (9, 10, 13)
 @lru_cache(maxsize=8)
 def _wavenumbers_of(omega_bytes: bytes, depth: float, g: float) -> np.ndarray:
     """Wavenumbers of a frequency vector (one dispersion root each), kept per grid."""
-    k = np.array([wavenumber(w, depth, g) for w in np.frombuffer(omega_bytes, float)])
+    k = wavenumbers(np.frombuffer(omega_bytes, float), depth, g)
     k.setflags(write=False)
     return k
 
 
-def wavenumbers(omega: np.ndarray, env: dict) -> np.ndarray:
-    """The wavenumber [rad/m] at each frequency of ``omega`` for the model's environment (``water_depth_m``, ``g``)."""
-    key = np.ascontiguousarray(omega, float).tobytes()
-    return _wavenumbers_of(key, float(env["water_depth_m"]), float(env["g"]))
-
-
 def _amplitudes(profile: SparProfile, omega: np.ndarray, env: dict) -> np.ndarray:
-    return froude_krylov_amplitudes(profile, wavenumbers(omega, env), env["water_depth_m"], env["rho"], env["g"])
+    key = np.ascontiguousarray(omega, float).tobytes()
+    k = _wavenumbers_of(key, float(env["water_depth_m"]), float(env["g"]))
+    return froude_krylov_amplitudes(profile, k, env["water_depth_m"], env["rho"], env["g"])
 
 
 def baseline_columns(features: np.ndarray, n_radii: int, env: dict) -> np.ndarray:

@@ -10,6 +10,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from fowt_mdao.physics.haskind import haskind_damping, haskind_factor
 from fowt_mdao.surrogates.bem_dataset import DAMPINGS, TARGETS, haskind_consistency, haskind_targets, load_dataset
@@ -22,15 +23,17 @@ MEASURED_MEDIAN = {"B11": 0.0103, "B15": 0.0089, "B33": 0.0106, "B55": 0.0083}
 MEASURED_WORST = {"B11": (0.0197, 100), "B15": (0.0126, 810), "B33": (0.0708, 202), "B55": (0.0111, 433)}
 
 
-def _test_designs():
+@pytest.fixture(scope="module")
+def shipped_test_designs():
+    """The shipped model's test designs: frequencies, targets and sample ids."""
     meta = json.loads(str(np.load(ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz")["metadata"]))
     data = load_dataset(ROOT / "datasets" / "bem")
     keep = np.isin(data["sample_id"], meta["dataset"]["test_sample_ids"])
     return data["omega"], data["targets"][keep], data["sample_id"][keep]
 
 
-def test_haskind_targets_replace_only_the_damping_and_are_consistent():
-    omega, targets, _ = _test_designs()
+def test_haskind_targets_replace_only_the_damping_and_are_consistent(shipped_test_designs):
+    omega, targets, _ = shipped_test_designs
     h = haskind_targets(omega, targets[:5], ENV)
     other = [k for k, name in enumerate(TARGETS) if name not in DAMPINGS]
     assert np.array_equal(h[:, :, other], targets[:5][:, :, other])
@@ -40,8 +43,8 @@ def test_haskind_targets_replace_only_the_damping_and_are_consistent():
     assert np.max(haskind_consistency(omega, h, ENV)) < 1e-15
 
 
-def test_the_test_designs_consistency_and_its_worst_designs():
-    omega, targets, ids = _test_designs()
+def test_the_test_designs_consistency_and_its_worst_designs(shipped_test_designs):
+    omega, targets, ids = shipped_test_designs
     nrmse = haskind_consistency(omega, targets, ENV)
     for j, name in enumerate(DAMPINGS):  # median within a tenth, worst within 1 % of the measured
         assert abs(np.median(nrmse[:, j]) - MEASURED_MEDIAN[name]) < 0.1 * MEASURED_MEDIAN[name], name
@@ -49,8 +52,8 @@ def test_the_test_designs_consistency_and_its_worst_designs():
         assert abs(nrmse[:, j].max() - worst) < 0.01 * worst and ids[np.argmax(nrmse[:, j])] == sample, name
 
 
-def test_negative_heave_damping_at_an_irregular_frequency():
-    omega, targets, ids = _test_designs()
+def test_negative_heave_damping_at_an_irregular_frequency(shipped_test_designs):
+    omega, targets, ids = shipped_test_designs
     t = targets[list(ids).index(202)]
     assert omega[-1] == 2.5
     b33 = t[-1, TARGETS.index("B33")]

@@ -108,9 +108,40 @@ def bench_evaluation(design, cache_dir: str) -> dict:
     return {"n_cases": len(dlc.cases), "model_run_s": min(runs), "command_s": full, "paper_c1_s": 1232.23}
 
 
+def figure_times(folder: Path) -> dict:
+    """``plot_run`` of a results folder in process, twice: the second pass's seconds per figure by kind.
+
+    A figure's time runs from the previous figure's write to its own, so it includes reading its
+    case's files, as a user of ``fowt-mdao plot`` waits for it. Kinds: the file name up to its first
+    ``_`` (psd, timeseries, rao.png).
+    """
+    from fowt_mdao.io.result_plots import plot_run
+
+    stamps: list[float] = []
+    paths: list[str] = []
+
+    def mark(path: Path) -> None:
+        stamps.append(time.perf_counter())
+        paths.append(path.name)
+
+    for _ in range(2):  # the second pass is timed: imports, fonts and caches warm
+        stamps[:], paths[:] = [time.perf_counter()], []
+        plot_run(folder, on_figure=mark)
+    seconds = np.diff(stamps)
+    kinds: dict[str, list[float]] = {}
+    for name, s in zip(paths, seconds, strict=True):
+        kinds.setdefault(name.split("_")[0].removesuffix(".png"), []).append(float(s))
+    return {
+        "n_figures": len(paths),
+        "per_figure_s": float(seconds.mean()),
+        "max_figure_s": float(seconds.max()),
+        "by_kind_s": {k: {"n": len(v), "mean": float(np.mean(v)), "max": max(v)} for k, v in kinds.items()},
+    }
+
+
 def bench_command(cache_dir: str) -> dict:
     """``make demo``'s command as the user waits for it (a new process, BEM cached; median of 3), then ``plot``."""
-    times, figure = [], []
+    times = []
     with tempfile.TemporaryDirectory() as out:
         cmd = [sys.executable, "-m", "fowt_mdao.cli", "--cache-dir", cache_dir, "run", "cases/verification.yaml"]
         cmd += ["--design", "inputs/oc3_reference.yaml", "--save-timeseries", "--out", out]
@@ -120,12 +151,7 @@ def bench_command(cache_dir: str) -> dict:
             subprocess.run(cmd, check=True, cwd=ROOT, env=env, capture_output=True)
             times.append(time.perf_counter() - t0)
         summary = json.loads((Path(out) / "summary.json").read_text())
-        from fowt_mdao.io.result_plots import plot_run
-
-        for _ in range(2):
-            t0 = time.perf_counter()
-            n = len(plot_run(Path(out)))
-            figure.append((time.perf_counter() - t0) / n)
+        figures = figure_times(Path(out))
         t0 = time.perf_counter()
         plot = [sys.executable, "-m", "fowt_mdao.cli", "plot", out]
         subprocess.run(plot, check=True, cwd=ROOT, env=env, capture_output=True)
@@ -134,9 +160,7 @@ def bench_command(cache_dir: str) -> dict:
         "run_command_s": statistics.median(times),
         "model_s": summary["timing_s"]["total"],
         "plot_command_s": plot_s,
-        "n_figures": n,
-        "per_figure_s": min(figure),
-    }
+    } | figures
 
 
 def bench_raft(raft_python: str) -> dict | None:
@@ -193,7 +217,7 @@ def main() -> None:
     print(
         f"`fowt-mdao run` (12 cases, new process, BEM cached): {c['run_command_s']:.2f} s whole process "
         f"(model {c['model_s']:.2f} s); `fowt-mdao plot`: {c['plot_command_s']:.2f} s for {c['n_figures']} figures "
-        f"({c['per_figure_s']:.2f} s each, in process)"
+        f"(in process {c['per_figure_s']:.2f} s a figure on average, {c['max_figure_s']:.2f} s at most)"
     )
     e = result["evaluation_13_cases"]
     print(

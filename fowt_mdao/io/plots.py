@@ -15,11 +15,13 @@ from fowt_mdao.io.files import atomic_write
 
 SCREEN_POINTS = 1500  # envelope bins of a time series: about the width of the plot in pixels
 LOG_BINS = 400  # log-spaced bins of a Fourier amplitude spectrum
+PNG_COMPRESS_LEVEL = 1  # zlib's fastest: a 16-axes figure encodes in 20 ms instead of 58 ms, 14 % larger
 
 
 def save_figure(fig, path: Path) -> Path:
     """Write a figure as PNG atomically; pyplot figures are also closed."""
-    atomic_write(path, lambda p: fig.savefig(p, dpi=110, format="png"))
+    options = {"compress_level": PNG_COMPRESS_LEVEL}
+    atomic_write(path, lambda p: fig.savefig(p, dpi=110, format="png", pil_kwargs=options))
     if getattr(fig.canvas, "manager", None) is not None:
         import matplotlib.pyplot as plt
 
@@ -106,28 +108,56 @@ def plot_psd(path: Path, case_id: str, omega: np.ndarray, psds: dict[str, np.nda
     return save_figure(fig, path)
 
 
-def plot_time_series(path: Path, case_id: str, time: np.ndarray, series: dict[str, np.ndarray]) -> Path:
-    """Time series (left) and one-sided Fourier amplitudes (right) of each record, like the paper's Fig. 12."""
-    fig, axes = _grid(len(series), 2, (11, 1.9 * len(series)), width_ratios=[1.6, 1.0])
-    dt = time[1] - time[0]
-    freq = np.fft.rfftfreq(time.size, dt)
-    for (ax_t, ax_f), (name, values) in zip(axes, series.items()):
-        ax_t.plot(*envelope(time, values), lw=0.4)
-        ax_t.set_ylabel(name)
-        amp = np.abs(np.fft.rfft(values - values.mean())) * 2.0 / values.size
-        ax_f.loglog(*log_decimate(freq, amp), lw=0.5)
-        ax_f.set_xlim(1e-3, 0.5)
-        top = amp[1:].max()
-        if top > 0:
-            ax_f.set_ylim(top * 1e-5, top * 3.0)  # five decades: the band edges are numerical zeros
-        _plain_log_axes(ax_f)
-        for ax in (ax_t, ax_f):
-            ax.grid(alpha=0.3)
-    axes[-1, 0].set_xlabel("time [s]")
-    axes[-1, 1].set_xlabel("frequency [Hz]")
-    axes[0, 1].set_title("Fourier amplitude")
-    fig.suptitle(f"Case {case_id}: 1 h records")
-    return save_figure(fig, path)
+class TimeSeriesFigure:
+    """Time series (left) and one-sided Fourier amplitudes (right) of each record, like the paper's Fig. 12.
+
+    Built once for a set of record names and redrawn for each case.
+
+    The figure, its axes and lines are made once; each :meth:`draw` replaces the lines' data, the
+    limits and the title, and the axes keep their tick objects, which matplotlib otherwise builds
+    anew for every figure (most of a new figure's drawing cost).
+    """
+
+    def __init__(self, names: tuple[str, ...]):
+        self.names = tuple(names)
+        self.fig, axes = _grid(len(self.names), 2, (11, 1.9 * len(self.names)), width_ratios=[1.6, 1.0])
+        self.lines = []
+        for (ax_t, ax_f), name in zip(axes, self.names, strict=True):
+            (line_t,) = ax_t.plot([], [], lw=0.4)
+            (line_f,) = ax_f.loglog([1e-3, 0.5], [1.0, 1.0], lw=0.5)
+            ax_t.set_ylabel(name)
+            ax_f.set_xlim(1e-3, 0.5)
+            _plain_log_axes(ax_f)
+            for ax in (ax_t, ax_f):
+                ax.grid(alpha=0.3)
+            self.lines.append((line_t, line_f))
+        axes[-1, 0].set_xlabel("time [s]")
+        axes[-1, 1].set_xlabel("frequency [Hz]")
+        axes[0, 1].set_title("Fourier amplitude")
+        self.title = self.fig.suptitle("")
+
+    def draw(self, path: Path, case_id: str, time: np.ndarray, series: dict[str, np.ndarray]) -> Path:
+        """Write the figure of one case's records (named as this figure's) to ``path``."""
+        if tuple(series) != self.names:
+            raise ValueError(f"records {tuple(series)} are not this figure's {self.names}")
+        freq = np.fft.rfftfreq(time.size, time[1] - time[0])
+        for (line_t, line_f), values in zip(self.lines, series.values(), strict=True):
+            line_t.set_data(*envelope(time, values))
+            amp = np.abs(np.fft.rfft(values - values.mean())) * 2.0 / values.size
+            line_f.set_data(*log_decimate(freq, amp))
+            top = amp[1:].max()
+            if top > 0:
+                line_f.axes.set_ylim(top * 1e-5, top * 3.0)  # five decades: the band edges are numerical zeros
+            else:  # a record without fluctuation: matplotlib's own limits
+                line_f.axes.set_autoscaley_on(True)
+                line_f.axes.relim()
+                line_f.axes.autoscale_view(scalex=False)
+        for line_t, _ in self.lines:  # the shared time axes scale to all of them: new data first
+            line_t.axes.relim()
+        for line_t, _ in self.lines:
+            line_t.axes.autoscale_view()
+        self.title.set_text(f"Case {case_id}: 1 h records")
+        return save_figure(self.fig, path)
 
 
 def plot_fatigue_case(

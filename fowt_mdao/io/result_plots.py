@@ -6,10 +6,11 @@ A ``run`` folder holds ``summary.json``, ``spectra_<case>.csv`` and, with ``--sa
 """
 
 import json
+from collections.abc import Callable
 from pathlib import Path
 
 from fowt_mdao.config import InputError
-from fowt_mdao.io.plots import plot_fatigue_case, plot_psd, plot_raos, plot_time_series
+from fowt_mdao.io.plots import TimeSeriesFigure, plot_fatigue_case, plot_psd, plot_raos
 from fowt_mdao.io.result_tables import read_columns
 
 LABELS = {
@@ -25,11 +26,24 @@ PSD_UNITS = {"wave": "m² s/rad", "surge": "m² s/rad", "heave": "m² s/rad", "p
 DOFS = ("surge", "heave", "pitch")
 
 
-def plot_run(folder: Path) -> list[Path]:
+class Written(list):
+    """The figures written, in order; ``on_figure(path)`` is called as each one is written (progress, timing)."""
+
+    def __init__(self, on_figure: Callable[[Path], None] | None = None):
+        super().__init__()
+        self.on_figure = on_figure
+
+    def append(self, path: Path) -> None:
+        super().append(path)
+        if self.on_figure is not None:
+            self.on_figure(path)
+
+
+def plot_run(folder: Path, on_figure: Callable[[Path], None] | None = None) -> list[Path]:
     """RAO, PSD and (where the time series were saved) time-series figures of a ``run`` results folder."""
     folder = Path(folder)
     summary = json.loads(_required(folder / "summary.json").read_text())
-    written, raos, omega = [], {}, None
+    written, raos, omega, figures = Written(on_figure), {}, None, {}
     for cid in summary["cases"]:
         sp = read_columns(_required(folder / f"spectra_{cid}.csv"))
         psds = {k[4:]: v for k, v in sp.items() if k.startswith("psd_")}
@@ -38,7 +52,9 @@ def plot_run(folder: Path) -> list[Path]:
             ts = read_columns(folder / f"timeseries_{cid}.csv")
             waves = {"wave [m]": ts["wave_elevation_m"]} if "psd_wave" in sp else {}
             shown = waves | {LABELS[k]: ts[k] for k in LABELS if k in ts}
-            written.append(plot_time_series(folder / f"timeseries_{cid}.png", cid, ts["time_s"], shown))
+            if tuple(shown) not in figures:  # one figure per set of records, redrawn for each case
+                figures[tuple(shown)] = TimeSeriesFigure(tuple(shown))
+            written.append(figures[tuple(shown)].draw(folder / f"timeseries_{cid}.png", cid, ts["time_s"], shown))
         if "rao_surge_re" in sp:
             omega = sp["omega_rad_s"]
             raos[cid] = {d: sp[f"rao_{d}_re"] + 1j * sp[f"rao_{d}_im"] for d in DOFS}
@@ -47,7 +63,9 @@ def plot_run(folder: Path) -> list[Path]:
     return written
 
 
-def plot_evaluation(folder: Path, half_cycles: str | None = None) -> list[Path]:
+def plot_evaluation(
+    folder: Path, half_cycles: str | None = None, on_figure: Callable[[Path], None] | None = None
+) -> list[Path]:
     """Stress and cycle-count figures of each fatigue case of an ``evaluate`` results folder."""
     from fowt_mdao.adapters.rainflow import rainflow_cycles
     from fowt_mdao.physics.fatigue import cumulative_cycle_curve
@@ -55,7 +73,7 @@ def plot_evaluation(folder: Path, half_cycles: str | None = None) -> list[Path]:
     folder = Path(folder)
     result = json.loads(_required(folder / "evaluation.json").read_text())
     rule = half_cycles or result["settings"]["half_cycles"]
-    written = []
+    written = Written(on_figure)
     for loc in ("tower_base", "fairlead"):
         for cid in result["fatigue"][loc]["per_case"]:
             path = folder / f"timeseries_{cid}.csv"
@@ -76,13 +94,13 @@ def plot_evaluation(folder: Path, half_cycles: str | None = None) -> list[Path]:
     return written
 
 
-def plot_results(folder: Path) -> list[Path]:
+def plot_results(folder: Path, on_figure: Callable[[Path], None] | None = None) -> list[Path]:
     """The figures of a ``run`` or ``evaluate`` results folder, whichever it is."""
     folder = Path(folder)
     if (folder / "summary.json").is_file():
-        return plot_run(folder)
+        return plot_run(folder, on_figure)
     if (folder / "evaluation.json").is_file():
-        return plot_evaluation(folder)
+        return plot_evaluation(folder, on_figure=on_figure)
     raise InputError(folder, "", str(folder), "needs summary.json (fowt-mdao run) or evaluation.json (evaluate)")
 
 

@@ -16,7 +16,7 @@ from fowt_mdao.adapters import MissingDependencyError
 from fowt_mdao.cli_optimize import add_optimization_parsers
 from fowt_mdao.cli_surrogates import PARALLEL_SURROGATE_COMMANDS, add_surrogate_parsers
 from fowt_mdao.config import InputError
-from fowt_mdao.parallel import serial_only, world
+from fowt_mdao.parallel import launched_size, serial_only, world
 from fowt_mdao.physics.physics_errors import PhysicsError
 from fowt_mdao.registry import HYDRO_SOLVER_NAMES, MODEL_NAMES, MOORING_LOADS_NAMES
 
@@ -348,6 +348,7 @@ def main(argv: list[str] | None = None) -> int:
     log.setLevel(logging.DEBUG if args.verbose else logging.WARNING if args.quiet else logging.INFO)
     log.propagate = False
     _skip_report_plugins()
+    _no_mpi_probe()
     try:
         return args.func(args)
     except InputError as exc:
@@ -373,6 +374,17 @@ def _skip_report_plugins() -> None:
     from openmdao.utils import reports_system
 
     reports_system._plugins_loaded = True
+
+
+def _no_mpi_probe() -> None:
+    """Outside ``mpiexec``, tell OpenMDAO that there is no MPI (``OPENMDAO_USE_MPI=0``, unless the user set it).
+
+    Its ``Problem()`` otherwise imports mpi4py, where installed, to look for a communicator: 0.14 s
+    of a serial command's start-up. Under ``mpiexec`` the commands give their problems a
+    communicator of their own (:mod:`fowt_mdao.parallel`).
+    """
+    if launched_size() <= 1:
+        os.environ.setdefault("OPENMDAO_USE_MPI", "0")
 
 
 _PARALLEL_COMMANDS = {_cmd_run, _cmd_evaluate, *PARALLEL_SURROGATE_COMMANDS}

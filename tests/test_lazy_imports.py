@@ -2,8 +2,9 @@
 
 Nor the modules that only cost start-up time: FLife and SciPy's signal and stats modules (the
 spectral damages are closed forms; the test suite holds them against FLife), ``openmdao.api`` (whose
-driver imports pull in matplotlib). matplotlib itself is not on the list: MoorPy's line module
-imports pyplot.
+driver imports pull in matplotlib), and mpi4py outside ``mpiexec`` (installed with the ``mpi``
+extra, and imported by OpenMDAO's ``Problem()`` unless told there is no MPI). matplotlib itself is
+not on the list: MoorPy's line module imports pyplot.
 """
 
 import json
@@ -15,7 +16,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 DESIGN = str(ROOT / "inputs" / "oc3_reference.yaml")
-HEAVY = ("capytaine", "torch", "moordyn", "FLife", "scipy.signal", "scipy.stats", "openmdao.api")
+HEAVY = ("capytaine", "torch", "moordyn", "FLife", "scipy.signal", "scipy.stats", "openmdao.api", "mpi4py")
 PROBE = (
     "import json, sys\n"
     "from fowt_mdao.cli import main\n"

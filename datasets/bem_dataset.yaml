@@ -8,7 +8,7 @@
 # surrogate emulates exactly the solver it replaces.
 name: spar BEM dataset, Table 5 lattice
 seed: 20261213
-n_designs: 1200
+n_designs: 1800
 draw_block: 600
 shard_size: 4
 draft_m: {min: 75.0, max: 120.0, step: 5.0}

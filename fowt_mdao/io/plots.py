@@ -111,9 +111,7 @@ def plot_psd(path: Path, case_id: str, omega: np.ndarray, psds: dict[str, np.nda
 class TimeSeriesFigure:
     """Time series (left) and one-sided Fourier amplitudes (right) of each record, like the paper's Fig. 12.
 
-    Built once for a set of record names and redrawn for each case.
-
-    The figure, its axes and lines are made once; each :meth:`draw` replaces the lines' data, the
+    Built once for a set of record names; each :meth:`draw` of a case replaces the lines' data, the
     limits and the title, and the axes keep their tick objects, which matplotlib otherwise builds
     anew for every figure (most of a new figure's drawing cost).
     """

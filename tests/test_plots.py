@@ -7,11 +7,11 @@ from matplotlib.image import imread
 from fowt_mdao.io.plots import TimeSeriesFigure, envelope
 
 
-def records(scale: float, seed: int) -> dict[str, np.ndarray]:
-    """Two 1 h records at 20 Hz of different amplitude and offset, the second with a zero-mean spectrum."""
+def records(scale: float, seed: int) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+    """Time [s] and two 1 h records at 20 Hz: a noisy offset sine and a random walk, both scaled by ``scale``."""
     rng = np.random.default_rng(seed)
     t = np.arange(0.0, 3600.0, 0.05)
-    return {
+    return t, {
         "surge [m]": scale * np.sin(2 * np.pi * t / 120.0) + rng.normal(0.0, 0.1 * scale, t.size) + 3.0 * scale,
         "tension [kN]": 1e3 * scale * rng.normal(size=t.size).cumsum() / 100.0,
     }
@@ -19,8 +19,7 @@ def records(scale: float, seed: int) -> dict[str, np.ndarray]:
 
 def test_a_redrawn_figure_equals_a_new_one(tmp_path):
     """Drawing case b on the figure of case a gives case b's new figure: limits, ticks and title follow the data."""
-    t = np.arange(0.0, 3600.0, 0.05)
-    a, b = records(1.0, 1), records(40.0, 2)
+    (t, a), (_, b) = records(1.0, 1), records(40.0, 2)
     figure = TimeSeriesFigure(tuple(a))
     figure.draw(tmp_path / "a.png", "1.1", t, a)
     figure.draw(tmp_path / "b_redrawn.png", "3.2", t, b)
@@ -47,4 +46,5 @@ def test_envelope_keeps_every_bin_extreme():
     assert xe.size == 3000 and te.size == 3000
     assert xe.max() == x.max() and xe.min() == x.min()
     edges = np.linspace(0, x.size, 1501).astype(int)
-    assert np.array_equal(xe[0::2], np.minimum.reduceat(x, edges[:-1]))
+    bins = [x[i:j] for i, j in zip(edges[:-1], edges[1:], strict=True)]  # each bin sliced on its own
+    assert np.array_equal(xe[0::2], [b.min() for b in bins])

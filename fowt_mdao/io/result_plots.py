@@ -52,9 +52,10 @@ def plot_run(folder: Path, on_figure: Callable[[Path], None] | None = None) -> l
             ts = read_columns(folder / f"timeseries_{cid}.csv")
             waves = {"wave [m]": ts["wave_elevation_m"]} if "psd_wave" in sp else {}
             shown = waves | {LABELS[k]: ts[k] for k in LABELS if k in ts}
-            if tuple(shown) not in figures:  # one figure per set of records, redrawn for each case
-                figures[tuple(shown)] = TimeSeriesFigure(tuple(shown))
-            written.append(figures[tuple(shown)].draw(folder / f"timeseries_{cid}.png", cid, ts["time_s"], shown))
+            names = tuple(shown)
+            if names not in figures:  # one figure per set of records, redrawn for each case
+                figures[names] = TimeSeriesFigure(names)
+            written.append(figures[names].draw(folder / f"timeseries_{cid}.png", cid, ts["time_s"], shown))
         if "rao_surge_re" in sp:
             omega = sp["omega_rad_s"]
             raos[cid] = {d: sp[f"rao_{d}_re"] + 1j * sp[f"rao_{d}_im"] for d in DOFS}

@@ -72,34 +72,6 @@ def capytaine_mesh(spec: MeshSpec):
     return cpt.RotationSymmetricMesh.from_profile_points(spec.profile_points, spec.n_azimuth)
 
 
-LID_DEPTH_PANELS = 0.2  # the lid's depth below the waterline, in panel sizes
-
-
-def lid_mesh(spec: MeshSpec, panel_size: float):
-    """An axisymmetric disk closing the hull's interior just below the waterline, for Capytaine's ``lid_mesh``.
-
-    A lid removes the irregular frequencies of the interior problem (for a waterline radius a,
-    omega^2 ~ g j / a with j a zero of J_0 or J_1: from 1.6 rad/s at a = 9 m), where the plain
-    mesh's damping and excitation are spoilt. It lies 0.2 panel sizes below the waterline, spans
-    the hull's radius there, and has the hull's sectors, so the solve keeps its rotation symmetry
-    (the lid then costs no more time than the mesh alone). Capytaine's own ``generate_lid`` of a
-    :class:`RotationSymmetricMesh` lids one sector's wedge and returns an empty or partial disk.
-    """
-    cpt = require("capytaine", "core")
-    pts = spec.profile_points
-    side = pts[np.flatnonzero(pts[:, 2] == pts[0, 2])[-1] :]  # from the keel's edge up to the waterline
-    z = -LID_DEPTH_PANELS * panel_size
-    radius = float(np.interp(z, side[:, 2], side[:, 0]))
-    n_r = max(3, int(np.ceil(radius / panel_size)))
-    return cpt.mesh_disk(
-        radius=radius,
-        center=(0.0, 0.0, z),
-        normal=(0.0, 0.0, 1.0),
-        resolution=(n_r, spec.n_azimuth),
-        axial_symmetry=True,
-    )
-
-
 def solve_bem(
     profile: SparProfile,
     omega: np.ndarray,
@@ -108,13 +80,11 @@ def solve_bem(
     g: float,
     panel_size: float,
     n_azimuth: int,
-    lid: bool = False,
 ) -> HydroCoefficients:
     """Radiation and diffraction (heading 0) at every ``omega`` plus the infinite-frequency limit.
 
     Each frequency uses finite depth where the depth is below half a wavelength and infinite
     depth otherwise. Capytaine's exp(-i omega t) excitation is conjugated to exp(+i omega t).
-    ``lid`` adds :func:`lid_mesh` against the irregular frequencies.
 
     Raises
     ------
@@ -125,11 +95,8 @@ def solve_bem(
     cpt = require("capytaine", "core")
     froude_krylov = require("capytaine.bem.airy_waves", "core").froude_krylov_force
     logging.getLogger("capytaine").setLevel(logging.ERROR)
-    spec = mesh_spec(profile, panel_size, n_azimuth)
-    extra = {"lid_mesh": lid_mesh(spec, panel_size)} if lid else {}
-    body = cpt.FloatingBody(
-        mesh=capytaine_mesh(spec), dofs=cpt.rigid_body_dofs(rotation_center=(0.0, 0.0, 0.0)), **extra
-    )
+    mesh = capytaine_mesh(mesh_spec(profile, panel_size, n_azimuth))
+    body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=(0.0, 0.0, 0.0)))
     body = body.with_only_dofs(list(_DOF_NAMES))
     problems = []
     for w in list(omega) + [np.inf]:

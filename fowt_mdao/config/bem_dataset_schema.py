@@ -42,9 +42,4 @@ class BemDatasetConfig(StrictModel):
     gravity_m_s2: float = Field(9.80665, gt=0)
     max_panel_size_m: float = Field(2.5, gt=0)
     n_azimuth: int = Field(64, ge=8)
-    lid: bool = Field(
-        False,
-        description="close the hull's interior with an axisymmetric lid just below the waterline "
-        "against the interior problem's irregular frequencies (adapters.capytaine_bem.lid_mesh)",
-    )
     mass: MassRule

@@ -97,9 +97,7 @@ def solve_design(
     profile = make_profile(radii, draft)
     panel = panel_size_for(float(omega.max()), cfg.water_depth_m, cfg.gravity_m_s2, cfg.max_panel_size_m)
     t0 = time.perf_counter()
-    h = solve_bem(
-        profile, omega, cfg.water_depth_m, cfg.rho_water_kg_m3, cfg.gravity_m_s2, panel, cfg.n_azimuth, lid=cfg.lid
-    )
+    h = solve_bem(profile, omega, cfg.water_depth_m, cfg.rho_water_kg_m3, cfg.gravity_m_s2, panel, cfg.n_azimuth)
     seconds = time.perf_counter() - t0
     a_inf = np.array([h.added_mass_inf[i, j] for i, j in RADIATION_PAIRS])
     return target_columns(h), a_inf, seconds

@@ -164,6 +164,8 @@ def remarks(res: dict) -> list[str]:
     c = max(CASE_IDS, key=lambda cid: abs(rel[cid]["fairlead_tension_kN"]))
     a33, x3 = coef["A33"], coef["X3"]
     heave = max(abs(rel[cid]["heave_m"]) for cid in CASE_IDS)
+    keys = ("surge_m", "fairlead_tension_kN")
+    closest = min(SWAPS, key=lambda s: sum(abs(att[s][c][k] - rel[c][k]) for k in keys))
 
     negative = {n: ", ".join(f"{w:g}" for w in coef[n]["surrogate_negative_at_omega"]) for n in ("B33", "B11")}
     passive = (
@@ -174,16 +176,16 @@ def remarks(res: dict) -> list[str]:
     )
 
     return [
-        f"- Surge and fairlead tension come almost entirely from one number. In case {c}, Capytaine's coefficients "
-        f"with only B11 at the lowest BEM frequency ({low['omega']:g} rad/s) replaced by the surrogate's give "
-        f"{att['B11_lowest'][c]['surge_m']:+.2f} % surge and {att['B11_lowest'][c]['fairlead_tension_kN']:+.2f} % "
-        f"tension (the full surrogate: {rel[c]['surge_m']:+.2f} % and {rel[c]['fairlead_tension_kN']:+.2f} %). "
-        f"Capytaine has B11 = {low['capytaine']:.3g} N s/m there, the surrogate {low['surrogate']:.3g} N s/m. The "
-        f"surge spectrum peaks at {', '.join(f'{peaks[k]:.3f}' for k in CASE_IDS)} rad/s (cases "
-        f"{', '.join(CASE_IDS)}), at the lowest BEM frequency, where the chain interpolates B linearly from 0 at "
-        f"ω = 0 through B({low['omega']:g} rad/s); so the surrogate adds radiation damping of that order to the "
-        "1e5 N s/m additional damping exactly where the wind-driven surge response is. The error is small in "
-        "range-normalised terms but thousands of times the true value.",
+        f"- Surge and fairlead tension: in case {c} the surrogate moves them by {rel[c]['surge_m']:+.2f} % and "
+        f"{rel[c]['fairlead_tension_kN']:+.2f} %; of the single groups, {SWAPS[closest].lower()} comes closest "
+        f"({att[closest][c]['surge_m']:+.2f} % and {att[closest][c]['fairlead_tension_kN']:+.2f} %). B11 at the "
+        f"lowest BEM frequency ({low['omega']:g} rad/s) alone gives {att['B11_lowest'][c]['surge_m']:+.2f} % and "
+        f"{att['B11_lowest'][c]['fairlead_tension_kN']:+.2f} %: Capytaine has B11 = {low['capytaine']:.3g} N s/m "
+        f"there, the surrogate {low['surrogate']:.3g} N s/m. The surge spectrum peaks at "
+        f"{', '.join(f'{peaks[k]:.3f}' for k in CASE_IDS)} rad/s (cases {', '.join(CASE_IDS)}), below the lowest BEM "
+        f"frequency, where the chain interpolates B linearly from 0 at ω = 0 through B({low['omega']:g} rad/s), so an "
+        "error in that one number, small in range-normalised terms, is added to the 1e5 N s/m additional damping "
+        "exactly where the wind-driven surge response is.",
         f"- The larger coefficient errors barely show in these cases: A33 is {a33['surrogate']:.3g} against "
         f"{a33['capytaine']:.3g} kg at {a33['at_omega']:g} rad/s; |X3| at {x3['at_omega']:g} rad/s is "
         f"{abs(complex(*x3['surrogate'])):.3g} against {abs(complex(*x3['capytaine'])):.3g} N/m (long-wave limit "

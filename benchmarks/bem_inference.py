@@ -192,6 +192,16 @@ def markdown(res: dict) -> str:
     return "\n".join(lines)
 
 
+def network_name(model) -> str:
+    """``"2 x 128 sigmoid, 20110 parameters"``, or the mean of N such networks."""
+    members = getattr(model, "members", (model,))
+    first = members[0]
+    name = f"{len(first.weights) - 1} x {first.weights[0].shape[0]} {first.activation}"
+    if len(members) > 1:
+        name = f"mean of {len(members)} networks of {name}"
+    return f"{name}, {model.n_parameters} parameters"
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--capytaine-reps", type=int, default=2, help="Capytaine repetitions (0 skips it)")
@@ -208,8 +218,7 @@ def main() -> None:
     omega_batch = np.linspace(lo, hi, N_BATCH)
     result = {
         "model": str(MODEL.relative_to(ROOT)),
-        "network": f"{len(sur.model.weights) - 1} x {sur.model.weights[0].shape[0]} {sur.model.activation}, "
-        f"{sur.model.n_parameters} parameters",
+        "network": network_name(sur.model),
         "design": str(DESIGN.relative_to(ROOT)),
         "machine": cpu_name(),
         "python": platform.python_version(),

@@ -8,16 +8,19 @@
 # designs: 2.9e-4 to 5.8e-4, still improving at epoch 1,200, against 2.2e-4 to 2.6e-4 for 2 x 128).
 # Single trainings of one configuration scatter by up to 2x in their errors, so the configuration is
 # trained from three initialisations (init_seeds; the split and scalers come from seed) and the
-# selection sees all three. The targets are standardised per coefficient and frequency
-# (target_scaling: frequency), which brought the test designs' worst B33 from 16.6 % to 9.3 % and
-# A33 from 7.5 % to 5.3 % against standardising per coefficient over all frequencies (one training
-# each, init seed 2). Learning the excitation less the hull's Froude-Krylov force
-# (excitation_baseline: froude_krylov) improved the worst coefficient scores of the same three-seed
-# search (test designs' worst B33 9.3 -> 6.2 %, A33 5.3 -> 4.2 %, complex X3 2.5 -> 0.6 %, median
-# 0.53 -> 0.43 %; hold-out worst B33 3.0 -> 1.4 %, though A15 0.27 -> 0.68 %), but that training's
-# added mass (which the baseline does not touch) moved the nacelle acceleration's std on
-# the unseen hull 0 of benchmarks/bem_coupled_unseen.py by +1.75 % (+2.06 % in all, above the 2 %
-# target; hull 2 +1.61 %) against -0.12 % (0.23 %) with this model, so it is not the shipped one.
+# shipped network is their mean (ensemble: init_seeds). The targets are standardised per
+# coefficient and frequency (target_scaling: frequency), which brought the test designs' worst B33
+# from 16.6 % to 9.3 % and A33 from 7.5 % to 5.3 % against standardising per coefficient over all
+# frequencies (one training each on 1,200 designs, init seed 2). Learning the excitation less the
+# hull's Froude-Krylov force (excitation_baseline: froude_krylov; on 1,200 designs) improved the
+# worst coefficient scores of a single selected training (test designs' worst B33 9.3 -> 6.2 %, A33
+# 5.3 -> 4.2 %, complex X3 2.5 -> 0.6 %, median 0.53 -> 0.43 %), but its added mass (which the
+# baseline does not touch) moved the nacelle acceleration's std on the unseen hull 0 of
+# benchmarks/bem_coupled_unseen.py by +2.06 % in all, above the 2 % target, and the mean of its
+# three trainings by 1.22 % (hull 2 0.89 %), against 0.30 % (0.11 %) for the shipped model, so it
+# is left out. All 1,800 designs against the first 1,200 (the mean of three each): test median
+# 0.34 against 0.42 %, worst A33 3.5 against 5.5 %, B33 6.6 % in both; a 2,400-epoch cap gave
+# validation MSE 2.3e-4 and 1.8e-4 against 2.5e-4 and 1.9e-4 but the same worst B33.
 # Training runs in float32. The model file lists the trainings it tried.
 depth: [2]
 width: [128]
@@ -31,5 +34,6 @@ min_lr: 1.0e-5
 seed: 1
 init_seeds: [1, 2, 3]
 tolerance: 0.05
-n_designs: 1200      # sample ids 0-1199: the shipped model's designs, fixed while the dataset grows
+n_designs: 1800      # sample ids 0-1799: the whole dataset
 target_scaling: frequency
+ensemble: init_seeds   # the shipped network averages the three initialisations

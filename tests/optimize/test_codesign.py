@@ -66,10 +66,10 @@ def test_a_small_codesign_lowers_the_cost_within_every_limit(small_codesign):
             parts["total"], rel=1e-15
         )
         assert len(point["design_variables"]["radii_m"]) == 9
-    # measured: $3.707M to $3.277M (-11.6 %); held at a 5 % saving
+    # measured: $3.707M to $3.357M (-9.5 %); held at a 5 % saving
     assert last["cost_usd"]["total"] < 0.95 * first["cost_usd"]["total"]
     # every limit state met within IPOPT's acceptable constraint violation (1e-2 of the scaled
-    # constraints); measured largest 0.929 (tower-base fatigue)
+    # constraints); measured largest 0.928 (tower-base fatigue)
     for name, c in last["constraints"].items():
         if name.endswith("_utilisation"):
             assert c["value"] <= 1.0 + 1e-2, name
@@ -92,11 +92,11 @@ def test_the_verification_reports_every_limit_state(small_codesign, tmp_path, ca
         model, verified = table[point]["point"]["constraints"], table[point]["verified"]["constraints"]
         assert set(verified) == {k for k in model if k.endswith("_utilisation")}
         for key, v in verified.items():
-            # C2 against C1 + Capytaine + MoorDyn, relative: the fairlead fatigue measured +4.6 % and
-            # +15.1 % (MoorDyn's tension cycles against the surrogate's, cubed by the S-N curve), held
-            # at 30 %; the others at most 1.37 % (the nacelle acceleration at the optimum; the natural
-            # periods 0.22 %), held at 1.5 %
-            bound = {"fatigue_fairlead_utilisation": 0.30}.get(key, 0.015)
+            # C2 against C1 + Capytaine + MoorDyn, relative: the fairlead fatigue measured +4.7 % and
+            # +6.6 % (MoorDyn's tension cycles against the surrogate's, cubed by the S-N curve), held
+            # at 10 %; the others at most 1.41 % (the tower-base fatigue at the optimum; the natural
+            # periods 0.23 %), held at 1.5 %
+            bound = {"fatigue_fairlead_utilisation": 0.10}.get(key, 0.015)
             assert abs(v["value"] / model[key]["value"] - 1.0) < bound, (point, key)
             assert v["met"] == (v["value"] <= 1.0) and v["margin"] == pytest.approx(1.0 - v["value"], rel=1e-15)
             if not v["met"]:
@@ -137,10 +137,10 @@ def test_hull_totals_match_central_differences(cache_dir):
         float(np.abs(v.get("J_fwd", v.get("J_rev")) - v["J_fd"]).max()) / rows[name] for (name, _), v in data.items()
     )
     # each response's row relative to its largest entry: the differences' truncation over 1 %
-    # steps and the statics' and Borgman iteration's tolerances, measured 1.87e-3 (the heave std
-    # against the radii), held at twice that. At the 120 m bound one step left the surrogate's
-    # domain (and, with the design's Capytaine fallback, switched model): 1.1e-2 there.
-    assert worst < 3.8e-3
+    # steps and the statics' and Borgman iteration's tolerances, measured 1.49e-3, held at twice
+    # that. At the 120 m bound one step left the surrogate's domain (and, with the design's
+    # Capytaine fallback, switched model): 1.1e-2 there, with an earlier BEM surrogate.
+    assert worst < 3.0e-3
 
 
 def test_bad_codesign_files_are_named(tmp_path):

@@ -3,7 +3,7 @@
 NRMSE of a coefficient: RMS error over the 113 frequencies over the coefficient's peak |value| in
 Capytaine's solution, per design and per coefficient (never pooled across coefficients of
 different units). The hold-out set comes from ``benchmarks/bem_holdout.py`` (its own seed, checked
-against the 600 dataset designs). Each coefficient's worst NRMSE may grow by at most half its
+against the 1,800 dataset designs). Each coefficient's worst NRMSE may grow by at most half its
 measured value, so a retrained or damaged model file that is worse on any coefficient fails here.
 """
 
@@ -18,14 +18,14 @@ from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 
 ROOT = Path(__file__).resolve().parents[2]
 # worst NRMSE over the four designs, measured with the shipped model (damping from its excitation by
-# the Haskind relation; the network's own damping outputs had B33 8.9 %, B11 1.0 %, B15 0.9 %,
-# B55 0.8 %, and B33 went down to -4.9 % of its peak; the previous network's to -33 %)
+# the Haskind relation; the networks' own damping outputs had B33 11.4 %, B11 0.5 %, B15 0.3 %,
+# B55 0.3 %, and B33 went down to -19 % of its peak; an earlier network's to -33 %)
 MEASURED_WORST = {
-    "A11": 0.0042, "A15": 0.0027, "A33": 0.0195, "A55": 0.0090,
-    "B11": 0.0137, "B15": 0.0100, "B33": 0.0305, "B55": 0.0115,
-    "X1_re": 0.0113, "X1_im": 0.0042, "X3_re": 0.0209, "X3_im": 0.0410, "X5_re": 0.0097, "X5_im": 0.0028,
+    "A11": 0.0026, "A15": 0.0028, "A33": 0.0063, "A55": 0.0036,
+    "B11": 0.0130, "B15": 0.0111, "B33": 0.0247, "B55": 0.0114,
+    "X1_re": 0.0055, "X1_im": 0.0014, "X3_re": 0.0101, "X3_im": 0.0143, "X5_re": 0.0053, "X5_im": 0.0021,
 }  # fmt: skip
-MEASURED_MEDIAN = 0.0061
+MEASURED_MEDIAN = 0.0036
 
 
 @pytest.fixture(scope="module")
@@ -56,8 +56,8 @@ def test_predicted_radiation_damping_is_not_negative(holdout):
 
 
 def test_haskind_damping_beats_the_networks_own(holdout):
-    """The network's own damping outputs, kept but unused: B33 worst 8.9 % and down to -4.9 % of its
-    peak on these spars, against Haskind's 3.0 % (2.9x); held at Haskind's being 2x better."""
+    """The networks' own damping outputs, kept but unused: B33 worst 11.4 % and down to -19 % of its
+    peak on these spars, against Haskind's 2.5 % (4.6x); held at Haskind's being 2x better."""
     _, predictions = holdout
     data = np.load(ROOT / "tests" / "data" / "bem_holdout.npz")
     sur = BemPredictor.load(ROOT / "fowt_mdao" / "data" / "bem_surrogate.npz")

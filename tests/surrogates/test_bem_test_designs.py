@@ -27,20 +27,20 @@ from fowt_mdao.surrogates.training import content_hash
 
 ROOT = Path(__file__).resolve().parents[2]
 # measured with the shipped model on its test designs: worst and median NRMSE over the designs
-# (120 designs); the worst X3_im and B33 come from one design, sample id 1057
+# (180 designs); the worst B33 is sample 1628's, the worst X3_im (a component near zero) 1057's
 MEASURED_WORST = {
-    "A11": 0.0108, "A15": 0.0140, "A33": 0.0527, "A55": 0.0195,
-    "B11": 0.0205, "B15": 0.0169, "B33": 0.0935, "B55": 0.0182,
-    "X1_re": 0.0186, "X1_im": 0.0061, "X3_re": 0.0249, "X3_im": 0.7439, "X5_re": 0.0283, "X5_im": 0.0054,
+    "A11": 0.0068, "A15": 0.0117, "A33": 0.0355, "A55": 0.0126,
+    "B11": 0.0233, "B15": 0.0136, "B33": 0.0665, "B55": 0.0139,
+    "X1_re": 0.0138, "X1_im": 0.0049, "X3_re": 0.0138, "X3_im": 0.4248, "X5_re": 0.0134, "X5_im": 0.0037,
 }  # fmt: skip
 MEASURED_MEDIAN = {
-    "A11": 0.0024, "A15": 0.0030, "A33": 0.0073, "A55": 0.0040,
-    "B11": 0.0114, "B15": 0.0089, "B33": 0.0224, "B55": 0.0081,
-    "X1_re": 0.0047, "X1_im": 0.0018, "X3_re": 0.0044, "X3_im": 0.0143, "X5_re": 0.0038, "X5_im": 0.0016,
+    "A11": 0.0014, "A15": 0.0016, "A33": 0.0038, "A55": 0.0022,
+    "B11": 0.0111, "B15": 0.0092, "B33": 0.0154, "B55": 0.0084,
+    "X1_re": 0.0029, "X1_im": 0.0010, "X3_re": 0.0027, "X3_im": 0.0081, "X5_re": 0.0025, "X5_im": 0.0008,
 }  # fmt: skip
 # the excitation as one complex coefficient per DOF (excitation_nrmse): worst and median
-MEASURED_COMPLEX_WORST = {"X1": 0.0062, "X3": 0.0249, "X5": 0.0055}
-MEASURED_COMPLEX_MEDIAN = {"X1": 0.0021, "X3": 0.0045, "X5": 0.0017}
+MEASURED_COMPLEX_WORST = {"X1": 0.0050, "X3": 0.0138, "X5": 0.0037}
+MEASURED_COMPLEX_MEDIAN = {"X1": 0.0012, "X3": 0.0027, "X5": 0.0008}
 
 
 @pytest.fixture(scope="module")

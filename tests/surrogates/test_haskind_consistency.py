@@ -17,10 +17,10 @@ from fowt_mdao.surrogates.bem_dataset import DAMPINGS, TARGETS, haskind_consiste
 
 ROOT = Path(__file__).resolve().parents[2]
 ENV = {"water_depth_m": 320.0, "rho": 1025.0, "g": 9.80665}
-# NRMSE of Capytaine's Haskind damping against its damping on the shipped model's 120 test
+# NRMSE of Capytaine's Haskind damping against its damping on the shipped model's 180 test
 # designs: median and worst per coefficient, with the worst design (measured on the shards)
-MEASURED_MEDIAN = {"B11": 0.0103, "B15": 0.0089, "B33": 0.0106, "B55": 0.0083}
-MEASURED_WORST = {"B11": (0.0197, 100), "B15": (0.0126, 810), "B33": (0.0708, 202), "B55": (0.0111, 433)}
+MEASURED_MEDIAN = {"B11": 0.0103, "B15": 0.0089, "B33": 0.0092, "B55": 0.0083}
+MEASURED_WORST = {"B11": (0.0197, 100), "B15": (0.0126, 810), "B33": (0.0708, 202), "B55": (0.0114, 1748)}
 
 
 @pytest.fixture(scope="module")

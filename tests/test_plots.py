@@ -17,24 +17,43 @@ def records(scale: float, seed: int) -> tuple[np.ndarray, dict[str, np.ndarray]]
     }
 
 
+def _same_pixels(a, b) -> bool:
+    x, y = imread(a), imread(b)
+    return x.shape == y.shape and np.array_equal(x, y)
+
+
 def test_a_redrawn_figure_equals_a_new_one(tmp_path):
     """Drawing case b on the figure of case a gives case b's new figure: limits, ticks and title follow the data."""
     (t, a), (_, b) = records(1.0, 1), records(40.0, 2)
-    figure = TimeSeriesFigure(tuple(a))
+    figure = TimeSeriesFigure()
     figure.draw(tmp_path / "a.png", "1.1", t, a)
     figure.draw(tmp_path / "b_redrawn.png", "3.2", t, b)
-    TimeSeriesFigure(tuple(b)).draw(tmp_path / "b_new.png", "3.2", t, b)
-    redrawn, new = imread(tmp_path / "b_redrawn.png"), imread(tmp_path / "b_new.png")
-    assert redrawn.shape == new.shape
-    assert np.array_equal(redrawn, new)
-    assert not np.array_equal(imread(tmp_path / "a.png"), new)  # the two cases' figures do differ
+    TimeSeriesFigure().draw(tmp_path / "b_new.png", "3.2", t, b)
+    assert _same_pixels(tmp_path / "b_redrawn.png", tmp_path / "b_new.png")
+    assert not _same_pixels(tmp_path / "a.png", tmp_path / "b_new.png")  # the two cases' figures do differ
 
 
-def test_other_records_are_refused(tmp_path):
-    t = np.arange(0.0, 10.0, 0.05)
-    figure = TimeSeriesFigure(("surge [m]",))
-    with pytest.raises(ValueError, match="not this figure's"):
-        figure.draw(tmp_path / "x.png", "1.1", t, {"heave [m]": np.sin(t)})
+def test_one_figure_serves_other_records_and_counts(tmp_path):
+    """Rows relabelled, added and removed: each drawing equals a new figure of the same records."""
+    t, two = records(1.0, 3)
+    three = {"wave [m]": 0.5 * two["surge [m]"][::-1]} | two
+    other = {"pitch [deg]": two["tension [kN]"] / 1e3, "heave [m]": two["surge [m]"] - 3.0}
+    figure = TimeSeriesFigure()
+    for k, series in enumerate((two, three, other, {"heave [m]": other["heave [m]"]})):
+        figure.draw(tmp_path / f"reused_{k}.png", f"{k}.1", t, series)
+        TimeSeriesFigure().draw(tmp_path / f"new_{k}.png", f"{k}.1", t, series)
+        assert _same_pixels(tmp_path / f"reused_{k}.png", tmp_path / f"new_{k}.png"), k
+        for i, row in enumerate(figure.rows):  # x tick labels and axis labels on the bottom row only
+            for ax in row[:2]:
+                shown = [tick.label1.get_visible() for tick in ax.xaxis.get_major_ticks()]
+                assert all(shown) if i == len(series) - 1 else not any(shown), (k, i)
+                assert bool(ax.get_xlabel()) == (i == len(series) - 1), (k, i)
+    assert imread(tmp_path / "new_1.png").shape[0] > imread(tmp_path / "new_0.png").shape[0]  # a row taller
+
+
+def test_no_records_are_refused(tmp_path):
+    with pytest.raises(ValueError, match="no records"):
+        TimeSeriesFigure().draw(tmp_path / "x.png", "1.1", np.arange(0.0, 10.0, 0.05), {})
 
 
 def test_envelope_keeps_every_bin_extreme():

@@ -111,35 +111,66 @@ def plot_psd(path: Path, case_id: str, omega: np.ndarray, psds: dict[str, np.nda
 class TimeSeriesFigure:
     """Time series (left) and one-sided Fourier amplitudes (right) of each record, like the paper's Fig. 12.
 
-    Built once for a set of record names; each :meth:`draw` of a case replaces the lines' data, the
-    limits and the title, and the axes keep their tick objects, which matplotlib otherwise builds
-    anew for every figure (most of a new figure's drawing cost).
+    One figure serves every case: each :meth:`draw` fits its rows to the case's records (relabelled,
+    added at the bottom or removed from it, the figure resized) and replaces the lines' data, the
+    limits and the title. A row's axes and their tick objects, which matplotlib builds anew for
+    every new figure (most of a new figure's drawing cost), are built once.
     """
 
-    def __init__(self, names: tuple[str, ...]):
-        self.names = tuple(names)
-        self.fig, axes = _grid(len(self.names), 2, (11, 1.9 * len(self.names)), width_ratios=[1.6, 1.0])
-        self.lines = []
-        for (ax_t, ax_f), name in zip(axes, self.names, strict=True):
-            (line_t,) = ax_t.plot([], [], lw=0.4)
-            (line_f,) = ax_f.loglog([1e-3, 0.5], [1.0, 1.0], lw=0.5)
-            ax_t.set_ylabel(name)
-            ax_f.set_xlim(1e-3, 0.5)
-            _plain_log_axes(ax_f)
-            for ax in (ax_t, ax_f):
-                ax.grid(alpha=0.3)
-            self.lines.append((line_t, line_f))
-        axes[-1, 0].set_xlabel("time [s]")
-        axes[-1, 1].set_xlabel("frequency [Hz]")
-        axes[0, 1].set_title("Fourier amplitude")
+    WIDTH_IN, ROW_IN = 11.0, 1.9
+
+    def __init__(self):
+        self.fig = Figure(figsize=(self.WIDTH_IN, self.ROW_IN))
+        self.fig.subplots_adjust(left=0.1, right=0.98, bottom=0.08, top=0.92, hspace=0.35, wspace=0.3)
+        self.rows: list[tuple] = []  # (time axes, amplitude axes, time line, amplitude line) per record
         self.title = self.fig.suptitle("")
 
+    def _fit(self, names: tuple[str, ...]) -> None:
+        """Rows for ``names``, top to bottom, on the grid of a figure of that many rows."""
+        n = len(names)
+        self.fig.set_size_inches(self.WIDTH_IN, self.ROW_IN * n)
+        grid = self.fig.add_gridspec(n, 2, width_ratios=[1.6, 1.0])
+        while len(self.rows) > n:
+            for ax in self.rows.pop()[:2]:
+                self.fig.delaxes(ax)
+        for i, (ax_t, ax_f, *_) in enumerate(self.rows):
+            ax_t.set_subplotspec(grid[i, 0])
+            ax_f.set_subplotspec(grid[i, 1])
+        while len(self.rows) < n:
+            self.rows.append(self._row(grid, len(self.rows)))
+        for i, ((ax_t, ax_f, *_), name) in enumerate(zip(self.rows, names, strict=True)):
+            last = i == n - 1
+            ax_t.set_ylabel(name)
+            ax_t.set_xlabel("time [s]" if last else "")
+            ax_f.set_xlabel("frequency [Hz]" if last else "")
+            for ax in (ax_t, ax_f):
+                ax.tick_params(labelbottom=last)
+                ax.xaxis.offsetText.set_visible(last)
+
+    def _row(self, grid, i: int) -> tuple:
+        """The axes and empty lines of row ``i``, its columns' x shared with the first row's."""
+        first = self.rows[0] if self.rows else (None, None)
+        ax_t = self.fig.add_subplot(grid[i, 0], sharex=first[0])
+        ax_f = self.fig.add_subplot(grid[i, 1], sharex=first[1])
+        ax_t.yaxis.set_major_locator(MaxNLocator(3))
+        ax_t.xaxis.set_major_locator(MaxNLocator(5))
+        (line_t,) = ax_t.plot([], [], lw=0.4)
+        (line_f,) = ax_f.loglog([1e-3, 0.5], [1.0, 1.0], lw=0.5)
+        ax_f.set_xlim(1e-3, 0.5)
+        _plain_log_axes(ax_f)
+        for ax in (ax_t, ax_f):
+            ax.grid(alpha=0.3)
+        if i == 0:
+            ax_f.set_title("Fourier amplitude")
+        return ax_t, ax_f, line_t, line_f
+
     def draw(self, path: Path, case_id: str, time: np.ndarray, series: dict[str, np.ndarray]) -> Path:
-        """Write the figure of one case's records (named as this figure's) to ``path``."""
-        if tuple(series) != self.names:
-            raise ValueError(f"records {tuple(series)} are not this figure's {self.names}")
+        """Write the figure of one case's records (at least one) to ``path``."""
+        if not series:
+            raise ValueError(f"case {case_id}: no records to draw")
+        self._fit(tuple(series))
         freq = np.fft.rfftfreq(time.size, time[1] - time[0])
-        for (line_t, line_f), values in zip(self.lines, series.values(), strict=True):
+        for (_, _, line_t, line_f), values in zip(self.rows, series.values(), strict=True):
             line_t.set_data(*envelope(time, values))
             amp = np.abs(np.fft.rfft(values - values.mean())) * 2.0 / values.size
             line_f.set_data(*log_decimate(freq, amp))
@@ -150,9 +181,9 @@ class TimeSeriesFigure:
                 line_f.axes.set_autoscaley_on(True)
                 line_f.axes.relim()
                 line_f.axes.autoscale_view(scalex=False)
-        for line_t, _ in self.lines:  # the shared time axes scale to all of them: new data first
+        for _, _, line_t, _ in self.rows:  # the shared time axes scale to all of them: new data first
             line_t.axes.relim()
-        for line_t, _ in self.lines:
+        for _, _, line_t, _ in self.rows:
             line_t.axes.autoscale_view()
         self.title.set_text(f"Case {case_id}: 1 h records")
         return save_figure(self.fig, path)

@@ -43,7 +43,7 @@ def plot_run(folder: Path, on_figure: Callable[[Path], None] | None = None) -> l
     """RAO, PSD and (where the time series were saved) time-series figures of a ``run`` results folder."""
     folder = Path(folder)
     summary = json.loads(_required(folder / "summary.json").read_text())
-    written, raos, omega, figures = Written(on_figure), {}, None, {}
+    written, raos, omega, figure = Written(on_figure), {}, None, None
     for cid in summary["cases"]:
         sp = read_columns(_required(folder / f"spectra_{cid}.csv"))
         psds = {k[4:]: v for k, v in sp.items() if k.startswith("psd_")}
@@ -52,10 +52,8 @@ def plot_run(folder: Path, on_figure: Callable[[Path], None] | None = None) -> l
             ts = read_columns(folder / f"timeseries_{cid}.csv")
             waves = {"wave [m]": ts["wave_elevation_m"]} if "psd_wave" in sp else {}
             shown = waves | {LABELS[k]: ts[k] for k in LABELS if k in ts}
-            names = tuple(shown)
-            if names not in figures:  # one figure per set of records, redrawn for each case
-                figures[names] = TimeSeriesFigure(names)
-            written.append(figures[names].draw(folder / f"timeseries_{cid}.png", cid, ts["time_s"], shown))
+            figure = figure or TimeSeriesFigure()  # one figure, redrawn for each case
+            written.append(figure.draw(folder / f"timeseries_{cid}.png", cid, ts["time_s"], shown))
         if "rao_surge_re" in sp:
             omega = sp["omega_rad_s"]
             raos[cid] = {d: sp[f"rao_{d}_re"] + 1j * sp[f"rao_{d}_im"] for d in DOFS}

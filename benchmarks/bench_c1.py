@@ -10,6 +10,7 @@ for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ[_var] = "1"  # one core, set before numpy loads
 
 import argparse  # noqa: E402
+import gc  # noqa: E402
 import json  # noqa: E402
 import platform  # noqa: E402
 import statistics  # noqa: E402
@@ -125,6 +126,7 @@ def figure_times(folder: Path) -> dict:
         paths.append(path.name)
 
     for _ in range(2):  # the second pass is timed: imports, fonts and caches warm
+        gc.collect()  # the first pass's figures: garbage that a `plot` process does not carry
         stamps[:], paths[:] = [time.perf_counter()], []
         plot_run(folder, on_figure=mark)
     seconds = np.diff(stamps)

@@ -53,11 +53,16 @@ def main() -> None:
         "evaluate_s": wall,
         "model_time_s": result["timing_s"]["total"],
         "model_ms_per_condition": 1e3 * result["timing_s"]["total"] / n,
+        "per_case_ms": {cid: 1e3 * t for cid, t in result["timing_s"]["per_case"].items()},
         "components_ms_per_condition": per,
         "outside_components_ms_per_condition": 1e3 * result["timing_s"]["total"] / n - sum(per.values()),
     }
     RESULTS.write_text(json.dumps(report, indent=2) + "\n")
-    print(f"{report['model_ms_per_condition']:.0f} ms model time per condition (warm); by component:")
+    first, *others = report["per_case_ms"].values()
+    print(
+        f"{report['model_ms_per_condition']:.0f} ms model time per condition (warm); the first condition "
+        f"{first:.0f} ms with the problem's set-up, the others {min(others):.0f}-{max(others):.0f} ms; by component:"
+    )
     for name, ms in per.items():
         print(f"  {name:38s} {ms:6.1f} ms")
 

@@ -67,14 +67,29 @@ def _plain_log_axes(ax) -> None:
         axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:.0e}"))
 
 
+MARGINS = {
+    "left": 0.1,
+    "right": 0.98,
+    "bottom": 0.08,
+    "top": 0.92,
+    "hspace": 0.35,
+    "wspace": 0.3,
+}  # fixed: no layout solve
+
+
+def _few_linear_ticks(ax) -> None:
+    """At most about 3 y and 5 x major ticks on linear axes (few tick objects to build and draw)."""
+    ax.yaxis.set_major_locator(MaxNLocator(3))
+    ax.xaxis.set_major_locator(MaxNLocator(5))
+
+
 def _grid(rows: int, cols: int, size: tuple[float, float], **gridspec) -> tuple[Figure, np.ndarray]:
     """Axes on fixed margins, shared x per column with labels on the bottom row, few ticks (fast to draw)."""
     fig = Figure(figsize=size)
     axes = fig.subplots(rows, cols, squeeze=False, sharex="col", gridspec_kw=gridspec or None)
-    fig.subplots_adjust(left=0.1, right=0.98, bottom=0.08, top=0.92, hspace=0.35, wspace=0.3)
+    fig.subplots_adjust(**MARGINS)
     for ax in axes.flat:
-        ax.yaxis.set_major_locator(MaxNLocator(3))
-        ax.xaxis.set_major_locator(MaxNLocator(5))
+        _few_linear_ticks(ax)
         ax.tick_params(labelbottom=False)
     for ax in axes[-1]:
         ax.tick_params(labelbottom=True)
@@ -121,12 +136,16 @@ class TimeSeriesFigure:
 
     def __init__(self):
         self.fig = Figure(figsize=(self.WIDTH_IN, self.ROW_IN))
-        self.fig.subplots_adjust(left=0.1, right=0.98, bottom=0.08, top=0.92, hspace=0.35, wspace=0.3)
+        self.fig.subplots_adjust(**MARGINS)
         self.rows: list[tuple] = []  # (time axes, amplitude axes, time line, amplitude line) per record
+        self.names: tuple[str, ...] = ()  # the records the rows are laid out and labelled for
         self.title = self.fig.suptitle("")
 
     def _fit(self, names: tuple[str, ...]) -> None:
-        """Rows for ``names``, top to bottom, on the grid of a figure of that many rows."""
+        """Rows for ``names``, top to bottom, on the grid of a figure of that many rows (kept if unchanged)."""
+        if names == self.names:
+            return
+        self.names = names
         n = len(names)
         self.fig.set_size_inches(self.WIDTH_IN, self.ROW_IN * n)
         grid = self.fig.add_gridspec(n, 2, width_ratios=[1.6, 1.0])
@@ -152,8 +171,7 @@ class TimeSeriesFigure:
         first = self.rows[0] if self.rows else (None, None)
         ax_t = self.fig.add_subplot(grid[i, 0], sharex=first[0])
         ax_f = self.fig.add_subplot(grid[i, 1], sharex=first[1])
-        ax_t.yaxis.set_major_locator(MaxNLocator(3))
-        ax_t.xaxis.set_major_locator(MaxNLocator(5))
+        _few_linear_ticks(ax_t)
         (line_t,) = ax_t.plot([], [], lw=0.4)
         (line_f,) = ax_f.loglog([1e-3, 0.5], [1.0, 1.0], lw=0.5)
         ax_f.set_xlim(1e-3, 0.5)

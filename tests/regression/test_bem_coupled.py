@@ -2,10 +2,9 @@
 
 In the default suite (about 25 s, one Capytaine solve of ``inputs/oc3_9radii.yaml``). Measured with
 the shipped model on the reference system (its damping from the predicted excitation by the Haskind
-relation): std differences surge +0.063 %, heave +0.036 %, pitch -0.012 %, nacelle acceleration
--0.079 %, fairlead tension +0.058 %, tower-base My -0.021 % (``benchmarks/bem_coupled.py``). The
-runs are deterministic (same seed, same phases); each bound is its measured value plus a quarter,
-at least 0.1 %.
+relation): the std differences of ``MEASURED_PCT`` (``benchmarks/bem_coupled.py``). The runs are
+deterministic (same seed, same phases); each bound is its measured value plus a quarter, at least
+0.1 %.
 """
 
 from pathlib import Path
@@ -17,14 +16,15 @@ from fowt_mdao.workflows import SUMMARY_SERIES
 
 DESIGN = Path(__file__).resolve().parents[2] / "inputs" / "oc3_9radii.yaml"
 
-BOUND_PCT = {  # the measured difference plus a quarter, at least 0.1 %
-    "surge_m": 0.1,
-    "heave_m": 0.1,
-    "pitch_deg": 0.1,
-    "nacelle_acc_ms2": 0.1,
-    "fairlead_tension_kN": 0.1,
-    "tower_base_my_MNm": 0.1,
+MEASURED_PCT = {  # surrogate - Capytaine, relative, case 3.2
+    "surge_m": +0.063,
+    "heave_m": +0.036,
+    "pitch_deg": -0.012,
+    "nacelle_acc_ms2": -0.079,
+    "fairlead_tension_kN": +0.058,
+    "tower_base_my_MNm": -0.021,
 }
+BOUND_PCT = {k: max(1.25 * abs(v), 0.1) for k, v in MEASURED_PCT.items()}
 KEYS = {k: v for k, v in SUMMARY_SERIES.items() if k != "aero_thrust_kN"}  # summary.json key -> (output, scale)
 
 

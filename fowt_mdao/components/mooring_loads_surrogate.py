@@ -12,7 +12,7 @@ from fowt_mdao.components.mooring_tension import (
     inputs_key,
     motion_slopes,
 )
-from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
+from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line, span_stretch
 from fowt_mdao.registry import MOORING_FALLBACKS
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor, surrogate_fairlead_loads
@@ -173,16 +173,15 @@ class MooringTensionSurrogate(MooringTensionQuasiStatic):
 
     def compute(self, inputs, outputs):
         layout = self.layout(inputs)
-        motions = [inputs[name] for name in MOTIONS]
-        if not all(np.all(np.isfinite(m)) for m in motions):
+        if not all(np.all(np.isfinite(inputs[name])) for name in MOTIONS):
             raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
+        coordinates = self.line_coordinates(inputs)  # the line, its fairlead's span and height
 
         def quasi_static():
-            super(MooringTensionSurrogate, self).compute(inputs, outputs)
+            self.compute_at(inputs, outputs, coordinates)
             return tuple(outputs[k].copy() for k in LOAD_OUTPUTS)
 
-        line = most_loaded_line(inputs["fairlead_tension"], layout.headings_deg)
-        x_f, z_f = line_fairlead_motion(layout, *motions, line)
+        x_f, z_f = span_stretch(layout, coordinates[1]), coordinates[2]
         try:
             loads = surrogate_fairlead_loads(
                 self._surrogate, layout, x_f, z_f, self.options["dt"], quasi_static, self.options["fallback"]

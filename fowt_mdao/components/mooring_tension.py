@@ -3,7 +3,7 @@
 import numpy as np
 
 from fowt_mdao import om
-from fowt_mdao.adapters.mooring_table import MooringTable, shared_memo
+from fowt_mdao.adapters.mooring_table import LineBox, MooringTable, shared_memo
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components.mooring_statics import GEOMETRY_STEPS, MOORING_GEOMETRY, layout_from_inputs
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, fairlead_span_height, most_loaded_line
@@ -183,12 +183,20 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         """The mooring layout for the current geometry inputs."""
         return layout_from_inputs(self.options, inputs)
 
-    def _current_table(self, inputs) -> MooringTable:
-        """The table for the inputs' geometry, line and record: the last one, or a new one."""
+    def line_coordinates(self, inputs) -> tuple[int, np.ndarray, np.ndarray]:
+        """The most loaded line and its fairlead's span and height [m] over the record (one kinematic pass)."""
+        layout, line = self.layout(inputs), most_loaded_line(inputs["fairlead_tension"], self.options["headings_deg"])
+        return line, *fairlead_span_height(layout, *(inputs[name] for name in MOTIONS), line)
+
+    def _current_table(self, inputs, coordinates: tuple | None = None) -> MooringTable:
+        """The table for the inputs' geometry, line and record: the last one, or a new one.
+
+        ``coordinates`` are the inputs' :meth:`line_coordinates`, when the caller has them.
+        """
         o = self.options
-        layout, line = self.layout(inputs), most_loaded_line(inputs["fairlead_tension"], o["headings_deg"])
-        motions = [inputs[name] for name in MOTIONS]
-        candidate = MooringTable.box_for_motions(layout, *motions, o["margin"], o["spacing"], line)
+        layout = self.layout(inputs)
+        line, span, z = self.line_coordinates(inputs) if coordinates is None else coordinates
+        candidate = LineBox.around(span, z, o["margin"], o["spacing"])
         table = self._table
         if table is None or table.layout != layout or table.line != line or table.box != candidate:
             environment = (o["water_depth"], o["rho"], o["g"])
@@ -198,11 +206,15 @@ class MooringTensionQuasiStatic(om.ExplicitComponent):
         return table
 
     def compute(self, inputs, outputs):
-        motions = [inputs[name] for name in MOTIONS]
-        if not all(np.all(np.isfinite(m)) for m in motions):
+        self.compute_at(inputs, outputs)
+
+    def compute_at(self, inputs, outputs, coordinates: tuple | None = None) -> None:
+        """:meth:`compute`, given the inputs' :meth:`line_coordinates` when the caller has them."""
+        if not all(np.all(np.isfinite(inputs[name])) for name in MOTIONS):
             raise om.AnalysisError(f"{self.msginfo}: non-finite platform motions")
+        coordinates = self.line_coordinates(inputs) if coordinates is None else coordinates
         try:
-            loads = self._current_table(inputs)(*motions)
+            loads = self._current_table(inputs, coordinates).at_coordinates(*coordinates[1:])
         except MooringError as exc:
             raise om.AnalysisError(str(exc)) from exc
         outputs["fairlead_tension_ts"] = loads.tension

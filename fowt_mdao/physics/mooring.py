@@ -183,4 +183,9 @@ def line_fairlead_motion(
     z_F the fairlead's height (:func:`fairlead_span_height`).
     """
     span, z = fairlead_span_height(layout, surge, heave, pitch, line)
-    return span - (layout.anchor_radius - layout.fairlead_radius), z
+    return span_stretch(layout, span), z
+
+
+def span_stretch(layout: MooringLayout, span: np.ndarray) -> np.ndarray:
+    """x_F [m] of :func:`line_fairlead_motion` from the fairlead-anchor span [m]: its change from rest."""
+    return span - (layout.anchor_radius - layout.fairlead_radius)

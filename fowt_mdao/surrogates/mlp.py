@@ -72,10 +72,12 @@ class Mlp:
                 z = act(z)
         return z
 
-    def after_first_layer(self, pre: np.ndarray) -> np.ndarray:
-        """The outputs (n_out, n) from the first layer's pre-activations (n_hidden, n), unit by unit."""
-        act = _ACTIVATIONS[self.activation]
-        z = act(pre)
+    def after_first_layer(self, pre: np.ndarray, overwrite: bool = False) -> np.ndarray:
+        """The outputs (n_out, n) from the first layer's pre-activations (n_hidden, n), unit by unit.
+
+        With ``overwrite`` the first activation is applied in place of ``pre``, which the caller gives up.
+        """
+        z = _IN_PLACE[self.activation](pre) if overwrite else _ACTIVATIONS[self.activation](pre)
         for k, (w, b) in enumerate(zip(self.weights[1:], self.biases[1:], strict=True)):
             z = w @ z
             z += b[:, None]  # in place: a 1 h record's layer is 64 x 36,000 values

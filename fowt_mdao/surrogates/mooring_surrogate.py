@@ -221,7 +221,7 @@ class MooringPredictor:
         grid = np.arange(0.0, t[-1] + 1e-9, step)
         xs, zs = np.interp(grid, t, x_f), np.interp(grid, t, z_f)
         pre = self.window_layer.pre_activations(np.asarray(scalars, float), xs, zs)
-        y = self.y_scaler.inverse(self.unscaled_model.after_first_layer(pre).T) * 1e3  # kN -> N
+        y = self.y_scaler.inverse(self.unscaled_model.after_first_layer(pre, overwrite=True).T) * 1e3  # kN -> N
         return np.interp(t, grid, y[:, 0]), np.interp(t, grid, y[:, 1])
 
 

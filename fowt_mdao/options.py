@@ -93,6 +93,8 @@ def bem_options(d: Design, solver: str, cache_dir=None, progress=None) -> dict:
         g=env.gravity_m_s2,
         max_panel_size=d.hydro.max_panel_size_m,
         n_azimuth=d.hydro.n_azimuth,
+        waterline_refinement=d.hydro.waterline_refinement,
+        lid=d.hydro.lid,
         cache_dir=cache_dir,
         on_done=progress,
     )

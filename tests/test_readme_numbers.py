@@ -37,3 +37,8 @@ def test_codesign_table_is_rendered_from_results_codesign_json():
 def test_bem_learning_curve_table_is_rendered_from_its_json():
     result = json.loads((ROOT / "benchmarks" / "results_bem_learning_curve.json").read_text())
     assert _module("bem_learning_curve").render(result) in (ROOT / "README.md").read_text()
+
+
+def test_bem_mesh_rule_table_is_rendered_from_its_json():
+    result = json.loads((ROOT / "benchmarks" / "results_bem_mesh_rule.json").read_text())
+    assert _module("bem_mesh_rule").render(result) in (ROOT / "README.md").read_text()

@@ -18,15 +18,21 @@ _DOF_NAMES = ("Surge", "Heave", "Pitch")
 
 @dataclass(frozen=True)
 class MeshSpec:
-    """Axisymmetric panel mesh: meridian profile points (x, 0, z) and number of azimuthal sectors."""
+    """Axisymmetric panel mesh: meridian profile points (x, 0, z), azimuthal sectors and an optional lid.
+
+    ``lid_points`` are the meridian points (x, 0, z) of a horizontal disk just below the waterline
+    inside the hull, from the axis outward (None: no lid).
+    """
 
     profile_points: np.ndarray
     n_azimuth: int
+    lid_points: np.ndarray | None = None
 
     @property
     def n_panels(self) -> int:
-        """Number of panels of the full mesh."""
-        return (len(self.profile_points) - 1) * self.n_azimuth
+        """Number of panels of the full mesh, the lid's included."""
+        lid = 0 if self.lid_points is None else len(self.lid_points) - 1
+        return (len(self.profile_points) - 1 + lid) * self.n_azimuth
 
 
 def panel_size_for(omega_max: float, water_depth: float, g: float, max_panel_size: float) -> float:
@@ -34,12 +40,20 @@ def panel_size_for(omega_max: float, water_depth: float, g: float, max_panel_siz
     return min(max_panel_size, wavelength(omega_max, water_depth, g) / 4.0)
 
 
-def mesh_spec(profile: SparProfile, panel_size: float, n_azimuth: int) -> MeshSpec:
+#: the lid's depth below the waterline, in heights of the hull's top panel
+LID_DEPTH_IN_TOP_PANELS = 1.0 / 3.0
+
+
+def mesh_spec(
+    profile: SparProfile, panel_size: float, n_azimuth: int, waterline_refinement: int = 0, lid: bool = False
+) -> MeshSpec:
     """Meridian points from the keel's axis outward, then up the side to the waterline.
 
     That order makes Capytaine's rotation of the profile produce normals pointing into the
     water on the bottom disk and on the side (checked in the tests). The azimuthal count is
-    ``n_azimuth``, or more if the panel size requires it.
+    ``n_azimuth``, or more if the panel size requires it. ``waterline_refinement`` halves the
+    top panel that many times towards the waterline, where the radiated waves' source strength
+    varies fastest; ``lid`` adds :func:`lid_points` against the irregular frequencies.
     """
     points = []
     n_r = max(3, int(np.ceil(3.0 * profile.r[0] / panel_size)))  # the keel disk sets heave added mass
@@ -48,9 +62,38 @@ def mesh_spec(profile: SparProfile, panel_size: float, n_azimuth: int) -> MeshSp
     for z0, z1, r0, r1 in zip(profile.z[:-1], profile.z[1:], profile.r[:-1], profile.r[1:]):
         for t in _side_parameters(np.hypot(z1 - z0, r1 - r0), panel_size, z0 == profile.z[0]):
             points.append((r0 + t * (r1 - r0), 0.0, z0 + t * (z1 - z0)))
-    points.append((profile.r[-1], 0.0, profile.z[-1]))
+    below = np.array(points[-1])
+    top = np.array((profile.r[-1], 0.0, profile.z[-1]))
+    points += [tuple(below + (1.0 - 0.5**j) * (top - below)) for j in range(1, waterline_refinement + 1)]
+    points.append(tuple(top))
     n_az = max(n_azimuth, int(np.ceil(2.0 * np.pi * float(np.max(profile.r)) / panel_size)))
-    return MeshSpec(profile_points=np.array(points), n_azimuth=n_az)
+    hull = np.array(points)
+    return MeshSpec(
+        profile_points=hull,
+        n_azimuth=n_az,
+        lid_points=lid_points(hull, panel_size, waterline_refinement) if lid else None,
+    )
+
+
+def lid_points(hull: np.ndarray, panel_size: float, rim_refinement: int) -> np.ndarray:
+    """Meridian points of a lid closing the hull's interior free surface (the extended boundary condition).
+
+    Without a lid, the hull's source distribution fails at the irregular frequencies of the
+    interior Dirichlet problem (for a cylinder of waterline radius a and draft T at
+    omega^2 = g (j / a) coth(j T / a), j a zero of J_0 or J_1: 1.6 rad/s for a = 9 m). The lid is a
+    disk at :data:`LID_DEPTH_IN_TOP_PANELS` of the hull's top panel below the waterline, as wide
+    as the hull there, with radial panels of at most ``panel_size`` halved ``rim_refinement``
+    times towards the rim, as the hull's are towards the waterline. It has the hull's sectors, so
+    the solve keeps its rotation symmetry.
+    """
+    z_top = hull[-1, 2]
+    z = z_top - LID_DEPTH_IN_TOP_PANELS * (z_top - hull[-2, 2])
+    side = hull[np.flatnonzero(hull[:, 2] == hull[0, 2])[-1] :]  # from the keel's edge up to the waterline
+    radius = float(np.interp(z, side[:, 2], side[:, 0]))
+    n = max(2, int(np.ceil(radius / panel_size)))
+    r = list(np.linspace(0.0, radius, n + 1)[:-1])
+    r += [r[-1] + (1.0 - 0.5**j) * (radius - r[-1]) for j in range(1, rim_refinement + 1)]
+    return np.array([(x, 0.0, z) for x in [*r, radius]])
 
 
 def _side_parameters(length: float, panel_size: float, at_keel: bool) -> np.ndarray:
@@ -67,9 +110,22 @@ def _side_parameters(length: float, panel_size: float, at_keel: bool) -> np.ndar
 
 
 def capytaine_mesh(spec: MeshSpec):
-    """The Capytaine :class:`RotationSymmetricMesh` of a :class:`MeshSpec`."""
+    """The Capytaine :class:`RotationSymmetricMesh` of a :class:`MeshSpec`'s hull."""
     cpt = require("capytaine", "core")
     return cpt.RotationSymmetricMesh.from_profile_points(spec.profile_points, spec.n_azimuth)
+
+
+def capytaine_body(spec: MeshSpec):
+    """The Capytaine floating body (surge, heave, pitch about the origin) of a :class:`MeshSpec`, lid included.
+
+    Capytaine turns the lid's normals downward itself.
+    """
+    cpt = require("capytaine", "core")
+    lid = {}
+    if spec.lid_points is not None:
+        lid["lid_mesh"] = cpt.RotationSymmetricMesh.from_profile_points(spec.lid_points, spec.n_azimuth)
+    body = cpt.FloatingBody(mesh=capytaine_mesh(spec), dofs=cpt.rigid_body_dofs(rotation_center=(0.0, 0.0, 0.0)), **lid)
+    return body.with_only_dofs(list(_DOF_NAMES))
 
 
 def solve_bem(
@@ -80,11 +136,14 @@ def solve_bem(
     g: float,
     panel_size: float,
     n_azimuth: int,
+    waterline_refinement: int = 0,
+    lid: bool = False,
 ) -> HydroCoefficients:
     """Radiation and diffraction (heading 0) at every ``omega`` plus the infinite-frequency limit.
 
     Each frequency uses finite depth where the depth is below half a wavelength and infinite
     depth otherwise. Capytaine's exp(-i omega t) excitation is conjugated to exp(+i omega t).
+    The mesh is :func:`mesh_spec`'s, with ``waterline_refinement`` and ``lid``.
 
     Raises
     ------
@@ -95,9 +154,7 @@ def solve_bem(
     cpt = require("capytaine", "core")
     froude_krylov = require("capytaine.bem.airy_waves", "core").froude_krylov_force
     logging.getLogger("capytaine").setLevel(logging.ERROR)
-    mesh = capytaine_mesh(mesh_spec(profile, panel_size, n_azimuth))
-    body = cpt.FloatingBody(mesh=mesh, dofs=cpt.rigid_body_dofs(rotation_center=(0.0, 0.0, 0.0)))
-    body = body.with_only_dofs(list(_DOF_NAMES))
+    body = capytaine_body(mesh_spec(profile, panel_size, n_azimuth, waterline_refinement, lid))
     problems = []
     for w in list(omega) + [np.inf]:
         depth = water_depth if np.isfinite(w) and water_depth < wavelength(w, water_depth, g) / 2 else np.inf

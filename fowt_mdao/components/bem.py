@@ -91,6 +91,10 @@ class CapytaineBEM(om.ExplicitComponent):
         self.options.declare("g", types=float, desc="gravity [m/s^2]")
         self.options.declare("max_panel_size", types=float, default=2.5, desc="largest panel edge [m]")
         self.options.declare("n_azimuth", types=int, default=64, desc="minimum number of azimuthal sectors")
+        self.options.declare(
+            "waterline_refinement", types=int, default=0, desc="halvings of the top panel towards the waterline"
+        )
+        self.options.declare("lid", types=bool, default=False, desc="interior lid against irregular frequencies")
         self.options.declare("cache_dir", default=None, allow_none=True, desc="BEM cache folder")
 
         self.options.declare("label", types=str, default="design", desc="label passed to on_done")
@@ -120,7 +124,8 @@ class CapytaineBEM(om.ExplicitComponent):
         profile = SparProfile(z=inputs["hull_stations_z"].copy(), r=inputs["hull_radii"].copy())
         omega = opt["omega"]
         panel = panel_size_for(float(omega.max()), opt["water_depth"], opt["g"], opt["max_panel_size"])
-        self.n_panels = mesh_spec(profile, panel, opt["n_azimuth"]).n_panels
+        mesh = {"waterline_refinement": opt["waterline_refinement"], "lid": opt["lid"]}
+        self.n_panels = mesh_spec(profile, panel, opt["n_azimuth"], **mesh).n_panels
         key = cache_key(
             solver="capytaine",
             capytaine=importlib.metadata.version("capytaine"),
@@ -132,10 +137,13 @@ class CapytaineBEM(om.ExplicitComponent):
             g=opt["g"],
             panel=panel,
             n_azimuth=opt["n_azimuth"],
+            **{k: v for k, v in mesh.items() if v},  # the uniform mesh keeps its earlier keys
         )
         coeffs, _ = cached(
             key,
-            lambda: solve_bem(profile, omega, opt["water_depth"], opt["rho"], opt["g"], panel, opt["n_azimuth"]),
+            lambda: solve_bem(
+                profile, omega, opt["water_depth"], opt["rho"], opt["g"], panel, opt["n_azimuth"], *mesh.values()
+            ),
             opt["cache_dir"],
         )
         write_bem_outputs(outputs, coeffs)

@@ -2,7 +2,7 @@
 
 from pydantic import Field
 
-from fowt_mdao.config.base import StrictModel
+from fowt_mdao.config.base import PanelMesh, StrictModel
 
 
 class Lattice(StrictModel):
@@ -20,7 +20,7 @@ class MassRule(StrictModel):
     mooring_vertical_load_N: float = Field(ge=0)
 
 
-class BemDatasetConfig(StrictModel):
+class BemDatasetConfig(PanelMesh):
     """Designs (draft + n_radii radii equally spaced along the draft) sampled without replacement."""
 
     name: str
@@ -40,6 +40,4 @@ class BemDatasetConfig(StrictModel):
     water_depth_m: float = Field(gt=0)
     rho_water_kg_m3: float = Field(1025.0, gt=0)
     gravity_m_s2: float = Field(9.80665, gt=0)
-    max_panel_size_m: float = Field(2.5, gt=0)
-    n_azimuth: int = Field(64, ge=8)
     mass: MassRule

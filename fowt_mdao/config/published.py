@@ -58,6 +58,7 @@ NAMED_UNITS = {
     "normal_added_mass_coefficient": "1",
     "axial_added_mass_coefficient": "1",
     "n_azimuth": "1",
+    "waterline_refinement": "1",
     "seed": "1",
     "viscous_rtol": "1",
     "generator_efficiency": "1",

@@ -4,7 +4,7 @@ from typing import Literal
 
 from pydantic import Field, model_validator
 
-from fowt_mdao.config.base import StrictModel
+from fowt_mdao.config.base import PanelMesh, StrictModel
 from fowt_mdao.registry import HYDRO_FALLBACKS, HYDRO_SOLVER_NAMES, MODEL_NAMES, MOORING_FALLBACKS, MOORING_LOADS_NAMES
 
 
@@ -182,7 +182,7 @@ class Mooring(StrictModel):
     """Chain of every line."""
 
 
-class Hydro(StrictModel):
+class Hydro(PanelMesh):
     """Potential-flow settings: solver, BEM frequencies and mesh."""
 
     solver: Literal[HYDRO_SOLVER_NAMES] | None = Field(
@@ -193,10 +193,6 @@ class Hydro(StrictModel):
     """Outside the BEM surrogate's domain: none (an error) or capytaine."""
     omega_rad_s: list[float] = Field(min_length=2)
     """BEM frequencies, increasing; coefficients are interpolated between them."""
-    max_panel_size_m: float = Field(2.5, gt=0)
-    """Largest panel of the Capytaine mesh (also at most a quarter of the shortest wavelength)."""
-    n_azimuth: int = Field(64, ge=8, le=512)
-    """Azimuthal sectors of the axisymmetric mesh."""
 
 
 class MooringLoads(StrictModel):

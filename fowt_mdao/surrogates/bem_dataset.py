@@ -97,7 +97,9 @@ def solve_design(
     profile = make_profile(radii, draft)
     panel = panel_size_for(float(omega.max()), cfg.water_depth_m, cfg.gravity_m_s2, cfg.max_panel_size_m)
     t0 = time.perf_counter()
-    h = solve_bem(profile, omega, cfg.water_depth_m, cfg.rho_water_kg_m3, cfg.gravity_m_s2, panel, cfg.n_azimuth)
+    h = solve_bem(
+        profile, omega, cfg.water_depth_m, cfg.rho_water_kg_m3, cfg.gravity_m_s2, panel, cfg.n_azimuth, *mesh_rule(cfg)
+    )
     seconds = time.perf_counter() - t0
     a_inf = np.array([h.added_mass_inf[i, j] for i, j in RADIATION_PAIRS])
     return target_columns(h), a_inf, seconds
@@ -178,7 +180,12 @@ def haskind_consistency(omega: np.ndarray, targets: np.ndarray, env: dict) -> np
 def n_panels(cfg: BemDatasetConfig, draft: float, radii: np.ndarray, omega: np.ndarray) -> int:
     """Panel count of a design's mesh."""
     panel = panel_size_for(float(omega.max()), cfg.water_depth_m, cfg.gravity_m_s2, cfg.max_panel_size_m)
-    return mesh_spec(make_profile(radii, draft), panel, cfg.n_azimuth).n_panels
+    return mesh_spec(make_profile(radii, draft), panel, cfg.n_azimuth, *mesh_rule(cfg)).n_panels
+
+
+def mesh_rule(cfg: BemDatasetConfig) -> tuple[int, bool]:
+    """The configuration's waterline refinement and lid (:func:`~fowt_mdao.adapters.capytaine_bem.mesh_spec`)."""
+    return cfg.waterline_refinement, cfg.lid
 
 
 def _write_shard(path: Path, **arrays) -> None:

@@ -127,7 +127,7 @@ def train_bem_surrogate(
         },
         "mass_rule": dataset_cfg.mass.model_dump(),
         "environment": env,
-        "mesh": {"max_panel_size_m": dataset_cfg.max_panel_size_m, "n_azimuth": dataset_cfg.n_azimuth},
+        "mesh": dataset_cfg.model_dump(include={"max_panel_size_m", "n_azimuth", "waterline_refinement", "lid"}),
         "dataset": {
             "name": dataset_cfg.name,
             "n_designs": int(data["draft"].size),

@@ -1,19 +1,26 @@
 """BEM dataset: lattice sampling without replacement, dependent features, kill -9 resume, no duplicates."""
 
+import json
 import os
 import subprocess
 import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 import yaml
 from openmdao.utils.assert_utils import assert_near_equal
 
+from fowt_mdao.config import InputError
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.surrogates.bem_dataset import (
+    MANIFEST,
+    check_manifest,
+    dataset_manifest,
     design_features,
     feature_table,
     frequency_grid,
+    generate,
     levels,
     load_dataset,
     sample_designs,
@@ -88,3 +95,26 @@ def test_tiny_dataset_runs_and_gives_the_feature_table(tmp_path):
     assert np.array_equal(b["sample_id"], np.arange(6))
     x, y, groups = feature_table(b)
     assert x.shape == (6 * 2, 13) and y.shape == (12, 14) and np.array_equal(np.unique(groups), np.arange(6))
+
+
+def test_a_folder_takes_only_shards_of_its_own_configuration(tmp_path):
+    """The manifest refuses another mesh before anything is solved; more designs are the same dataset."""
+    cfg = BemDatasetConfig.model_validate(tiny(n_designs=2))
+    generate(cfg, tmp_path)
+    assert json.loads((tmp_path / MANIFEST).read_text()) == dataset_manifest(cfg)
+    shards = sorted((tmp_path / "shards").iterdir())
+    lidded = BemDatasetConfig.model_validate(tiny(n_designs=2) | {"lid": True})
+    with pytest.raises(InputError, match=r"manifest.json: lid = False: .* asks for True"):
+        generate(lidded, tmp_path)
+    assert sorted((tmp_path / "shards").iterdir()) == shards
+    check_manifest(tmp_path, BemDatasetConfig.model_validate(tiny(n_designs=4)))
+
+
+@pytest.mark.parametrize(("config", "folder"), [("bem_dataset", "bem"), ("bem_dataset_refined", "bem_refined")])
+def test_the_committed_folders_match_their_configurations(config, folder):
+    cfg = BemDatasetConfig.model_validate(yaml.safe_load((ROOT / "datasets" / f"{config}.yaml").read_text()))
+    assert json.loads((ROOT / "datasets" / folder / MANIFEST).read_text()) == dataset_manifest(cfg)
+    data = load_dataset(ROOT / "datasets" / folder)
+    drafts, radii = sample_designs(cfg)
+    assert np.array_equal(drafts[data["sample_id"]], data["draft"])
+    assert np.array_equal(radii[data["sample_id"]], data["radii"])

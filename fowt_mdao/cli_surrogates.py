@@ -16,10 +16,11 @@ def _cmd_bem_dataset(args) -> int:
     from tqdm import tqdm
 
     from fowt_mdao.config import load_bem_dataset_config
-    from fowt_mdao.surrogates.bem_dataset import check_manifest, generate
+    from fowt_mdao.surrogates.bem_dataset import dataset_manifest, generate
+    from fowt_mdao.surrogates.manifest import check_manifest
 
     cfg = load_bem_dataset_config(args.config)
-    check_manifest(Path(args.out), cfg)  # before the progress bar: a refused folder prints one line
+    check_manifest(Path(args.out), dataset_manifest(cfg))  # before the progress bar: a refusal prints one line
     w = world()
     rank, size = w.rank, w.size
     bar = tqdm(desc=f"bem-dataset rank {rank}/{size} (shards)", disable=rank != 0 and not args.verbose)

@@ -4,12 +4,11 @@ Designs are drawn without replacement from the full factorial lattice (draft x r
 a seeded generator, so the sample list is fixed by the configuration. Sample i belongs to shard
 i // shard_size; a shard is written atomically once all its designs are solved, so an interrupted
 run (even kill -9) loses at most the shards in progress and never duplicates a sample. Under MPI
-(``mpiexec -n N``) rank r solves shards r, r + N, ... The folder's ``manifest.json`` records the
-configuration its shards were solved with (:func:`check_manifest`), so a run with another mesh,
+(``mpiexec -n N``) rank r solves shards r, r + N, ... The folder's manifest records the
+configuration its shards were solved with (:func:`dataset_manifest`), so a run with another mesh,
 lattice or frequency grid cannot add its shards to them.
 """
 
-import json
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -19,11 +18,12 @@ import numpy as np
 from fowt_mdao.adapters.capytaine_bem import mesh_spec, panel_size_for, solve_bem
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig, Lattice
 from fowt_mdao.config.errors import InputError
-from fowt_mdao.io.files import remove_stale_temporaries, write_json, write_npz
+from fowt_mdao.io.files import remove_stale_temporaries, write_npz
 from fowt_mdao.physics.haskind import haskind_damping, haskind_factor
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS
 from fowt_mdao.physics.hydrostatics import hydrostatics
 from fowt_mdao.physics.spar_geometry import make_profile
+from fowt_mdao.surrogates.manifest import claim_folder
 
 #: Names of the 13 inputs and 14 targets (Table 6), in column order.
 INPUTS = ("draft",) + tuple(f"radius_{k + 1}" for k in range(9)) + ("mass", "cb_z", "omega")
@@ -200,32 +200,14 @@ def shard_path(out: Path, k: int) -> Path:
     return Path(out) / "shards" / f"shard_{k:05d}.npz"
 
 
-MANIFEST = "manifest.json"
 #: configuration fields the shards do not depend on: a label, and the design count (raising it keeps
 #: every design drawn before, see ``draw_block``)
 _NOT_IN_MANIFEST = {"name", "n_designs"}
 
 
 def dataset_manifest(cfg: BemDatasetConfig) -> dict:
-    """What a dataset folder's shards depend on: the configuration less its name and design count."""
+    """The folder manifest (:mod:`~fowt_mdao.surrogates.manifest`): the configuration less name and design count."""
     return cfg.model_dump(mode="json", exclude=_NOT_IN_MANIFEST)
-
-
-def check_manifest(out: Path, cfg: BemDatasetConfig) -> None:
-    """Raise :class:`InputError` if the shards in ``out`` were solved with another configuration.
-
-    A folder without a manifest (none written yet) passes.
-    """
-    path = Path(out) / MANIFEST
-    if not path.exists():
-        return
-    have, want = json.loads(path.read_text()), dataset_manifest(cfg)
-    for key in sorted(set(have) | set(want)):
-        if have.get(key) != want.get(key):
-            raise InputError(
-                path, key, have.get(key), f"the shards here were solved with this, the configuration asks for "
-                f"{want.get(key)!r}; use the shards' configuration or another folder",
-            )  # fmt: skip
 
 
 def generate(
@@ -236,12 +218,10 @@ def generate(
     Raises
     ------
     InputError
-        If the folder's shards were solved with another configuration (:func:`check_manifest`).
+        If the folder's shards were solved with another configuration (:func:`dataset_manifest`).
 
     """
-    check_manifest(out, cfg)
-    if not (Path(out) / MANIFEST).exists():  # every rank writes the same content, atomically
-        write_json(Path(out) / MANIFEST, dataset_manifest(cfg))
+    claim_folder(out, dataset_manifest(cfg))
     omega = frequency_grid(cfg)
     drafts, radii = sample_designs(cfg)
     n_shards = -(-cfg.n_designs // cfg.shard_size)

@@ -15,7 +15,7 @@ from fowt_mdao.io.files import remove_stale_temporaries, write_json
 from fowt_mdao.surrogates.bem_dataset import (
     INPUTS,
     TARGETS,
-    check_manifest,
+    dataset_manifest,
     feature_table,
     first_designs,
     load_dataset,
@@ -23,6 +23,7 @@ from fowt_mdao.surrogates.bem_dataset import (
 from fowt_mdao.surrogates.bem_surrogate import BemPredictor
 from fowt_mdao.surrogates.excitation_baseline import BASELINES, baseline_columns
 from fowt_mdao.surrogates.frequency_scaling import FrequencyScaling
+from fowt_mdao.surrogates.manifest import check_manifest
 from fowt_mdao.surrogates.metrics import metrics_by_column, metrics_by_mode
 from fowt_mdao.surrogates.mlp import Ensemble, Mlp
 from fowt_mdao.surrogates.training import (
@@ -81,7 +82,7 @@ def train_bem_surrogate(
 ) -> dict:
     """Search, select, evaluate on the held-out test designs and write the model file; returns the report."""
     remove_stale_temporaries(Path(out).parent, Path(out).name)  # of an interrupted earlier write
-    check_manifest(data_dir, dataset_cfg)  # the model file records this configuration's mesh and domain
+    check_manifest(data_dir, dataset_manifest(dataset_cfg))  # the model file records its mesh and domain
     t0 = time.perf_counter()
     data = first_designs(load_dataset(data_dir), train_cfg.get("n_designs"), data_dir)
     x, y, groups = feature_table(data)

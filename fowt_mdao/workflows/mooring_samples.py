@@ -5,9 +5,11 @@ For each sample the base design gets the sample's mooring geometry and platform 
 first ``record_s`` seconds, ramped in from the mean position, drive MoorDyn at the fairlead of the
 most loaded line (at the mean offsets), in that line's own vertical plane. Stored per sample: the
 features of Table 13 and the targets of Table 14. Shards are written atomically and skipped on a
-re-run; under ``mpiexec`` each rank takes every size-th shard.
+re-run; under ``mpiexec`` each rank takes every size-th shard. The folder's manifest
+(:func:`dataset_manifest`) keeps a run with another configuration or base design out of it.
 """
 
+import hashlib
 from pathlib import Path
 
 import numpy as np
@@ -19,6 +21,7 @@ from fowt_mdao.io.files import remove_stale_temporaries, write_npz
 from fowt_mdao.parallel import World
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.physics.physics_errors import PhysicsError
+from fowt_mdao.surrogates.manifest import claim_folder
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES, design_variant, feasible, sample_doe
 
 
@@ -75,13 +78,25 @@ def _shard(out: Path, k: int) -> Path:
     return Path(out) / "shards" / f"shard_{k:05d}.npz"
 
 
+def dataset_manifest(cfg: MooringDatasetConfig, config_path: Path) -> dict:
+    """The folder manifest (:mod:`~fowt_mdao.surrogates.manifest`) of a configuration.
+
+    The configuration less its name, with the SHA-256 of its base design file in place of that file's path.
+    """
+    design = (Path(config_path).parent / cfg.design).resolve()
+    digest = hashlib.sha256(design.read_bytes()).hexdigest()
+    return cfg.model_dump(mode="json", exclude={"name", "design"}) | {"design_sha256": digest}
+
+
 def generate(
     cfg: MooringDatasetConfig, config_path: Path, out: Path, w: World | None = None, cache_dir=None, progress=None
 ) -> dict[str, int]:
     """Simulate the missing shards of this rank (of ``w``, default serial); returns counts of kept and dropped samples.
 
     Under ``mpiexec`` each rank takes every size-th shard and builds its C1 problems on ``MPI.COMM_SELF``.
+    A folder of shards simulated with another configuration is refused (:func:`dataset_manifest`).
     """
+    claim_folder(out, dataset_manifest(cfg, config_path))
     w = World() if w is None else w
     rank, size = w.rank, w.size
     base = load_design((config_path.parent / cfg.design).resolve())

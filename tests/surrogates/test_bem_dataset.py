@@ -14,8 +14,6 @@ from openmdao.utils.assert_utils import assert_near_equal
 from fowt_mdao.config import InputError
 from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.surrogates.bem_dataset import (
-    MANIFEST,
-    check_manifest,
     dataset_manifest,
     design_features,
     feature_table,
@@ -25,6 +23,7 @@ from fowt_mdao.surrogates.bem_dataset import (
     load_dataset,
     sample_designs,
 )
+from fowt_mdao.surrogates.manifest import MANIFEST, check_manifest
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -104,10 +103,10 @@ def test_a_folder_takes_only_shards_of_its_own_configuration(tmp_path):
     assert json.loads((tmp_path / MANIFEST).read_text()) == dataset_manifest(cfg)
     shards = sorted((tmp_path / "shards").iterdir())
     lidded = BemDatasetConfig.model_validate(tiny(n_designs=2) | {"lid": True})
-    with pytest.raises(InputError, match=r"manifest.json: lid = False: .* asks for True"):
+    with pytest.raises(InputError, match=r"manifest.json: lid = False: the shards here were .* asks for True"):
         generate(lidded, tmp_path)
     assert sorted((tmp_path / "shards").iterdir()) == shards
-    check_manifest(tmp_path, BemDatasetConfig.model_validate(tiny(n_designs=4)))
+    check_manifest(tmp_path, dataset_manifest(BemDatasetConfig.model_validate(tiny(n_designs=4))))
 
 
 @pytest.mark.parametrize(("config", "folder"), [("bem_dataset", "bem"), ("bem_dataset_refined", "bem_refined")])

@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 import yaml
 
-from fowt_mdao.config import load_mooring_dataset_config
+from fowt_mdao.config import InputError, load_mooring_dataset_config
+from fowt_mdao.surrogates.manifest import claim_folder
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES, feasible, sample_doe
-from fowt_mdao.workflows.mooring_samples import generate
+from fowt_mdao.workflows.mooring_samples import dataset_manifest, generate
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -116,3 +117,17 @@ def test_a_zero_wind_level_is_a_wave_only_sea(tmp_path, cache_dir):
     assert counts == {"kept": 1, "infeasible": 0, "failed": 0}
     shard = np.load(tmp_path / "out" / "shards" / "shard_00000.npz")
     assert np.all(np.isfinite(shard["fx"])) and np.std(shard["z_f"]) > 0.0
+
+
+def test_a_folder_takes_only_shards_of_its_own_configuration(tmp_path):
+    """Another seed or base design is refused before a sample is simulated."""
+    path = _cfg(tmp_path, n_samples=4)
+    cfg, out = load_mooring_dataset_config(path), tmp_path / "out"
+    claim_folder(out, dataset_manifest(cfg, path))
+    with pytest.raises(InputError, match=r"manifest.json: seed = 20\d+: the shards here were generated with this"):
+        generate(cfg.model_copy(update={"seed": cfg.seed + 1}), path, out)
+    edited = tmp_path / "edited.yaml"  # the same design with a comment: another file
+    edited.write_text((ROOT / "inputs" / "oc3_reference.yaml").read_text() + "\n# edited\n")
+    with pytest.raises(InputError, match="design_sha256"):
+        generate(cfg.model_copy(update={"design": str(edited)}), path, out)
+    assert not (out / "shards").exists()

@@ -26,8 +26,8 @@ def _cmd_bem_dataset(args) -> int:
     bar = tqdm(desc=f"bem-dataset rank {rank}/{size} (shards)", disable=rank != 0 and not args.verbose)
 
     def progress(done: int, total: int) -> None:
-        bar.total = total
-        bar.update(1)
+        bar.total, bar.n = total, done
+        bar.refresh()
 
     Path(args.out).mkdir(parents=True, exist_ok=True)
     written = generate(cfg, Path(args.out), rank=rank, size=size, progress=progress)

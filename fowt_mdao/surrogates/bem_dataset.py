@@ -215,6 +215,8 @@ def generate(
 ) -> list[int]:
     """Solve the missing shards assigned to this rank; returns the shard numbers written now.
 
+    ``progress(done, total)`` is called with 0 first, then after each shard of the rank's ``total``.
+
     Raises
     ------
     InputError
@@ -228,6 +230,8 @@ def generate(
     mine = [k for k in range(rank, n_shards, size) if not shard_path(out, k).exists()]
     for k in mine:  # this rank's shards only: another rank may be writing its own
         remove_stale_temporaries(shard_path(out, k).parent, shard_path(out, k).name)
+    if progress is not None:
+        progress(0, len(mine))
     written = []
     for done, k in enumerate(mine):
         if shard_path(out, k).exists():  # another process finished it meanwhile

@@ -5,7 +5,8 @@
 # coefficient over its peak falls from 55.7 % (B33 at 2.5 rad/s) to 3.9 %, for 1.7 times the
 # solve time. Generate with
 #   OMP_NUM_THREADS=1 .venv/bin/mpiexec -n 2 .venv/bin/fowt-mdao bem-dataset datasets/bem_dataset_refined.yaml --out datasets/bem_refined
-# (resumable: a rerun solves only the missing shards).
+# (resumable: a rerun solves only the missing shards), and train on it with
+#   .venv/bin/fowt-mdao bem-train --data datasets/bem_refined --dataset-config datasets/bem_dataset_refined.yaml --config datasets/bem_training_quick.yaml --workers 2
 name: spar BEM dataset, Table 5 lattice, refined lidded mesh
 seed: 20261213
 n_designs: 1800

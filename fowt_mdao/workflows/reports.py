@@ -4,6 +4,7 @@ from pathlib import Path
 
 import numpy as np
 
+from fowt_mdao.config.errors import InputError
 from fowt_mdao.io.files import atomic_write
 from fowt_mdao.io.surrogate_plots import plot_nrmse_trend, plot_residual_diagnostics, plot_true_vs_predicted
 from fowt_mdao.surrogates.bem_dataset import (
@@ -168,9 +169,17 @@ def mooring_report(
     from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics
     from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
     from fowt_mdao.surrogates.mooring_train import load_records, record_baselines, record_layouts
+    from fowt_mdao.surrogates.training import content_hash
 
     sur = MooringPredictor.load(model_path)
     recs = load_records(data_dir)
+    trained_on = sur.metadata.get("content_sha256")
+    if trained_on is not None and content_hash(recs) != trained_on:  # its test ids would name other samples
+        folders = " ".join(map(str, [data_dir] if isinstance(data_dir, str | Path) else data_dir))
+        raise InputError(
+            folders, "records' SHA-256", content_hash(recs),
+            f"not the data {model_path} was trained on ({trained_on}); regenerate them with `make mooring-datasets`",
+        )  # fmt: skip
     physics = BaselinePhysics.from_dict(sur.metadata["baseline"])
     layouts = record_layouts(recs["variables"], physics.chain)
     dt = sur.metadata["sample_dt_s"]

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from openmdao.utils.assert_utils import assert_near_equal
 
+from fowt_mdao.config.errors import InputError
 from fowt_mdao.physics.mooring import ChainProperties
 from fowt_mdao.surrogates.domain_errors import SurrogateDomainError
 from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics, quasi_static_loads, sample_layout
@@ -105,6 +106,13 @@ def test_report(tmp_path):
     metrics = mooring_report(tmp_path / "m.npz", tmp_path / "data", tmp_path / "r.md", tmp_path / "fig", n_examples=1)
     assert "| MAPE |" in (tmp_path / "r.md").read_text() and set(metrics) == {"fx_mean", "fx_std", "fz_mean", "fz_std"}
     assert len(list((tmp_path / "fig").glob("mooring_F*_sample*.png"))) == 2
+    shard = next((tmp_path / "data" / "shards").glob("shard_*.npz"))  # one record changed after training
+    arrays = dict(np.load(shard))
+    arrays["fx"][0, 0] += 1.0
+    np.savez(shard, **arrays)
+    with pytest.raises(InputError, match="records' SHA-256 = .*not the data .*m.npz was trained on"):
+        mooring_report(tmp_path / "m.npz", tmp_path / "data", tmp_path / "r2.md", tmp_path / "fig", n_examples=1)
+    assert not (tmp_path / "r2.md").exists()
 
 
 def test_residual_target_learns_only_the_dynamics(tmp_path):

@@ -87,9 +87,12 @@ def _cmd_mooring_dataset(args) -> int:
 
 
 def _cmd_mooring_train(args) -> int:
+    from fowt_mdao.config import load_mooring_dataset_config
     from fowt_mdao.surrogates.mooring_train import train_from_files
+    from fowt_mdao.workflows.mooring_samples import check_training_folders
 
     data = [Path(d) for d in args.data or SHIPPED_MOORING_DATA]
+    check_training_folders(load_mooring_dataset_config(args.dataset_config), Path(args.dataset_config), data)
     train_from_files(data, Path(args.dataset_config), Path(args.config), Path(args.out), args.workers)
     return 0
 

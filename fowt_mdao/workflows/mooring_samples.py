@@ -10,6 +10,7 @@ re-run; under ``mpiexec`` each rank takes every size-th shard. The folder's mani
 """
 
 import hashlib
+import json
 from pathlib import Path
 
 import numpy as np
@@ -21,7 +22,7 @@ from fowt_mdao.io.files import remove_stale_temporaries, write_npz
 from fowt_mdao.parallel import World
 from fowt_mdao.physics.mooring import line_fairlead_motion, most_loaded_line
 from fowt_mdao.physics.physics_errors import PhysicsError
-from fowt_mdao.surrogates.manifest import claim_folder
+from fowt_mdao.surrogates.manifest import MANIFEST, claim_folder
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES, design_variant, feasible, sample_doe
 
 
@@ -137,3 +138,27 @@ def generate(
         if progress is not None:
             progress(done + 1, len(mine), counts)
     return counts
+
+
+#: manifest keys that every folder a mooring surrogate trains on shares with the training's dataset config
+TRAINING_KEYS = ("sample_dt_s", "design_sha256")
+
+
+def check_training_folders(cfg: MooringDatasetConfig, config_path: Path, data_dirs: list[Path]) -> None:
+    """Raise :class:`InputError` if a folder's shards were sampled at another step or from another base design.
+
+    ``mooring-train`` takes the sampling step and the line physics from one dataset config; folders
+    generated with other DOEs or seas combine, but not with another step or design. A folder without
+    a manifest passes.
+    """
+    expected = dataset_manifest(cfg, config_path)
+    for folder in data_dirs:
+        path = Path(folder) / MANIFEST
+        if path.exists():
+            have = json.loads(path.read_text())
+            for key in TRAINING_KEYS:
+                if have.get(key) != expected[key]:
+                    raise InputError(
+                        path, key, have.get(key),
+                        f"the training's dataset config {config_path} has {expected[key]!r}; train these folders apart",
+                    )  # fmt: skip

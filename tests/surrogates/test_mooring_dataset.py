@@ -9,7 +9,7 @@ import yaml
 from fowt_mdao.config import InputError, load_mooring_dataset_config
 from fowt_mdao.surrogates.manifest import claim_folder
 from fowt_mdao.surrogates.mooring_dataset import VARIABLES, feasible, sample_doe
-from fowt_mdao.workflows.mooring_samples import dataset_manifest, generate
+from fowt_mdao.workflows.mooring_samples import check_training_folders, dataset_manifest, generate
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -131,3 +131,16 @@ def test_a_folder_takes_only_shards_of_its_own_configuration(tmp_path):
     with pytest.raises(InputError, match="design_sha256"):
         generate(cfg.model_copy(update={"design": str(edited)}), path, out)
     assert not (out / "shards").exists()
+
+
+def test_training_folders_share_the_step_and_the_base_design(tmp_path):
+    """Folders of other DOEs and seas train together; one sampled at another step is refused by name."""
+    path = _cfg(tmp_path, n_samples=4)
+    cfg = load_mooring_dataset_config(path)
+    same, other_doe, other_step = (tmp_path / name for name in ("same", "other_doe", "other_step"))
+    claim_folder(same, dataset_manifest(cfg, path))
+    claim_folder(other_doe, dataset_manifest(cfg.model_copy(update={"seed": cfg.seed + 1}), path))
+    claim_folder(other_step, dataset_manifest(cfg.model_copy(update={"sample_dt_s": 0.05}), path))
+    check_training_folders(cfg, path, [same, other_doe, tmp_path / "no_manifest"])
+    with pytest.raises(InputError, match=r"other_step/manifest.json: sample_dt_s = 0.05: the training's dataset config"):
+        check_training_folders(cfg, path, [same, other_step])

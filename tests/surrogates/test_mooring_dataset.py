@@ -142,5 +142,5 @@ def test_training_folders_share_the_step_and_the_base_design(tmp_path):
     claim_folder(other_doe, dataset_manifest(cfg.model_copy(update={"seed": cfg.seed + 1}), path))
     claim_folder(other_step, dataset_manifest(cfg.model_copy(update={"sample_dt_s": 0.05}), path))
     check_training_folders(cfg, path, [same, other_doe, tmp_path / "no_manifest"])
-    with pytest.raises(InputError, match=r"other_step/manifest.json: sample_dt_s = 0.05: the training's dataset config"):
+    with pytest.raises(InputError, match=r"other_step/manifest.json: sample_dt_s = 0.05: the training"):
         check_training_folders(cfg, path, [same, other_step])

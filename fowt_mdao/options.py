@@ -95,6 +95,7 @@ def bem_options(d: Design, solver: str, cache_dir=None, progress=None) -> dict:
         n_azimuth=d.hydro.n_azimuth,
         waterline_refinement=d.hydro.waterline_refinement,
         lid=d.hydro.lid,
+        min_panels_per_wavelength=d.hydro.min_panels_per_wavelength,
         cache_dir=cache_dir,
         on_done=progress,
     )

@@ -42,3 +42,8 @@ def test_bem_learning_curve_table_is_rendered_from_its_json():
 def test_bem_mesh_rule_table_is_rendered_from_its_json():
     result = json.loads((ROOT / "benchmarks" / "results_bem_mesh_rule.json").read_text())
     assert _module("bem_mesh_rule").render(result) in (ROOT / "README.md").read_text()
+
+
+def test_bem_top_frequency_table_is_rendered_from_its_json():
+    result = json.loads((ROOT / "benchmarks" / "results_bem_top_frequency.json").read_text())
+    assert _module("bem_top_frequency").render(result) in (ROOT / "README.md").read_text()

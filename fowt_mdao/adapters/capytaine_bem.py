@@ -40,6 +40,25 @@ def panel_size_for(omega_max: float, water_depth: float, g: float, max_panel_siz
     return min(max_panel_size, wavelength(omega_max, water_depth, g) / 4.0)
 
 
+def frequency_meshes(
+    omega: np.ndarray, panel_size: float, min_panels_per_wavelength: int, water_depth: float, g: float
+) -> dict[float, np.ndarray]:
+    """The frequencies solved on each panel size, ``panel_size`` first (possibly none of them).
+
+    ``panel_size`` takes the frequencies whose wavelength it divides at least
+    ``min_panels_per_wavelength`` times; each other frequency gets a mesh of that many panels per
+    its wavelength. With the default four and ``panel_size`` from :func:`panel_size_for`, every
+    frequency is on the one mesh.
+    """
+    omega = np.asarray(omega, float)
+    lam = np.array([wavelength(w, water_depth, g) for w in omega])
+    own = lam / min_panels_per_wavelength < panel_size
+    groups = {panel_size: omega[~own]}
+    for size in sorted(set((lam[own] / min_panels_per_wavelength).tolist()), reverse=True):
+        groups[size] = omega[own][lam[own] / min_panels_per_wavelength == size]
+    return groups
+
+
 #: the lid's depth below the waterline, in heights of the hull's top panel
 LID_DEPTH_IN_TOP_PANELS = 1.0 / 3.0
 
@@ -138,12 +157,16 @@ def solve_bem(
     n_azimuth: int,
     waterline_refinement: int = 0,
     lid: bool = False,
+    min_panels_per_wavelength: int = 4,
 ) -> HydroCoefficients:
     """Radiation and diffraction (heading 0) at every ``omega`` plus the infinite-frequency limit.
 
     Each frequency uses finite depth where the depth is below half a wavelength and infinite
     depth otherwise. Capytaine's exp(-i omega t) excitation is conjugated to exp(+i omega t).
-    The mesh is :func:`mesh_spec`'s, with ``waterline_refinement`` and ``lid``.
+    The mesh is :func:`mesh_spec`'s, with ``waterline_refinement`` and ``lid``; a frequency whose
+    wavelength spans fewer than ``min_panels_per_wavelength`` panels of ``panel_size`` is solved on a
+    finer mesh of its own (:func:`frequency_meshes`), after the others, and the infinite-frequency
+    limit on the ``panel_size`` mesh.
 
     Raises
     ------
@@ -154,18 +177,20 @@ def solve_bem(
     cpt = require("capytaine", "core")
     froude_krylov = require("capytaine.bem.airy_waves", "core").froude_krylov_force
     logging.getLogger("capytaine").setLevel(logging.ERROR)
-    body = capytaine_body(mesh_spec(profile, panel_size, n_azimuth, waterline_refinement, lid))
+    groups = frequency_meshes(omega, panel_size, min_panels_per_wavelength, water_depth, g)
     problems = []
-    for w in list(omega) + [np.inf]:
-        depth = water_depth if np.isfinite(w) and water_depth < wavelength(w, water_depth, g) / 2 else np.inf
-        problems += [
-            cpt.RadiationProblem(body=body, radiating_dof=d, omega=w, water_depth=depth, rho=rho, g=g)
-            for d in _DOF_NAMES
-        ]
-        if np.isfinite(w):
-            problems.append(
-                cpt.DiffractionProblem(body=body, wave_direction=0.0, omega=w, water_depth=depth, rho=rho, g=g)
-            )
+    for size, group in groups.items():
+        body = capytaine_body(mesh_spec(profile, size, n_azimuth, waterline_refinement, lid))
+        for w in [*group, np.inf] if size == panel_size else group:
+            depth = water_depth if np.isfinite(w) and water_depth < wavelength(w, water_depth, g) / 2 else np.inf
+            problems += [
+                cpt.RadiationProblem(body=body, radiating_dof=d, omega=w, water_depth=depth, rho=rho, g=g)
+                for d in _DOF_NAMES
+            ]
+            if np.isfinite(w):
+                problems.append(
+                    cpt.DiffractionProblem(body=body, wave_direction=0.0, omega=w, water_depth=depth, rho=rho, g=g)
+                )
     try:
         with contextlib.redirect_stdout(io.StringIO()), _seeded_prony():
             results = cpt.BEMSolver().solve_all(problems, progress_bar=False)

@@ -11,6 +11,8 @@ from fowt_mdao.components._dof import DOFS
 from fowt_mdao.physics.hydro_coefficients import RADIATION_PAIRS, HydroCoefficients
 from fowt_mdao.physics.spar_geometry import SparProfile
 
+#: mesh options of the uniform mesh, left out of its cache keys (which predate them)
+UNIFORM_MESH = {"waterline_refinement": 0, "lid": False, "min_panels_per_wavelength": 4}
 _A_UNITS = {(0, 0): "kg", (0, 2): "kg*m", (1, 1): "kg", (2, 2): "kg*m**2"}
 _B_UNITS = {(0, 0): "N*s/m", (0, 2): "N*s/rad", (1, 1): "N*s/m", (2, 2): "N*m*s/rad"}
 _X_UNITS = ("N/m", "N/m", "N*m/m")
@@ -95,6 +97,9 @@ class CapytaineBEM(om.ExplicitComponent):
             "waterline_refinement", types=int, default=0, desc="halvings of the top panel towards the waterline"
         )
         self.options.declare("lid", types=bool, default=False, desc="interior lid against irregular frequencies")
+        self.options.declare(
+            "min_panels_per_wavelength", types=int, default=4, desc="finer meshes for the frequencies that need them"
+        )
         self.options.declare("cache_dir", default=None, allow_none=True, desc="BEM cache folder")
 
         self.options.declare("label", types=str, default="design", desc="label passed to on_done")
@@ -126,6 +131,7 @@ class CapytaineBEM(om.ExplicitComponent):
         panel = panel_size_for(float(omega.max()), opt["water_depth"], opt["g"], opt["max_panel_size"])
         mesh = {"waterline_refinement": opt["waterline_refinement"], "lid": opt["lid"]}
         self.n_panels = mesh_spec(profile, panel, opt["n_azimuth"], **mesh).n_panels
+        mesh["min_panels_per_wavelength"] = opt["min_panels_per_wavelength"]
         key = cache_key(
             solver="capytaine",
             capytaine=importlib.metadata.version("capytaine"),
@@ -137,7 +143,7 @@ class CapytaineBEM(om.ExplicitComponent):
             g=opt["g"],
             panel=panel,
             n_azimuth=opt["n_azimuth"],
-            **{k: v for k, v in mesh.items() if v},  # the uniform mesh keeps its earlier keys
+            **{k: v for k, v in mesh.items() if v != UNIFORM_MESH[k]},  # the uniform mesh keeps its earlier keys
         )
         coeffs, _ = cached(
             key,

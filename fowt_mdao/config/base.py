@@ -23,3 +23,5 @@ class PanelMesh(StrictModel):
     """Times the hull's top panel is halved towards the waterline (0: uniform panels up the side)."""
     lid: bool = False
     """A lid over the hull's interior free surface, against the interior problem's irregular frequencies."""
+    min_panels_per_wavelength: int = Field(4, ge=4, le=24)
+    """Panels per wavelength at every frequency: one that the mesh resolves less finely is solved on a finer mesh."""

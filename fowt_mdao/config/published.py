@@ -59,6 +59,7 @@ NAMED_UNITS = {
     "axial_added_mass_coefficient": "1",
     "n_azimuth": "1",
     "waterline_refinement": "1",
+    "min_panels_per_wavelength": "1",
     "seed": "1",
     "viscous_rtol": "1",
     "generator_efficiency": "1",

@@ -101,8 +101,9 @@ def solve_design(
     panel = panel_size_for(float(omega.max()), cfg.water_depth_m, cfg.gravity_m_s2, cfg.max_panel_size_m)
     t0 = time.perf_counter()
     h = solve_bem(
-        profile, omega, cfg.water_depth_m, cfg.rho_water_kg_m3, cfg.gravity_m_s2, panel, cfg.n_azimuth, *mesh_rule(cfg)
-    )
+        profile, omega, cfg.water_depth_m, cfg.rho_water_kg_m3, cfg.gravity_m_s2, panel, cfg.n_azimuth,
+        cfg.waterline_refinement, cfg.lid, cfg.min_panels_per_wavelength,
+    )  # fmt: skip
     seconds = time.perf_counter() - t0
     a_inf = np.array([h.added_mass_inf[i, j] for i, j in RADIATION_PAIRS])
     return target_columns(h), a_inf, seconds
@@ -116,18 +117,28 @@ def target_columns(h) -> np.ndarray:
     return np.column_stack(cols)
 
 
+def predicted_targets(predictor, drafts, radii, omega: np.ndarray) -> np.ndarray:
+    """A surrogate's targets (designs, n_omega, 14) in :data:`TARGETS` order (``predict(draft, radii, omega)``)."""
+    designs = zip(drafts, radii, strict=True)
+    return np.stack([target_columns(predictor.predict(float(d), r, omega)) for d, r in designs])
+
+
+def _nrmse(pred: np.ndarray, true: np.ndarray) -> np.ndarray:
+    """RMS of |pred - true| over the frequencies (axis 1) over the peak |true|: (designs, columns)."""
+    return np.sqrt(np.mean(np.abs(pred - true) ** 2, axis=1)) / np.max(np.abs(true), axis=1)
+
+
+def _complex_excitation(targets: np.ndarray) -> np.ndarray:
+    return targets[..., 8::2] + 1j * targets[..., 9::2]
+
+
 def design_nrmse(predictor, drafts, radii, omega: np.ndarray, targets: np.ndarray) -> np.ndarray:
     """NRMSE (designs, 14) of a predictor against solved targets, per design and per coefficient.
 
     The RMS error over the frequencies over the peak |value| of the solved coefficient; never pooled
-    across coefficients. ``predictor`` has ``predict(draft, radii, omega)`` (a BEM surrogate);
-    ``targets`` are (designs, n_omega, 14) in :data:`TARGETS` order.
+    across coefficients. ``targets`` are (designs, n_omega, 14) in :data:`TARGETS` order.
     """
-    out = np.empty((len(drafts), len(TARGETS)))
-    for k, (draft, r) in enumerate(zip(drafts, radii, strict=True)):
-        pred, true = target_columns(predictor.predict(float(draft), r, omega)), targets[k]
-        out[k] = np.sqrt(np.mean((pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
-    return out
+    return _nrmse(predicted_targets(predictor, drafts, radii, omega), np.asarray(targets))
 
 
 #: the excitation scored as one complex coefficient per DOF (:func:`excitation_nrmse`)
@@ -141,12 +152,22 @@ def excitation_nrmse(predictor, drafts, radii, omega: np.ndarray, targets: np.nd
     by :func:`design_nrmse`, are each measured against their own peak, which for the heave of some
     spars is a fraction of a percent of the coefficient's modulus.
     """
-    out = np.empty((len(drafts), len(EXCITATIONS)))
-    for k, (draft, r) in enumerate(zip(drafts, radii, strict=True)):
-        pred = predictor.predict(float(draft), r, omega).excitation
-        true = targets[k][:, 8::2] + 1j * targets[k][:, 9::2]
-        out[k] = np.sqrt(np.mean(np.abs(pred - true) ** 2, axis=0)) / np.max(np.abs(true), axis=0)
-    return out
+    pred = predicted_targets(predictor, drafts, radii, omega)
+    return _nrmse(_complex_excitation(pred), _complex_excitation(np.asarray(targets)))
+
+
+#: the columns of :func:`solution_nrmse`: added mass and damping, then the complex excitations
+SOLUTION_COLUMNS = (*TARGETS[:8], *EXCITATIONS)
+
+
+def solution_nrmse(targets: np.ndarray, reference: np.ndarray) -> np.ndarray:
+    """NRMSE (designs, 11) of targets (designs, n_omega, 14) against a reference for the same designs.
+
+    In :data:`SOLUTION_COLUMNS` order: A and B as :func:`design_nrmse`, X as :func:`excitation_nrmse`;
+    e.g. one mesh's solutions against another's, or a surrogate's :func:`predicted_targets`.
+    """
+    t, r = np.asarray(targets), np.asarray(reference)
+    return np.hstack([_nrmse(t[..., :8], r[..., :8]), _nrmse(_complex_excitation(t), _complex_excitation(r))])
 
 
 #: the damping coefficients and their (row, column) in the 3 x 3 surge-heave-pitch matrix
@@ -181,14 +202,13 @@ def haskind_consistency(omega: np.ndarray, targets: np.ndarray, env: dict) -> np
 
 
 def n_panels(cfg: BemDatasetConfig, draft: float, radii: np.ndarray, omega: np.ndarray) -> int:
-    """Panel count of a design's mesh."""
+    """Panel count of a design's mesh (the one of most frequencies; see ``solve_bem``)."""
     panel = panel_size_for(float(omega.max()), cfg.water_depth_m, cfg.gravity_m_s2, cfg.max_panel_size_m)
-    return mesh_spec(make_profile(radii, draft), panel, cfg.n_azimuth, *mesh_rule(cfg)).n_panels
+    return mesh_spec(make_profile(radii, draft), panel, cfg.n_azimuth, cfg.waterline_refinement, cfg.lid).n_panels
 
 
-def mesh_rule(cfg: BemDatasetConfig) -> tuple[int, bool]:
-    """The configuration's waterline refinement and lid (:func:`~fowt_mdao.adapters.capytaine_bem.mesh_spec`)."""
-    return cfg.waterline_refinement, cfg.lid
+#: the configuration keys of a dataset's mesh rule (recorded in model files)
+MESH_KEYS = ("max_panel_size_m", "n_azimuth", "waterline_refinement", "lid", "min_panels_per_wavelength")
 
 
 def _write_shard(path: Path, **arrays) -> None:

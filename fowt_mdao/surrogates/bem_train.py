@@ -14,6 +14,7 @@ from fowt_mdao.config.bem_dataset_schema import BemDatasetConfig
 from fowt_mdao.io.files import remove_stale_temporaries, write_json
 from fowt_mdao.surrogates.bem_dataset import (
     INPUTS,
+    MESH_KEYS,
     TARGETS,
     dataset_manifest,
     feature_table,
@@ -136,7 +137,7 @@ def train_bem_surrogate(
         },
         "mass_rule": dataset_cfg.mass.model_dump(),
         "environment": env,
-        "mesh": dataset_cfg.model_dump(include={"max_panel_size_m", "n_azimuth", "waterline_refinement", "lid"}),
+        "mesh": dataset_cfg.model_dump(include=set(MESH_KEYS)),
         "dataset": {
             "name": dataset_cfg.name,
             "n_designs": int(data["draft"].size),

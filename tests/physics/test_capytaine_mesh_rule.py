@@ -13,7 +13,13 @@ from openmdao.utils.assert_utils import assert_near_equal
 from scipy.special import jn_zeros
 
 from fowt_mdao import om
-from fowt_mdao.adapters.capytaine_bem import LID_DEPTH_IN_TOP_PANELS, capytaine_body, mesh_spec, solve_bem
+from fowt_mdao.adapters.capytaine_bem import (
+    LID_DEPTH_IN_TOP_PANELS,
+    capytaine_body,
+    frequency_meshes,
+    mesh_spec,
+    solve_bem,
+)
 from fowt_mdao.components.bem import CapytaineBEM
 from fowt_mdao.physics.haskind import haskind_damping, haskind_factor
 from fowt_mdao.physics.spar_geometry import SparProfile, make_profile
@@ -112,3 +118,25 @@ def test_capytaine_component_solves_on_the_refined_lidded_mesh(solutions, tmp_pa
     plain = problem()  # another cache entry: the mesh rule is part of the key
     assert_near_equal(plain.get_val("B11"), solutions[False].damping[:, 0, 0], 1e-12)
     assert len(list(tmp_path.glob("*.npz"))) == 2
+
+
+def test_frequencies_that_need_finer_panels_get_a_mesh_each():
+    """Deep water: wavelength 2 pi g / omega^2, so 8 panels of 2 m take every frequency up to 1.96 rad/s."""
+    groups = frequency_meshes(np.array([0.5, 1.0, 2.0, 2.6, 3.0]), 2.0, 8, np.inf, G)
+    lam = 2 * np.pi * G / np.array([2.0, 2.6, 3.0]) ** 2
+    assert list(groups) == [2.0, *(lam / 8)]
+    assert [g.tolist() for g in groups.values()] == [[0.5, 1.0], [2.0], [2.6], [3.0]]
+    assert list(frequency_meshes(np.array([2.6, 3.0]), 0.5, 4, np.inf, G)) == [0.5]  # already fine enough
+    assert frequency_meshes(np.array([3.0]), 2.0, 8, np.inf, G)[2.0].size == 0  # only A_inf on the 2 m mesh
+
+
+def test_a_frequency_on_its_own_mesh_is_that_mesh_solved_alone():
+    """The split solve equals solving each group on its panel size; A_inf comes from the coarse mesh."""
+    omega = np.array([1.0, 2.6])
+    split = solve_bem(CYLINDER, omega, np.inf, RHO, G, 2.0, 64, 3, True, min_panels_per_wavelength=8)
+    coarse = solve_bem(CYLINDER, omega[:1], np.inf, RHO, G, 2.0, 64, 3, True)
+    fine = solve_bem(CYLINDER, omega[1:], np.inf, RHO, G, 2 * np.pi * G / 2.6**2 / 8, 64, 3, True)
+    for name in ("added_mass", "damping", "excitation"):
+        assert np.array_equal(getattr(split, name)[0], getattr(coarse, name)[0]), name
+        assert np.array_equal(getattr(split, name)[1], getattr(fine, name)[0]), name
+    assert np.array_equal(split.added_mass_inf, coarse.added_mass_inf)

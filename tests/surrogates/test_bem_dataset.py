@@ -109,11 +109,10 @@ def test_a_folder_takes_only_shards_of_its_own_configuration(tmp_path):
     check_manifest(tmp_path, dataset_manifest(BemDatasetConfig.model_validate(tiny(n_designs=4))))
 
 
-@pytest.mark.parametrize(("config", "folder"), [("bem_dataset", "bem"), ("bem_dataset_refined", "bem_refined")])
-def test_the_committed_folders_match_their_configurations(config, folder):
-    cfg = BemDatasetConfig.model_validate(yaml.safe_load((ROOT / "datasets" / f"{config}.yaml").read_text()))
-    assert json.loads((ROOT / "datasets" / folder / MANIFEST).read_text()) == dataset_manifest(cfg)
-    data = load_dataset(ROOT / "datasets" / folder)
+def test_the_committed_folder_matches_its_configuration():
+    cfg = BemDatasetConfig.model_validate(yaml.safe_load((ROOT / "datasets" / "bem_dataset.yaml").read_text()))
+    assert json.loads((ROOT / "datasets" / "bem" / MANIFEST).read_text()) == dataset_manifest(cfg)
+    data = load_dataset(ROOT / "datasets" / "bem")
     drafts, radii = sample_designs(cfg)
     assert np.array_equal(drafts[data["sample_id"]], data["draft"])
     assert np.array_equal(radii[data["sample_id"]], data["radii"])

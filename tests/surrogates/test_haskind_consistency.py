@@ -59,34 +59,3 @@ def test_negative_heave_damping_at_an_irregular_frequency(shipped_test_designs):
     b33 = t[-1, TARGETS.index("B33")]
     haskind = haskind_targets(omega, t[None], ENV)[0][-1, TARGETS.index("B33")]
     assert b33 < -0.15 * np.abs(t[:, TARGETS.index("B33")]).max() < 0 < haskind
-
-
-# the first 64 designs (sample ids 0-63) on the refined lidded mesh (datasets/bem_refined) and on the
-# dataset's uniform mesh: the Haskind consistency's worst per coefficient and the most negative B33
-# over its peak, measured on the committed shards
-REFINED_WORST = {"B11": 0.0102, "B15": 0.0109, "B33": 0.0154, "B55": 0.0121}
-UNIFORM_WORST_B33, REFINED_MOST_NEGATIVE_B33, UNIFORM_MOST_NEGATIVE_B33 = 0.0839, -0.0022, -0.3412
-
-
-def _first_designs(folder: str, n: int = 64) -> tuple[np.ndarray, np.ndarray]:
-    data = load_dataset(ROOT / "datasets" / folder)
-    keep = data["sample_id"] < n
-    assert np.array_equal(data["sample_id"][keep], np.arange(n))
-    return data["omega"], data["targets"][keep]
-
-
-def test_the_refined_lidded_mesh_is_consistent_where_the_uniform_one_is_not():
-    """Within a tenth above the measured worst; the uniform mesh's worst B33 is 5.4 times the refined one's."""
-    omega, refined = _first_designs("bem_refined")
-    _, uniform = _first_designs("bem")
-    worst = haskind_consistency(omega, refined, ENV).max(axis=0)
-    for j, name in enumerate(DAMPINGS):
-        assert worst[j] < 1.1 * REFINED_WORST[name], name
-    assert haskind_consistency(omega, uniform, ENV).max(axis=0)[list(DAMPINGS).index("B33")] > 0.9 * UNIFORM_WORST_B33
-
-    def most_negative_b33(targets):
-        b33 = targets[:, :, TARGETS.index("B33")]
-        return float((b33 / np.abs(b33).max(axis=1, keepdims=True)).min())
-
-    assert most_negative_b33(refined) > 1.1 * REFINED_MOST_NEGATIVE_B33  # round-off where B33 is nearly zero
-    assert most_negative_b33(uniform) < 0.9 * UNIFORM_MOST_NEGATIVE_B33

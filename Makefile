@@ -5,7 +5,7 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 DEMO   := $(VENV)/.installed-demo
 
-.PHONY: demo test test-slow lint bench bench-speed bench-mpi clean
+.PHONY: demo test test-slow lint bench bench-speed bench-mpi mooring-datasets clean
 
 # `make demo` needs only what `run` needs; `make test` adds the extras the tests use.
 $(DEMO): pyproject.toml
@@ -39,6 +39,14 @@ bench-speed: $(STAMP)
 
 bench-mpi: $(STAMP)
 	$(PY) benchmarks/bench_mpi.py
+
+# The mooring surrogate's three training datasets (not committed): each run resumes where it stopped,
+# and mooring-report refuses records whose SHA-256 is not that of the shipped model's training data.
+mooring-datasets: $(STAMP)
+	for name in "" _taut _swell; do \
+		$(VENV)/bin/fowt-mdao mooring-dataset datasets/mooring_dataset$$name.yaml --out datasets/mooring$$name || exit 1; \
+	done
+	$(VENV)/bin/fowt-mdao mooring-report --out reports/mooring_surrogate.md --figures reports/figures
 
 clean:
 	rm -rf $(VENV) results .pytest_cache

@@ -178,7 +178,7 @@ def mooring_report(
         folders = " ".join(map(str, [data_dir] if isinstance(data_dir, str | Path) else data_dir))
         raise InputError(
             folders, "records' SHA-256", content_hash(recs),
-            f"not the data {model_path} was trained on ({trained_on}); regenerate them with `make mooring-datasets`",
+            f"not the data {model_path} was trained on ({trained_on}); `make mooring-datasets` regenerates them",
         )  # fmt: skip
     physics = BaselinePhysics.from_dict(sur.metadata["baseline"])
     layouts = record_layouts(recs["variables"], physics.chain)

@@ -2,7 +2,9 @@
 
 The BEM dataset's mesh (2.5 m panels, uniform up the side, no lid) is compared with the same
 panels refined towards the waterline (``waterline_refinement: 4``), with that refinement and an
-interior lid (``lid: true``), and with a fine mesh without a lid, all against a fine reference
+interior lid (``lid: true``), with three halvings, the lid and eight panels per wavelength
+(``min_panels_per_wavelength: 8``, the rule of ``datasets/bem_dataset_refined.yaml``) and with a
+fine mesh without a lid, all against a fine reference
 (1.2 m panels, ``waterline_refinement: 5``, lid) on six dataset spars: the three test designs of
 the shipped BEM surrogate with the worst B33 (202, 567, 1628), two others of its test designs (2,
 12) and training design 22, at eight frequencies from 0.3 to 2.5 rad/s in the dataset's 320 m
@@ -32,14 +34,15 @@ ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "benchmarks" / "results_bem_mesh_rule.json"
 SAMPLES = (202, 567, 1628, 2, 12, 22)
 OMEGA = np.array([0.3, 0.6, 0.9, 1.1, 1.24, 1.5, 2.0, 2.5])
-#: mesh rules: largest panel [m], waterline refinement, lid
+#: mesh rules: largest panel [m], waterline refinement, lid, least panels per wavelength
 RULES = {
-    "dataset (uniform, no lid)": (2.5, 0, False),
-    "waterline refinement 4": (2.5, 4, False),
-    "waterline refinement 4 + lid": (2.5, 4, True),
-    "fine, no lid (1.2 m, refinement 5)": (1.2, 5, False),
+    "dataset (uniform, no lid)": (2.5, 0, False, 4),
+    "waterline refinement 4": (2.5, 4, False, 4),
+    "waterline refinement 4 + lid": (2.5, 4, True, 4),
+    "waterline refinement 3 + lid, 8 panels per wavelength": (2.5, 3, True, 8),
+    "fine, no lid (1.2 m, refinement 5)": (1.2, 5, False, 4),
 }
-REFERENCE = (1.2, 5, True)
+REFERENCE = (1.2, 5, True, 4)
 COEFFICIENTS = {
     "A11": lambda h: h.added_mass[:, 0, 0],
     "A33": lambda h: h.added_mass[:, 1, 1],
@@ -53,13 +56,13 @@ COEFFICIENTS = {
 }
 
 
-def _solve(cfg, draft: float, radii: np.ndarray, rule: tuple[float, int, bool]):
-    max_panel, refinement, lid = rule
+def _solve(cfg, draft: float, radii: np.ndarray, rule: tuple[float, int, bool, int]):
+    max_panel, refinement, lid, per_wavelength = rule
     panel = panel_size_for(float(OMEGA.max()), cfg.water_depth_m, cfg.gravity_m_s2, max_panel)
     start = time.perf_counter()
     h = solve_bem(
         make_profile(radii, draft), OMEGA, cfg.water_depth_m, cfg.rho_water_kg_m3, cfg.gravity_m_s2, panel,
-        cfg.n_azimuth, refinement, lid,
+        cfg.n_azimuth, refinement, lid, per_wavelength,
     )  # fmt: skip
     return h, time.perf_counter() - start
 

@@ -118,6 +118,11 @@ def test_capytaine_component_solves_on_the_refined_lidded_mesh(solutions, tmp_pa
     plain = problem()  # another cache entry: the mesh rule is part of the key
     assert_near_equal(plain.get_val("B11"), solutions[False].damping[:, 0, 0], 1e-12)
     assert len(list(tmp_path.glob("*.npz"))) == 2
+    split = problem(waterline_refinement=4, lid=True, min_panels_per_wavelength=8)  # 2.6 rad/s on 1.14 m panels
+    direct = solve_bem(CYLINDER, OMEGA, np.inf, RHO, G, 2.0, 64, 4, True, 8)
+    assert_near_equal(split.get_val("B11"), direct.damping[:, 0, 0], 1e-12)
+    assert abs(split.get_val("B11")[1] - prob.get_val("B11")[1]) > 1e-3 * abs(prob.get_val("B11")[1])
+    assert len(list(tmp_path.glob("*.npz"))) == 3
 
 
 def test_frequencies_that_need_finer_panels_get_a_mesh_each():

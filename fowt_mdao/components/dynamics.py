@@ -21,7 +21,7 @@ from fowt_mdao.physics.frequency_domain import (
     impedance,
     moment_density,
     solve_linearised,
-    solve_motion,
+    solve_motions,
     spectral_std,
     velocity_moments,
 )
@@ -292,7 +292,7 @@ class FrequencyDomainDynamics(_Dynamics):
     def _solve(self, inputs, st: _State):
         b_visc = viscous_matrix(*(inputs[name].item() for name in VISCOUS))
         zmat = impedance(st.omega, st.m, st.a, st.b + b_visc[None], st.c)
-        return zmat, [solve_motion(zmat, ch.force) for ch in st.channels]
+        return zmat, solve_motions(zmat, [ch.force for ch in st.channels])
 
     def compute(self, inputs, outputs):
         o = self.options

@@ -46,9 +46,12 @@ def impedance(omega: np.ndarray, m: np.ndarray, a: np.ndarray, b: np.ndarray, c:
     return -(w**2) * (m[None] + a) + 1j * w * b + c[None]
 
 
-def solve_motion(z: np.ndarray, force: np.ndarray) -> np.ndarray:
-    """Complex response amplitudes eta (n_omega, 3) = Z^-1 F."""
-    return np.linalg.solve(z, force[..., None])[..., 0]
+def solve_motions(z: np.ndarray, forces: list[np.ndarray]) -> list[np.ndarray]:
+    """Complex response amplitudes eta (n_omega, 3) = Z^-1 F of each load channel F (n_omega, 3), solved at once."""
+    if not forces:
+        return []
+    eta = np.linalg.solve(z, np.stack(forces, axis=-1))
+    return [eta[..., k].copy() for k in range(len(forces))]
 
 
 def borgman_damping(strips: DragStrips, velocity_std: np.ndarray) -> np.ndarray:
@@ -132,7 +135,7 @@ def solve_linearised(
     b_visc = np.zeros((3, 3))
     for it in range(1, max_iter + 1):  # noqa: B007 - the count is returned
         zmat = impedance(omega, m, a, b + b_visc[None], c)
-        raos = [solve_motion(zmat, ex.force) for ex in excitations]
+        raos = solve_motions(zmat, [ex.force for ex in excitations])
         picked = range(len(excitations)) if drag_channels is None else drag_channels
         sigma = strip_velocity_std(strips, omega, [raos[k] for k in picked], [excitations[k].psd for k in picked])
         b_new = borgman_damping(strips, sigma)
@@ -144,7 +147,7 @@ def solve_linearised(
     else:
         raise LinearisationError(f"viscous drag linearisation not converged after {max_iter} iterations")
     zmat = impedance(omega, m, a, b + b_visc[None], c)
-    raos = [solve_motion(zmat, ex.force) for ex in excitations]
+    raos = solve_motions(zmat, [ex.force for ex in excitations])
     psd = sum(np.abs(r) ** 2 * ex.psd[:, None] for r, ex in zip(raos, excitations))
     return MotionSolution(raos=raos, psd=psd, viscous_damping=b_visc, iterations=it)
 

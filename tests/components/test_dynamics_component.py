@@ -10,7 +10,7 @@ import pytest
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
 from fowt_mdao.components.dynamics import VISCOUS, FrequencyDomainDynamics, ViscousDamping
-from fowt_mdao.physics.frequency_domain import impedance, solve_motion, velocity_moments
+from fowt_mdao.physics.frequency_domain import impedance, solve_motions, velocity_moments
 from fowt_mdao.physics.response_tangents import borgman_entries, viscous_matrix
 from fowt_mdao.physics.time_series import fft_grid
 
@@ -139,7 +139,7 @@ def test_viscous_damping_is_the_fixed_point():
     inputs = {name: prob.get_val(name) for name in comp._var_rel_names["input"]}
     st = comp._state(inputs)
     zmat = impedance(st.omega, st.m, st.a, st.b + viscous_matrix(*b)[None], st.c)
-    raos = [solve_motion(zmat, ch.force) for ch in st.channels]
+    raos = solve_motions(zmat, [ch.force for ch in st.channels])
     moments = velocity_moments(st.omega, raos, [ch.psd for ch in st.channels])
     strips = comp._strips(inputs["hull_stations_z"], inputs["hull_radii"])
     assert_near_equal(borgman_entries(strips, moments), b, 1e-12)

@@ -14,7 +14,7 @@ from fowt_mdao.physics.frequency_domain import (
     impedance,
     natural_frequencies,
     solve_linearised,
-    solve_motion,
+    solve_motions,
 )
 
 M = np.array([[2e7, 0, -1e9], [0, 8e6, 0], [-1e9, 0, 1e11]])
@@ -24,14 +24,14 @@ C = np.array([[4e4, 0, -2e6], [0, 3.3e5, 0], [-2e6, 0, 1.5e9]])
 def test_static_limit_is_f_over_c():
     w = np.array([1e-6])
     f = np.array([[1e5, 2e5, 3e7]], dtype=complex)
-    eta = solve_motion(impedance(w, M, np.zeros((1, 3, 3)), np.zeros((1, 3, 3)), C), f)
+    (eta,) = solve_motions(impedance(w, M, np.zeros((1, 3, 3)), np.zeros((1, 3, 3)), C), [f])
     assert_near_equal(eta[0].real, np.linalg.solve(C, f[0].real), 7e-10)  # inertia at 1e-6 rad/s: 3.4e-10
 
 
 def test_single_dof_resonance_amplitude_is_f_over_b_omega():
     m, k, b, f = np.diag([1.0, 2.0, 3.0]), np.diag([4.0, 8.0, 27.0]), np.diag([0.1, 0.2, 0.3]), 1.0
     wn = np.array([2.0])
-    eta = solve_motion(impedance(wn, m, np.zeros((1, 3, 3)), b[None], k), np.array([[f, 0, 0]], dtype=complex))
+    (eta,) = solve_motions(impedance(wn, m, np.zeros((1, 3, 3)), b[None], k), [np.array([[f, 0, 0]], dtype=complex)])
     assert_near_equal(abs(eta[0, 0]), f / (0.1 * 2.0), 1e-12)
 
 
@@ -67,3 +67,13 @@ def test_natural_frequencies_of_uncoupled_system():
     a = np.zeros((2, 3, 3))
     f = natural_frequencies(m, c, w, a)
     assert_near_equal([f["surge"], f["heave"], f["pitch"]], [np.sqrt(0.1), 2.0, 10.0], 1e-9)
+
+
+def test_channels_solved_at_once_equal_each_solved_alone():
+    """One factorisation for every channel gives each channel's own solve, bit for bit."""
+    rng = np.random.default_rng(3)
+    z = rng.normal(size=(40, 3, 3)) + 1j * rng.normal(size=(40, 3, 3)) + 5.0 * np.eye(3)
+    forces = [rng.normal(size=(40, 3)) + 1j * rng.normal(size=(40, 3)) for _ in range(3)]
+    for eta, f in zip(solve_motions(z, forces), forces, strict=True):
+        assert np.array_equal(eta, np.linalg.solve(z, f[..., None])[..., 0]) and eta.flags.c_contiguous
+    assert solve_motions(z, []) == []

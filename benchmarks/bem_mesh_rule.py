@@ -14,7 +14,6 @@ README table. Run ``OMP_NUM_THREADS=1 .venv/bin/python benchmarks/bem_mesh_rule.
 10 min on one core). Not a test.
 """
 
-import argparse
 import json
 import os
 import time
@@ -105,9 +104,6 @@ def render(out: dict) -> str:
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--render", action="store_true", help="print the README table from the results file")
-    if parser.parse_args().render:
-        print(render(json.loads(RESULTS.read_text())))
-    else:
-        main()
+    from results_cli import run_or_render  # benchmarks/results_cli.py, beside this script
+
+    run_or_render(__doc__, RESULTS, render, main)

@@ -13,7 +13,6 @@ table. Run ``OMP_NUM_THREADS=1 .venv/bin/python benchmarks/bem_top_frequency.py`
 one core). Not a test.
 """
 
-import argparse
 import json
 import os
 import time
@@ -103,9 +102,6 @@ def render(out: dict) -> str:
 
 
 if __name__ == "__main__":
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--render", action="store_true", help="print the README table from the results file")
-    if parser.parse_args().render:
-        print(render(json.loads(RESULTS.read_text())))
-    else:
-        main()
+    from results_cli import run_or_render  # benchmarks/results_cli.py, beside this script
+
+    run_or_render(__doc__, RESULTS, render, main)

@@ -47,3 +47,8 @@ def test_bem_mesh_rule_table_is_rendered_from_its_json():
 def test_bem_top_frequency_table_is_rendered_from_its_json():
     result = json.loads((ROOT / "benchmarks" / "results_bem_top_frequency.json").read_text())
     assert _module("bem_top_frequency").render(result) in (ROOT / "README.md").read_text()
+
+
+def test_bem_test_refined_table_is_rendered_from_its_json():
+    result = json.loads((ROOT / "benchmarks" / "results_bem_test_refined.json").read_text())
+    assert _module("bem_test_refined").render(result) in (ROOT / "README.md").read_text()

@@ -41,7 +41,7 @@ bench-mpi: $(STAMP)
 	$(PY) benchmarks/bench_mpi.py
 
 # The mooring surrogate's three training datasets (not committed): each run resumes where it stopped,
-# and mooring-report refuses records whose SHA-256 is not that of the shipped model's training data.
+# and mooring-report refuses records that are not the shipped model's samples.
 mooring-datasets: $(STAMP)
 	for name in "" _taut _swell; do \
 		$(VENV)/bin/fowt-mdao mooring-dataset datasets/mooring_dataset$$name.yaml --out datasets/mooring$$name || exit 1; \

@@ -1,5 +1,6 @@
 """Verification reports: ``bem-report`` (Tables 7-8, Figs 23-27) and ``mooring-report`` (Table 15, Figs 35-36)."""
 
+import logging
 from pathlib import Path
 
 import numpy as np
@@ -161,6 +162,30 @@ def bem_report(model_path: Path, data_dir: Path, out_md: Path, figures: Path) ->
     }
 
 
+def _check_trained_samples(meta: dict, recs: dict, data_dir, model_path: Path) -> None:
+    """Raise :class:`InputError` unless the records hold exactly the model's samples (its split's ids).
+
+    Records whose content differs from the training data's SHA-256 (the same samples regenerated
+    with other code or libraries) are reported on with a warning.
+    """
+    from fowt_mdao.surrogates.training import content_hash
+
+    folders = " ".join(map(str, [data_dir] if isinstance(data_dir, str | Path) else data_dir))
+    ids = {int(i) for split in ("train", "validation", "test") for i in meta.get(f"{split}_sample_ids", [])}
+    have = {int(i) for i in recs["sample_id"]}
+    if ids and have != ids:
+        raise InputError(
+            folders, "sample ids", f"{len(ids - have)} of {len(ids)} missing, {len(have - ids)} others",
+            f"not the samples {model_path} was trained on; `make mooring-datasets` regenerates them",
+        )  # fmt: skip
+    digest = content_hash(recs)
+    if meta.get("content_sha256", digest) != digest:
+        logging.getLogger("fowt_mdao").warning(
+            f"{folders}: the model's {len(ids)} samples, but not bit for bit the records it was trained on "
+            f"(SHA-256 {digest[:12]} against {meta['content_sha256'][:12]}): the scores are on these records"
+        )
+
+
 def mooring_report(
     model_path: Path, data_dir: Path | list[Path], out_md: Path, figures: Path, n_examples: int = 3
 ) -> dict:
@@ -169,17 +194,10 @@ def mooring_report(
     from fowt_mdao.surrogates.mooring_baseline import BaselinePhysics
     from fowt_mdao.surrogates.mooring_surrogate import MooringPredictor
     from fowt_mdao.surrogates.mooring_train import load_records, record_baselines, record_layouts
-    from fowt_mdao.surrogates.training import content_hash
 
     sur = MooringPredictor.load(model_path)
     recs = load_records(data_dir)
-    trained_on = sur.metadata.get("content_sha256")
-    if trained_on is not None and content_hash(recs) != trained_on:  # its test ids would name other samples
-        folders = " ".join(map(str, [data_dir] if isinstance(data_dir, str | Path) else data_dir))
-        raise InputError(
-            folders, "records' SHA-256", content_hash(recs),
-            f"not the data {model_path} was trained on ({trained_on}); `make mooring-datasets` regenerates them",
-        )  # fmt: skip
+    _check_trained_samples(sur.metadata, recs, data_dir, model_path)
     physics = BaselinePhysics.from_dict(sur.metadata["baseline"])
     layouts = record_layouts(recs["variables"], physics.chain)
     dt = sur.metadata["sample_dt_s"]

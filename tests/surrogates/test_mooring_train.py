@@ -106,12 +106,26 @@ def test_report(tmp_path):
     metrics = mooring_report(tmp_path / "m.npz", tmp_path / "data", tmp_path / "r.md", tmp_path / "fig", n_examples=1)
     assert "| MAPE |" in (tmp_path / "r.md").read_text() and set(metrics) == {"fx_mean", "fx_std", "fz_mean", "fz_std"}
     assert len(list((tmp_path / "fig").glob("mooring_F*_sample*.png"))) == 2
-    shard = next((tmp_path / "data" / "shards").glob("shard_*.npz"))  # one record changed after training
+
+
+def test_report_on_other_records(tmp_path, caplog):
+    """The same samples with other values are reported on with a warning; one sample missing is refused."""
+    from fowt_mdao.workflows.reports import mooring_report
+
+    _shards(tmp_path / "data")
+    cfg = _config(delta_s=[1.0], width=[16], max_epochs=3, patience=5, row_stride=4)
+    train_mooring_surrogate(tmp_path / "data", cfg, 0.1, tmp_path / "m.npz", DOMAIN, PHYSICS, echo=lambda _: None)
+    shard = tmp_path / "data" / "shards" / "shard_00000.npz"
     arrays = dict(np.load(shard))
-    arrays["fx"][0, 0] += 1.0
+    arrays["fx"][0, 0] += 1.0  # one value changed after training
     np.savez(shard, **arrays)
-    with pytest.raises(InputError, match="records' SHA-256 = .*not the data .*m.npz was trained on"):
-        mooring_report(tmp_path / "m.npz", tmp_path / "data", tmp_path / "r2.md", tmp_path / "fig", n_examples=1)
+    args = (tmp_path / "data", tmp_path / "r.md", tmp_path / "fig")
+    with caplog.at_level("WARNING", logger="fowt_mdao"):
+        mooring_report(tmp_path / "m.npz", *args, n_examples=0)
+    assert "not bit for bit the records it was trained on" in caplog.text and (tmp_path / "r.md").exists()
+    np.savez(shard, **{k: v[1:] for k, v in arrays.items()})  # its first sample gone
+    with pytest.raises(InputError, match=r"sample ids = '1 of 30 missing, 0 others': not the samples"):
+        mooring_report(tmp_path / "m.npz", tmp_path / "data", tmp_path / "r2.md", tmp_path / "fig", n_examples=0)
     assert not (tmp_path / "r2.md").exists()
 
 

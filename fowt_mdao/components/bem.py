@@ -129,9 +129,8 @@ class CapytaineBEM(om.ExplicitComponent):
         profile = SparProfile(z=inputs["hull_stations_z"].copy(), r=inputs["hull_radii"].copy())
         omega = opt["omega"]
         panel = panel_size_for(float(omega.max()), opt["water_depth"], opt["g"], opt["max_panel_size"])
-        mesh = {"waterline_refinement": opt["waterline_refinement"], "lid": opt["lid"]}
-        self.n_panels = mesh_spec(profile, panel, opt["n_azimuth"], **mesh).n_panels
-        mesh["min_panels_per_wavelength"] = opt["min_panels_per_wavelength"]
+        mesh = {k: opt[k] for k in UNIFORM_MESH}
+        self.n_panels = mesh_spec(profile, panel, opt["n_azimuth"], opt["waterline_refinement"], opt["lid"]).n_panels
         key = cache_key(
             solver="capytaine",
             capytaine=importlib.metadata.version("capytaine"),

@@ -3,12 +3,31 @@
 import numpy as np
 
 from fowt_mdao import om
+from fowt_mdao.components._memo import LastPoint
 from fowt_mdao.physics.aero import AeroTable, AeroTableRangeError, lookup, rotor_force_on_platform
 from fowt_mdao.physics.time_series import FftGrid
 
+_OUTPUTS = [
+    "aero_thrust",
+    "aero_hub_moment",
+    "aero_power",
+    "rotor_speed",
+    "blade_pitch",
+    "dthrust_du",
+    "aero_force_surge",
+    "aero_force_heave",
+    "aero_moment_pitch",
+    "thrust_amp_re",
+    "thrust_amp_im",
+]
+
 
 class AeroLookup(om.ExplicitComponent):
-    """Mean rotor loads, dT/dU and fluctuating-thrust amplitudes for (U, TI, tilt + mean pitch)."""
+    """Mean rotor loads, dT/dU and fluctuating-thrust amplitudes for (U, TI, tilt + mean pitch).
+
+    A compute at the last compute's inputs (the statics' Broyden solver asks several times per
+    point) writes its outputs again without a lookup.
+    """
 
     def initialize(self):
         self.options.declare("table", types=AeroTable, recordable=False, desc="precomputed aero table (12 MB)")
@@ -44,8 +63,12 @@ class AeroLookup(om.ExplicitComponent):
         # speed and turbulence intensity are the case's conditions, not design inputs: a step there
         # would leave the table at its edges (25 m/s), so they have no partials
         self.declare_partials("*", "mean_pitch", method="fd", step=1e-4)
+        self._last = LastPoint(["wind_speed", "turbulence_intensity", "mean_pitch"])
 
     def compute(self, inputs, outputs):
+        key = self._last.key(inputs)
+        if self._last.recall(key, outputs):
+            return
         o = self.options
         grid: FftGrid = o["grid"]
         incl = np.deg2rad(o["shaft_tilt_deg"]) + inputs["mean_pitch"].item()
@@ -68,3 +91,4 @@ class AeroLookup(om.ExplicitComponent):
         inside = k <= pt.thrust_fft.size
         amp[inside] = pt.thrust_fft[k[inside] - 1]
         outputs["thrust_amp_re"], outputs["thrust_amp_im"] = amp.real, amp.imag
+        self._last.store(key, outputs, _OUTPUTS)

@@ -9,6 +9,7 @@ from fowt_mdao import om
 from fowt_mdao.adapters.moorpy_statics import MoorPyMooring
 from fowt_mdao.components._differences import slope as difference
 from fowt_mdao.components._dof import ALL_PAIRS, add_stiffness_vars, entry_name
+from fowt_mdao.components._memo import LastPoint
 from fowt_mdao.physics.mooring import ChainProperties, MooringLayout, check_line_reach, line_spans, most_loaded_line
 from fowt_mdao.physics.physics_errors import MooringError
 
@@ -17,6 +18,7 @@ _OFFSETS = ["mean_surge", "mean_heave", "mean_pitch"]
 _FORCES = ["mooring_force_surge", "mooring_force_heave", "mooring_moment_pitch"]
 _STIFFNESS = [entry_name("k_moor", i, j) for i, j in ALL_PAIRS]
 _TENSIONS = ["fairlead_tension", "loaded_fairlead_tension"]
+_OUTPUTS = _FORCES + _STIFFNESS + _TENSIONS
 # central-difference steps: well above MoorPy's catenary tolerance (~1e-4 m), well inside a line's range
 GEOMETRY_STEPS = (1e-4, 1e-2, 1e-2, 1e-2, 1e-2)  # chain diameter, fairlead r and z, anchor r, length
 _STEPS = (*GEOMETRY_STEPS, 1e-2, 1e-2, 1e-4)  # then the offsets: surge, heave, pitch
@@ -66,6 +68,8 @@ class MooringStatics(om.ExplicitComponent):
 
     The most loaded line at this position (:func:`~fowt_mdao.physics.mooring.most_loaded_line` of
     ``fairlead_tension``) is the line whose time-domain loads, fatigue and limits the case reports.
+    A compute or linearisation at the inputs of the last compute reuses its MoorPy state
+    (:class:`~fowt_mdao.components._memo.LastPoint`; a repeated solve returns it bit for bit).
     """
 
     def initialize(self):
@@ -98,6 +102,7 @@ class MooringStatics(om.ExplicitComponent):
         self.add_output("loaded_fairlead_tension", 0.0, units="N", desc="tension at the most loaded line's fairlead")
         self._model: MoorPyMooring | None = None
         self._geometry: tuple | None = None
+        self._last = LastPoint(MOORING_GEOMETRY + _OFFSETS)
 
     def setup_partials(self):
         # dF/d(eta) = -K, analytic from MoorPy; everything else by central differences of MoorPy
@@ -110,10 +115,7 @@ class MooringStatics(om.ExplicitComponent):
 
     def compute_partials(self, inputs, partials):
         eta = self._eta(inputs)
-        try:
-            state = self._system(inputs).state(eta)  # the inputs' own system, whatever ran last
-        except MooringError as exc:
-            raise om.AnalysisError(str(exc)) from exc
+        state = self._state(inputs)  # the inputs' own system, whatever ran last
         k = state.stiffness
         for i, f in enumerate(_FORCES):
             for j, dof in enumerate(_OFFSETS):
@@ -145,6 +147,7 @@ class MooringStatics(om.ExplicitComponent):
     def reset_warm_start(self) -> None:
         """Build a fresh MoorPy system at the next compute (its catenary solves warm-start)."""
         self._model = None
+        self._last.clear()
 
     @staticmethod
     def _eta(inputs) -> np.ndarray:
@@ -170,15 +173,26 @@ class MooringStatics(om.ExplicitComponent):
             self._geometry = geometry
         return self._model
 
-    def compute(self, inputs, outputs):
-        layout = self.layout(inputs)
+    def _state(self, inputs):
+        """The MoorPy state at the inputs: the last compute's if they are its inputs, else solved."""
+        key = self._last.key(inputs)
+        if self._last.matches(key):
+            return self._last.state
         try:
-            state = self._system(inputs).state(self._eta(inputs))
+            return self._system(inputs).state(self._eta(inputs))
         except MooringError as exc:
             raise om.AnalysisError(str(exc)) from exc
+
+    def compute(self, inputs, outputs):
+        key = self._last.key(inputs)
+        if self._last.recall(key, outputs):
+            return
+        layout = self.layout(inputs)
+        state = self._state(inputs)
         outputs["mooring_force_surge"], outputs["mooring_force_heave"], outputs["mooring_moment_pitch"] = state.force
         for i, j in ALL_PAIRS:
             outputs[entry_name("k_moor", i, j)] = state.stiffness[i, j]
         outputs["fairlead_tension"] = state.fairlead_tension
         loaded = most_loaded_line(state.fairlead_tension, layout.headings_deg)
         outputs["loaded_fairlead_tension"] = state.fairlead_tension[loaded]
+        self._last.store(key, outputs, _OUTPUTS, state)

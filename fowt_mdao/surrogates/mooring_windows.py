@@ -5,8 +5,6 @@ At time t the inputs are the four line scalars (d, l, z, R) and the fairlead mot
 first and last samples, so every time step of a record gets a prediction.
 """
 
-import os
-
 import numpy as np
 from scipy import fft
 
@@ -95,17 +93,6 @@ def window_taps(columns: np.ndarray, half_width: int, form: str = "absolute") ->
     return taps
 
 
-def fft_workers() -> int:
-    """Threads for a record's batched FFTs: ``OMP_NUM_THREADS`` when set, as numpy's BLAS reads it, else every CPU.
-
-    Each unit's transform is computed whole by one thread, so the result does not depend on the count.
-    """
-    value = os.environ.get("OMP_NUM_THREADS", "")
-    if value.isdigit() and int(value) > 0:
-        return int(value)
-    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count() or 1
-
-
 class WindowLayer:
     """A first dense layer on :func:`window_features`, evaluated without building the features.
 
@@ -150,7 +137,7 @@ class WindowLayer:
         size = fft.next_fast_len(n + 2 * h, real=True)  # the full convolution, unwrapped
         if size not in self._taps_spectra:
             self._taps_spectra[size] = [fft.rfft(t, size, axis=1) for t in self.taps]
-        spectrum = fft.rfft(bar, size, axis=1, workers=fft_workers())
+        spectrum = fft.rfft(bar, size, axis=1)
         out = []
         for taps_spectrum in self._taps_spectra[size]:
             padded = fft.irfft(np.einsum("uf,uf->f", spectrum, taps_spectrum), size)[: n + 2 * h]
@@ -176,6 +163,6 @@ class WindowLayer:
                 spectrum = taps_spectrum * padded
             else:
                 spectrum += taps_spectrum * padded
-        out = fft.irfft(spectrum, size, axis=1, overwrite_x=True, workers=fft_workers())[:, width - 1 : width - 1 + n]
+        out = fft.irfft(spectrum, size, axis=1, overwrite_x=True)[:, width - 1 : width - 1 + n]
         out += constant[:, None]
         return out

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from fowt_mdao.surrogates.mooring_windows import WindowLayer, fft_workers, line_scalars, window_features
+from fowt_mdao.surrogates.mooring_windows import WindowLayer, line_scalars, window_features
 
 
 def test_windows_are_centred_and_edge_padded():
@@ -55,23 +55,6 @@ def test_window_layer_transpose_is_the_feature_matrix_transposed(form):
     x, z = rng.normal(size=n), rng.normal(size=n)
     dense = window_features(np.ones(4), x, z, half, form=form) @ w.T
     np.testing.assert_allclose(layer.linear(np.ones(4), x, z).T, dense, rtol=0, atol=2e-15 * np.abs(dense).max())
-
-
-def test_the_layer_is_the_same_on_one_thread_or_two(monkeypatch):
-    """Each unit's transform runs whole on one thread: the thread count leaves the result bit for bit."""
-    rng = np.random.default_rng(3)
-    n, half = 4001, 20
-    w, b = rng.normal(size=(8, 4 + 2 * (2 * half + 1))), rng.normal(size=8)
-    x, z, bar = rng.normal(size=n), rng.normal(size=n), rng.normal(size=(8, n))
-    results = []
-    for threads in ("1", "2"):
-        monkeypatch.setenv("OMP_NUM_THREADS", threads)
-        assert fft_workers() == int(threads)
-        layer = WindowLayer(w, b, 4, half, "relative")
-        results.append((layer.pre_activations(np.ones(4), x, z), *layer.transpose(bar)))
-    assert all(np.array_equal(a, b) for a, b in zip(*results, strict=True))
-    monkeypatch.setenv("OMP_NUM_THREADS", "")
-    assert fft_workers() >= 1
 
 
 def test_line_scalars():

@@ -116,3 +116,28 @@ def test_the_committed_folder_matches_its_configuration():
     drafts, radii = sample_designs(cfg)
     assert np.array_equal(drafts[data["sample_id"]], data["draft"])
     assert np.array_equal(radii[data["sample_id"]], data["radii"])
+
+
+def test_the_committed_refined_folder_matches_its_configuration_and_the_test_designs():
+    """``datasets/bem_refined`` (generated across several runs) holds its configuration's designs.
+
+    The samples that are also the shipped model's test designs, solved separately into
+    ``datasets/bem_test_refined`` with the same mesh rule, are the same solutions bit for bit.
+    """
+    cfg = BemDatasetConfig.model_validate(yaml.safe_load((ROOT / "datasets" / "bem_dataset_refined.yaml").read_text()))
+    folder = ROOT / "datasets" / "bem_refined"
+    assert json.loads((folder / MANIFEST).read_text()) == dataset_manifest(cfg)
+    data = load_dataset(folder)
+    ids = data["sample_id"]
+    assert np.array_equal(ids, np.arange(ids.size))  # whole shards from the first, none twice
+    drafts, radii = sample_designs(cfg)
+    assert np.array_equal(drafts[ids], data["draft"]) and np.array_equal(radii[ids], data["radii"])
+    shared = 0
+    for path in sorted((ROOT / "datasets" / "bem_test_refined").glob("design_*.npz")):
+        test = np.load(path)
+        if int(test["sample_id"]) < ids.size:
+            row = int(test["sample_id"])
+            assert np.array_equal(test["targets"], data["targets"][row])
+            assert np.array_equal(test["added_mass_inf"], data["added_mass_inf"][row])
+            shared += 1
+    assert shared > 0

@@ -141,10 +141,18 @@ def rainflow_cycle_points(series: np.ndarray, half_cycles: str = "half") -> tupl
     ``|series[ends] - series[starts]|``. A cycle's end points are found by value among the
     turning points (equal values at two turning points map to the later one, where the damage is
     not differentiable anyway).
+
+    Raises
+    ------
+    ValueError
+        If ``half_cycles`` is not one of :data:`HALF_CYCLE_OPTIONS` or the series is not 1-D and finite.
+
     """
     if half_cycles not in HALF_CYCLE_OPTIONS:
         raise ValueError(f"half_cycles must be one of {HALF_CYCLE_OPTIONS}, got {half_cycles!r}")
     y = np.asarray(series, dtype=float)
+    if y.ndim != 1 or not np.all(np.isfinite(y)):
+        raise ValueError("series must be a finite 1-D array")
     idx = turning_point_indices(y)
     empty = np.zeros(0, int)
     if idx.size < 2:

@@ -3,7 +3,7 @@
 import numpy as np
 
 from fowt_mdao import om
-from fowt_mdao.adapters.rainflow import rainflow_cycle_points, rainflow_cycles
+from fowt_mdao.adapters.rainflow import rainflow_cycle_points
 from fowt_mdao.physics.fatigue import SNCurve, cycle_sum_gradient, damage_equivalent_load, miner_damage
 from fowt_mdao.physics.periodogram import periodogram, periodogram_gradient
 from fowt_mdao.physics.spectral_fatigue import spectral_damage, spectral_damage_slopes
@@ -11,6 +11,11 @@ from fowt_mdao.physics.stresses import TubeSection, chain_stress, corroded_chain
 
 LOCATIONS = ("tower_base", "fairlead")
 SPECTRAL = ("dirlik", "tovo_benasciutti", "narrow_band")
+#: location -> its DEL output and the load series its stress is computed from
+_LOADS = {
+    "tower_base": ("del_tower_base_my", "tower_base_my_ts"),
+    "fairlead": ("del_fairlead_tension", "fairlead_tension_ts"),
+}
 
 
 class FatigueDamage(om.ExplicitComponent):
@@ -157,20 +162,21 @@ class FatigueDamage(om.ExplicitComponent):
         duration = o["n_time"] * o["dt"]
         for loc in LOCATIONS:
             curve: SNCurve = o["curves"][loc]
-            ranges, counts = rainflow_cycles(stress[loc], o["half_cycles"])
+            # each stress is affine in its load series, so one rainflow count of the load gives the
+            # cycles of both: the damage's stress ranges and the DEL's load ranges at the same samples
+            del_name, load_name = _LOADS[loc]
+            load = np.asarray(inputs[load_name])
+            starts, ends, counts = rainflow_cycle_points(load, o["half_cycles"])
+            ranges = np.abs(stress[loc][ends] - stress[loc][starts])
             outputs[f"damage_1h_{loc}"] = miner_damage(ranges, counts, curve) * o["r_mu"]
+            load_ranges = np.abs(load[ends] - load[starts])
+            outputs[del_name] = damage_equivalent_load(load_ranges, counts, curve.m, o["del_reference_cycles"])
             freq, psd = periodogram(stress[loc], o["dt"])
             spectral = spectral_damage(freq, psd, curve, duration)
             for method in SPECTRAL:
                 outputs[f"damage_1h_{loc}_{method}"] = spectral[method] * o["r_mu"]
         outputs["tower_base_stress_ts"] = stress["tower_base"]
         outputs["fairlead_stress_ts"] = stress["fairlead"]
-        for name, series, curve in (
-            ("del_tower_base_my", inputs["tower_base_my_ts"], o["curves"]["tower_base"]),
-            ("del_fairlead_tension", inputs["fairlead_tension_ts"], o["curves"]["fairlead"]),
-        ):
-            ranges, counts = rainflow_cycles(np.asarray(series), o["half_cycles"])
-            outputs[name] = damage_equivalent_load(ranges, counts, curve.m, o["del_reference_cycles"])
 
 
 class LifetimeFatigue(om.ExplicitComponent):

@@ -8,8 +8,9 @@ import numpy as np
 import openmdao.api as om
 from openmdao.utils.assert_utils import assert_check_partials, assert_near_equal
 
+from fowt_mdao.adapters.rainflow import rainflow_cycles
 from fowt_mdao.components.fatigue_damage import SPECTRAL, FatigueDamage
-from fowt_mdao.physics.fatigue import SNCurve
+from fowt_mdao.physics.fatigue import SNCurve, damage_equivalent_load, miner_damage
 from tests.components.test_dynamics_component import scaled
 
 N, DT = 400, 0.5
@@ -60,6 +61,29 @@ def test_triangle_wave_damage_by_hand():
     assert_near_equal(prob.get_val("damage_1h_tower_base"), 0.9 * periods * range_tb**3 / CURVES["tower_base"].a, 1e-12)
     assert_near_equal(prob.get_val("damage_1h_fairlead"), 0.9 * periods * range_ch**3 / CURVES["fairlead"].a, 1e-12)
     assert_near_equal(prob.get_val("del_tower_base_my"), 2 * amp_my * (periods / (401 * DT)) ** (1 / 3), 1e-12)
+
+
+def test_one_count_of_the_load_is_the_count_of_its_stress():
+    """A random record with half cycles: the damages and DELs of one count per load equal separate counts.
+
+    The component counts each load series once and takes the stress ranges at the same samples;
+    here the stress series the component writes and its loads are counted apart by fatpack.
+    """
+    rng = np.random.default_rng(17)
+    t = np.arange(N) * DT
+    my = 5e7 + 3e7 * np.sin(0.3 * t) + 1e7 * rng.normal(size=N)
+    tension = 1.2e6 + 1e5 * np.sin(0.2 * t + 1.0) + 3e4 * rng.normal(size=N)
+    prob = problem(my, tension)
+    for loc, load, del_name in (
+        ("tower_base", my, "del_tower_base_my"),
+        ("fairlead", tension, "del_fairlead_tension"),
+    ):
+        ranges, counts = rainflow_cycles(prob.get_val(f"{loc}_stress_ts"), "half")
+        assert 0.5 in counts and counts.size > 100
+        assert prob.get_val(f"damage_1h_{loc}").item() == 0.9 * miner_damage(ranges, counts, CURVES[loc])
+        ranges, counts = rainflow_cycles(load, "half")
+        want = damage_equivalent_load(ranges, counts, CURVES[loc].m, N * DT)
+        assert prob.get_val(del_name).item() == want
 
 
 def test_partials():

@@ -40,7 +40,7 @@ class LastPoint:
             outputs[name] = value
         return True
 
-    def store(self, key: bytes, outputs, names: list[str], state: Any = None) -> None:
-        """Keep the outputs ``names`` (copies) and ``state`` under ``key``."""
+    def store(self, key: bytes, outputs, state: Any = None) -> None:
+        """Keep copies of every output and ``state`` under ``key``."""
         self._key, self.state = key, state
-        self._outputs = {name: np.array(outputs[name], copy=True) for name in names}
+        self._outputs = {name: np.array(outputs[name], copy=True) for name in outputs.keys()}

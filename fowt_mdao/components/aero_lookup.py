@@ -7,20 +7,6 @@ from fowt_mdao.components._memo import LastPoint
 from fowt_mdao.physics.aero import AeroTable, AeroTableRangeError, lookup, rotor_force_on_platform
 from fowt_mdao.physics.time_series import FftGrid
 
-_OUTPUTS = [
-    "aero_thrust",
-    "aero_hub_moment",
-    "aero_power",
-    "rotor_speed",
-    "blade_pitch",
-    "dthrust_du",
-    "aero_force_surge",
-    "aero_force_heave",
-    "aero_moment_pitch",
-    "thrust_amp_re",
-    "thrust_amp_im",
-]
-
 
 class AeroLookup(om.ExplicitComponent):
     """Mean rotor loads, dT/dU and fluctuating-thrust amplitudes for (U, TI, tilt + mean pitch).
@@ -91,4 +77,4 @@ class AeroLookup(om.ExplicitComponent):
         inside = k <= pt.thrust_fft.size
         amp[inside] = pt.thrust_fft[k[inside] - 1]
         outputs["thrust_amp_re"], outputs["thrust_amp_im"] = amp.real, amp.imag
-        self._last.store(key, outputs, _OUTPUTS)
+        self._last.store(key, outputs)

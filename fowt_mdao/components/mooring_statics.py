@@ -18,7 +18,6 @@ _OFFSETS = ["mean_surge", "mean_heave", "mean_pitch"]
 _FORCES = ["mooring_force_surge", "mooring_force_heave", "mooring_moment_pitch"]
 _STIFFNESS = [entry_name("k_moor", i, j) for i, j in ALL_PAIRS]
 _TENSIONS = ["fairlead_tension", "loaded_fairlead_tension"]
-_OUTPUTS = _FORCES + _STIFFNESS + _TENSIONS
 # central-difference steps: well above MoorPy's catenary tolerance (~1e-4 m), well inside a line's range
 GEOMETRY_STEPS = (1e-4, 1e-2, 1e-2, 1e-2, 1e-2)  # chain diameter, fairlead r and z, anchor r, length
 _STEPS = (*GEOMETRY_STEPS, 1e-2, 1e-2, 1e-4)  # then the offsets: surge, heave, pitch
@@ -115,7 +114,8 @@ class MooringStatics(om.ExplicitComponent):
 
     def compute_partials(self, inputs, partials):
         eta = self._eta(inputs)
-        state = self._state(inputs)  # the inputs' own system, whatever ran last
+        # the last compute's state, if these are its inputs; else the inputs' own system, whatever ran last
+        state = self._last.state if self._last.matches(self._last.key(inputs)) else self._solve(inputs)
         k = state.stiffness
         for i, f in enumerate(_FORCES):
             for j, dof in enumerate(_OFFSETS):
@@ -173,11 +173,8 @@ class MooringStatics(om.ExplicitComponent):
             self._geometry = geometry
         return self._model
 
-    def _state(self, inputs):
-        """The MoorPy state at the inputs: the last compute's if they are its inputs, else solved."""
-        key = self._last.key(inputs)
-        if self._last.matches(key):
-            return self._last.state
+    def _solve(self, inputs):
+        """The MoorPy state at the inputs (a failed solve is an ``AnalysisError``)."""
         try:
             return self._system(inputs).state(self._eta(inputs))
         except MooringError as exc:
@@ -188,11 +185,11 @@ class MooringStatics(om.ExplicitComponent):
         if self._last.recall(key, outputs):
             return
         layout = self.layout(inputs)
-        state = self._state(inputs)
+        state = self._solve(inputs)
         outputs["mooring_force_surge"], outputs["mooring_force_heave"], outputs["mooring_moment_pitch"] = state.force
         for i, j in ALL_PAIRS:
             outputs[entry_name("k_moor", i, j)] = state.stiffness[i, j]
         outputs["fairlead_tension"] = state.fairlead_tension
         loaded = most_loaded_line(state.fairlead_tension, layout.headings_deg)
         outputs["loaded_fairlead_tension"] = state.fairlead_tension[loaded]
-        self._last.store(key, outputs, _OUTPUTS, state)
+        self._last.store(key, outputs, state)

@@ -18,7 +18,7 @@ def test_a_key_tells_moved_and_complex_inputs_apart():
     last = LastPoint(["a", "b"])
     point = {"a": np.array([1.0]), "b": np.array([2.0, 3.0])}
     key = last.key(point)
-    last.store(key, {"y": np.array([5.0])}, ["y"], state="solved")
+    last.store(key, {"y": np.array([5.0])}, state="solved")
     assert last.matches(last.key({k: v.copy() for k, v in point.items()}))
     assert not last.matches(last.key(point | {"b": np.array([2.0, 3.0 + 1e-15])}))
     assert not last.matches(last.key(point | {"a": np.array([1.0 + 0j])}))
@@ -97,6 +97,7 @@ def test_broyden_statics_give_the_results_of_solving_every_call(design, cases, c
     names = ["mean_surge", "mean_heave", "mean_pitch", "loaded_fairlead_tension", "k_moor_11"]
     solves = _counting(monkeypatch, MooringStatics, "_system")  # called by each MoorPy solve of the statics
     points: set = set()
+    calls: list = []
     compute = MooringStatics.compute
 
     def recorded(self, inputs, outputs):
@@ -104,7 +105,6 @@ def test_broyden_statics_give_the_results_of_solving_every_call(design, cases, c
         calls.append(None)
         compute(self, inputs, outputs)
 
-    calls: list = []
     monkeypatch.setattr(MooringStatics, "compute", recorded)
     prob = build_problem(design, cases, [case_id], cache_dir=cache_dir)
     prob.run_model()
